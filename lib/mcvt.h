@@ -1,0 +1,183 @@
+/* MCVT: multiple-cue correlation-filter tracker for UAV video.
+ *
+ * The public C API of libmcvt. One tracker object follows one target: create it
+ * with a parameter struct, init it on the first frame and box, then call
+ * mcvt_tracker_track() once per frame. Everything runs on the calling thread,
+ * allocates only when the target size is set (init), and is deterministic.
+ *
+ * Errors are returned as an McvtStatus; when an McvtError pointer is given it
+ * receives the code and a message. The library never prints.
+ */
+#ifndef MCVT_H
+#define MCVT_H
+
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ------------------------------------------------------------------ errors */
+
+typedef enum {
+  MCVT_OK = 0,
+  MCVT_ERROR_INVALID_ARGUMENT, /* a NULL pointer, a box outside the frame, ... */
+  MCVT_ERROR_UNSUPPORTED_FORMAT,
+  MCVT_ERROR_IO,               /* a file could not be opened or read */
+  MCVT_ERROR_BAD_FILE,         /* a file was read but its content is wrong */
+  MCVT_ERROR_NO_MEMORY,
+  MCVT_ERROR_NOT_INITIALISED,  /* track() before init() */
+} McvtStatus;
+
+typedef struct {
+  McvtStatus code;
+  char message[512];
+} McvtError;
+
+/* ------------------------------------------------------------------ images */
+
+/* Pixel formats as cameras and decoders deliver them. Packed formats use
+ * plane 0 only; I420 has Y, U, V planes; NV12 has Y and interleaved UV. */
+typedef enum {
+  MCVT_FORMAT_RGB,
+  MCVT_FORMAT_BGR,
+  MCVT_FORMAT_RGBX,
+  MCVT_FORMAT_BGRX,
+  MCVT_FORMAT_I420,
+  MCVT_FORMAT_NV12,
+} McvtFormat;
+
+/* A borrowed view of one frame: the tracker reads the pixels it needs during
+ * the call and keeps no pointer to them afterwards. */
+typedef struct {
+  McvtFormat format;
+  int width, height;
+  const uint8_t *plane[3];
+  int stride[3]; /* bytes per row of each plane */
+} McvtImage;
+
+/* Fills @image for a packed format (RGB, BGR, RGBX, BGRX) with rows of
+ * @stride bytes. Returns MCVT_ERROR_UNSUPPORTED_FORMAT for a planar format. */
+McvtStatus mcvt_image_init_packed (McvtImage *image, McvtFormat format,
+    int width, int height, const uint8_t *data, int stride);
+
+/* Fills @image for I420 or NV12 laid out contiguously in @data the way
+ * GStreamer's default strides lay it out (even width and height required). */
+McvtStatus mcvt_image_init_planar (McvtImage *image, McvtFormat format,
+    int width, int height, const uint8_t *data);
+
+/* ------------------------------------------------------------------- boxes */
+
+/* A box in frame pixels: top-left corner and size. */
+typedef struct {
+  double x, y, width, height;
+} McvtBox;
+
+/* --------------------------------------------------------------- the cues */
+
+typedef enum {
+  MCVT_CUE_HOG = 0,
+  MCVT_CUE_GRAY = 1,
+  MCVT_CUE_CN = 2,
+  MCVT_N_CUES = 3,
+} McvtCue;
+
+#define MCVT_CUE_BIT(cue) (1u << (cue))
+#define MCVT_CUES_ALL (MCVT_CUE_BIT (MCVT_CUE_HOG) | MCVT_CUE_BIT (MCVT_CUE_GRAY) | MCVT_CUE_BIT (MCVT_CUE_CN))
+
+/* Short lowercase name of a cue ("hog", "gray", "cn"). */
+const char *mcvt_cue_name (McvtCue cue);
+
+/* ------------------------------------------------------------ ISLR and gate */
+
+typedef enum {
+  MCVT_ISLR_2D,          /* the paper: main lobe and total power over discs */
+  MCVT_ISLR_ROW_COLUMN,  /* the reference code: the row and the column through the peak */
+} McvtIslrForm;
+
+typedef enum {
+  MCVT_GATE_PASS = 0,
+  MCVT_GATE_FAIL = 1,
+} McvtGateVerdict;
+
+/* --------------------------------------------------------------- parameters */
+
+typedef struct {
+  unsigned cues;               /* MCVT_CUE_BIT mask of the enabled cues; default all three */
+
+  /* fDSST translation filter */
+  double padding;              /* search patch = (1 + padding) x target; 2.0 */
+  double output_sigma_factor;  /* Gaussian label sigma / sqrt(target area); 1/16 */
+  double lambda;               /* regularisation; 1e-2 */
+  double learning_rate;        /* eta; 0.025 */
+  int cell_size;               /* pixels per feature cell; 4 */
+  int hog_compressed_dims;     /* PCA dims of fHOG (31 -> 18) */
+  int cn_compressed_dims;      /* PCA dims of Color Names (10 -> 2) */
+  double max_patch_area;       /* the search patch is sampled down to at most this many pixels */
+
+  /* fDSST scale filter */
+  int n_scales;                /* 17 */
+  int n_interp_scales;         /* 33 */
+  double scale_step;           /* 1.02 */
+  double scale_sigma_factor;   /* 1/16 */
+  double scale_model_max_area; /* 512 */
+
+  /* ISLR gate: fails when all three ISLRs < g1, two < g2, or one < g3 (dB) */
+  McvtIslrForm islr_form;
+  double gate_g1, gate_g2, gate_g3;
+
+  /* Colour-Names table (w2crs.f32: 32768 x 10 float32). NULL: the default
+   * path, see mcvt_default_colornames_path(). Only read when the CN cue is on. */
+  const char *colornames_path;
+} McvtParams;
+
+/* Fills @params with the reference values of the spec. */
+void mcvt_params_init (McvtParams *params);
+
+/* The Colour-Names table used when params->colornames_path is NULL: the
+ * environment variable MCVT_COLORNAMES if set, otherwise
+ * $MCVT_ASSETS_DIR/colornames/w2crs.f32, otherwise the assets folder chosen at
+ * build time. Returns a static string. */
+const char *mcvt_default_colornames_path (void);
+
+/* ----------------------------------------------------------------- results */
+
+typedef struct {
+  McvtBox box;                   /* the tracker's output for this frame */
+  double scale;                  /* target size relative to the initial box */
+  unsigned cues;                 /* which entries of the per-cue arrays are valid */
+  double peak[MCVT_N_CUES];      /* maximum of each un-normalised response */
+  double islr[MCVT_N_CUES];      /* ISLR of each un-normalised response, dB */
+  double fused_peak;             /* maximum of the fused (softmax product) map */
+  McvtGateVerdict gate;          /* stage-1 verdict on this frame */
+} McvtResult;
+
+/* ----------------------------------------------------------------- tracker */
+
+typedef struct _McvtTracker McvtTracker;
+
+/* Creates a tracker. Reads the Colour-Names table when the CN cue is enabled;
+ * a missing or truncated table is an error naming the path. Returns NULL on
+ * error. The parameters are copied. */
+McvtTracker *mcvt_tracker_new (const McvtParams *params, McvtError *error);
+
+/* Frees the tracker; NULL is allowed. */
+void mcvt_tracker_free (McvtTracker *tracker);
+
+/* Starts (or restarts) the track on @box of @image. The box must overlap the
+ * frame and have a size of at least 1 x 1 pixel. */
+McvtStatus mcvt_tracker_init (McvtTracker *tracker, const McvtImage *image,
+    const McvtBox *box, McvtError *error);
+
+/* Tracks the target into @image and fills @result. */
+McvtStatus mcvt_tracker_track (McvtTracker *tracker, const McvtImage *image,
+    McvtResult *result, McvtError *error);
+
+/* The parameters the tracker runs with (after defaults were resolved). */
+const McvtParams *mcvt_tracker_get_params (const McvtTracker *tracker);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* MCVT_H */

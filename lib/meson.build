@@ -1,0 +1,48 @@
+# The tracker core. mcvt_internal is the static archive the unit tests link
+# (they reach internal functions); libmcvt is the installable shared library.
+lib_sources = files(
+  'colornames.c',
+  'error.c',
+  'fhog.c',
+  'fft.cpp',
+  'fusion.c',
+  'gate.c',
+  'gray.c',
+  'image.c',
+  'islr.c',
+  'linalg.c',
+  'params.c',
+  'patch.c',
+  'response.c',
+  'scale-filter.c',
+  'tracker.c',
+  'translation-filter.c',
+)
+
+lib_c_args = ['-DMCVT_ASSETS_DIR="' + assets_dir + '"']
+
+mcvt_internal = static_library('mcvt-internal', lib_sources,
+  c_args : lib_c_args,
+  cpp_args : lib_c_args,
+  dependencies : [opencv['core'], m_dep],
+  pic : true)
+
+mcvt_internal_dep = declare_dependency(link_with : mcvt_internal,
+  include_directories : include_directories('.'),
+  dependencies : [opencv['core'], m_dep])
+
+libmcvt = library('mcvt', link_whole : mcvt_internal,
+  version : meson.project_version(),
+  dependencies : [opencv['core'], m_dep],
+  install : true)
+
+mcvt_dep = declare_dependency(link_with : libmcvt,
+  include_directories : include_directories('.'))
+
+install_headers('mcvt.h', subdir : 'mcvt')
+
+pkg = import('pkgconfig')
+pkg.generate(libmcvt,
+  name : 'mcvt',
+  description : 'MCVT multiple-cue correlation-filter tracker for UAV video',
+  subdirs : 'mcvt')

@@ -1,0 +1,46 @@
+project('mcvt', ['c', 'cpp'],
+  version : '0.1.0',
+  license : 'LGPL-2.1-or-later',
+  meson_version : '>= 1.0',
+  default_options : ['c_std=c11', 'cpp_std=c++17', 'warning_level=2',
+                     'buildtype=release', 'b_ndebug=if-release'])
+
+cc = meson.get_compiler('c')
+cxx = meson.get_compiler('cpp')
+
+# Frame loops are float-heavy; -ffp-contract=off keeps results identical
+# between builds that do and do not fuse multiply-adds.
+add_project_arguments(cc.get_supported_arguments(['-ffp-contract=off', '-Wno-unused-parameter']),
+  language : 'c')
+add_project_arguments(cxx.get_supported_arguments(['-ffp-contract=off', '-Wno-unused-parameter']),
+  language : 'cpp')
+
+m_dep = cc.find_library('m', required : false)
+glib_dep = dependency('glib-2.0', version : '>= 2.74')
+
+# OpenCV: link the modules we use, not the whole of opencv4.pc (which drags in
+# every contrib module and their memory).
+opencv_pc = dependency('opencv4', version : '>= 4.6')
+opencv_headers = opencv_pc.partial_dependency(compile_args : true, includes : true)
+opencv_libdir = opencv_pc.get_variable(pkgconfig : 'libdir')
+opencv = {}
+foreach mod : ['core', 'imgproc', 'imgcodecs', 'video', 'tracking', 'dnn']
+  opencv += {mod : declare_dependency(
+    dependencies : [opencv_headers, cxx.find_library('opencv_' + mod, dirs : opencv_libdir)])}
+endforeach
+
+# Where the run-time assets (Colour-Names table, Siamese networks) live.
+assets_dir = get_option('assets_dir')
+if assets_dir == ''
+  assets_dir = meson.project_source_root() / 'assets'
+endif
+
+# ../shared beside the checkout holds the real sequences the tests run on.
+shared_dir = get_option('shared_dir')
+if shared_dir == ''
+  shared_dir = meson.project_source_root() / '..' / 'shared'
+endif
+
+subdir('lib')
+subdir('tools')
+subdir('tests')
