@@ -9,14 +9,18 @@ cc = meson.get_compiler('c')
 cxx = meson.get_compiler('cpp')
 
 # Frame loops are float-heavy; -ffp-contract=off keeps results identical
-# between builds that do and do not fuse multiply-adds.
-add_project_arguments(cc.get_supported_arguments(['-ffp-contract=off', '-Wno-unused-parameter']),
+# between builds that do and do not fuse multiply-adds. -fcx-limited-range:
+# complex products as the textbook formula (spectra hold no inf or NaN), not
+# a library call per multiply.
+add_project_arguments(cc.get_supported_arguments(['-ffp-contract=off', '-fcx-limited-range', '-Wno-unused-parameter']),
   language : 'c')
 add_project_arguments(cxx.get_supported_arguments(['-ffp-contract=off', '-Wno-unused-parameter']),
   language : 'cpp')
 
 m_dep = cc.find_library('m', required : false)
 glib_dep = dependency('glib-2.0', version : '>= 2.74')
+fftw_dep = dependency('fftw3f', version : '>= 3.3')
+thread_dep = dependency('threads')
 
 # OpenCV: link the modules we use, not the whole of opencv4.pc (which drags in
 # every contrib module and their memory).
@@ -24,7 +28,7 @@ opencv_pc = dependency('opencv4', version : '>= 4.6')
 opencv_headers = opencv_pc.partial_dependency(compile_args : true, includes : true)
 opencv_libdir = opencv_pc.get_variable(pkgconfig : 'libdir')
 opencv = {}
-foreach mod : ['core', 'imgproc', 'imgcodecs', 'video', 'tracking', 'dnn']
+foreach mod : ['core', 'imgproc', 'imgcodecs', 'videoio', 'video', 'tracking', 'dnn']
   opencv += {mod : declare_dependency(
     dependencies : [opencv_headers, cxx.find_library('opencv_' + mod, dirs : opencv_libdir)])}
 endforeach

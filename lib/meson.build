@@ -4,7 +4,7 @@ lib_sources = files(
   'colornames.c',
   'error.c',
   'fhog.c',
-  'fft.cpp',
+  'fft.c',
   'fusion.c',
   'gate.c',
   'gray.c',
@@ -20,20 +20,24 @@ lib_sources = files(
 )
 
 lib_c_args = ['-DMCVT_ASSETS_DIR="' + assets_dir + '"']
+# Let the compiler vectorise the sums of the feature and filter loops (it may
+# reorder additions). NaN and infinity keep their meaning, and one build
+# still gives the same result on every run.
+lib_c_args += cc.get_supported_arguments(['-fassociative-math', '-fno-signed-zeros',
+  '-fno-trapping-math'])
 
 mcvt_internal = static_library('mcvt-internal', lib_sources,
   c_args : lib_c_args,
-  cpp_args : lib_c_args,
-  dependencies : [opencv['core'], m_dep],
+  dependencies : [fftw_dep, thread_dep, m_dep],
   pic : true)
 
 mcvt_internal_dep = declare_dependency(link_with : mcvt_internal,
   include_directories : include_directories('.'),
-  dependencies : [opencv['core'], m_dep])
+  dependencies : [fftw_dep, thread_dep, m_dep])
 
 libmcvt = library('mcvt', link_whole : mcvt_internal,
   version : meson.project_version(),
-  dependencies : [opencv['core'], m_dep],
+  dependencies : [fftw_dep, thread_dep, m_dep],
   install : true)
 
 mcvt_dep = declare_dependency(link_with : libmcvt,

@@ -1,0 +1,61 @@
+/* McvtImage: a borrowed view of one frame in the formats cameras and
+ * decoders produce. */
+#include "mcvt.h"
+
+#include <stddef.h>
+
+McvtStatus
+mcvt_image_init_packed (McvtImage *image, McvtFormat format, int width,
+    int height, const uint8_t *data, int stride)
+{
+  if (format != MCVT_FORMAT_RGB && format != MCVT_FORMAT_BGR
+      && format != MCVT_FORMAT_RGBX && format != MCVT_FORMAT_BGRX)
+    return MCVT_ERROR_UNSUPPORTED_FORMAT;
+  image->format = format;
+  image->width = width;
+  image->height = height;
+  image->plane[0] = data;
+  image->stride[0] = stride;
+  image->plane[1] = image->plane[2] = NULL;
+  image->stride[1] = image->stride[2] = 0;
+  return MCVT_OK;
+}
+
+/* GStreamer's default layout: rows padded to 4 bytes, planes back to back. */
+static int
+round_up_4 (int n)
+{
+  return (n + 3) & ~3;
+}
+
+McvtStatus
+mcvt_image_init_planar (McvtImage *image, McvtFormat format, int width,
+    int height, const uint8_t *data)
+{
+  int y_stride = round_up_4 (width);
+  size_t y_size = (size_t) y_stride * height;  /* Y rows only, no plane padding */
+
+  if (format != MCVT_FORMAT_I420 && format != MCVT_FORMAT_NV12)
+    return MCVT_ERROR_UNSUPPORTED_FORMAT;
+  if (width % 2 || height % 2)
+    return MCVT_ERROR_INVALID_ARGUMENT;
+
+  image->format = format;
+  image->width = width;
+  image->height = height;
+  image->plane[0] = data;
+  image->stride[0] = y_stride;
+  if (format == MCVT_FORMAT_I420) {
+    int c_stride = round_up_4 (width / 2);
+    image->plane[1] = data + y_size;
+    image->stride[1] = c_stride;
+    image->plane[2] = image->plane[1] + (size_t) c_stride * (height / 2);
+    image->stride[2] = c_stride;
+  } else {
+    image->plane[1] = data + y_size;
+    image->stride[1] = y_stride;
+    image->plane[2] = NULL;
+    image->stride[2] = 0;
+  }
+  return MCVT_OK;
+}

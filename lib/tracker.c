@@ -1,0 +1,474 @@
+/* The MCVT tracker object: per frame, the three cue filters respond on one
+ * search patch, their softmax-normalised responses are fused by product, the
+ * ISLR gate judges the responses, the scale filter picks the size, and every
+ * filter learns at the final position (spec steps 1-5, 8, 9). */
+#include "mcvt.h"
+#include "colornames.h"
+#include "error.h"
+#include "fft.h"
+#include "fhog.h"
+#include "fusion.h"
+#include "gate.h"
+#include "gray.h"
+#include "islr.h"
+#include "patch.h"
+#include "response.h"
+#include "scale-filter.h"
+#include "translation-filter.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define TWO_PI 6.28318530717958647692
+#define MIN_IMAGE_SIDE 8   /* two cells: less leaves fHOG nothing to normalise */
+#define MIN_CELLS 8        /* smallest search grid side, so tiny targets keep context */
+
+struct _McvtTracker {
+  McvtParams params;
+  char colornames_path[4096];
+  McvtColorNames *colornames;
+  int initialised;
+
+  /* where the target is: centre and size in frame pixels */
+  double cx, cy;
+  double base_width, base_height;  /* size at init */
+  double scale;                    /* current size / base size */
+  double min_scale, max_scale;
+
+  /* the search patch: patch_width x patch_height pixels, rows x cols cells;
+   * one patch pixel covers patch_step * scale frame pixels */
+  double patch_step;
+  int patch_width, patch_height, rows, cols;
+
+  int n_cues;
+  McvtCue cues[MCVT_N_CUES];
+  McvtTranslationFilter filters[MCVT_N_CUES];
+  float *features[MCVT_N_CUES];    /* dims x rows x cols per cue */
+  float *responses[MCVT_N_CUES];   /* patch_height x patch_width per cue */
+  McvtScaleFilter scale_filter;
+
+  float *window;                   /* rows x cols Hann window */
+  float complex *label_spectrum;   /* rows x cols */
+  float complex *cell_spectrum;    /* rows x cols */
+  float complex *pixel_spectrum;   /* patch_height x patch_width */
+  float *fused;                    /* patch_height x patch_width */
+  float *patch;                    /* patch_height x patch_width x 3 */
+  void *patch_scratch, *fhog_scratch;
+};
+
+static int
+cue_dims (McvtCue cue)
+{
+  static const int dims[MCVT_N_CUES] = { MCVT_FHOG_CHANNELS, 1, MCVT_CN_CHANNELS };
+  return dims[cue];
+}
+
+static int
+cue_compressed_dims (const McvtParams *p, McvtCue cue)
+{
+  if (cue == MCVT_CUE_HOG)
+    return p->hog_compressed_dims;
+  if (cue == MCVT_CUE_CN)
+    return p->cn_compressed_dims;
+  return 1;
+}
+
+static McvtStatus
+check_params (const McvtParams *p, McvtError *error)
+{
+  if (!(p->cues & MCVT_CUES_ALL) || (p->cues & ~MCVT_CUES_ALL))
+    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
+        "cues mask 0x%x must enable at least one of hog, gray, cn and nothing else", p->cues);
+  if (p->cell_size < 1 || p->padding < 0 || p->lambda <= 0 || p->learning_rate <= 0
+      || p->learning_rate > 1 || p->max_patch_area < 64 || p->scale_step <= 1
+      || p->output_sigma_factor <= 0 || p->scale_sigma_factor <= 0
+      || p->scale_model_max_area < 4)
+    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
+        "parameter out of range (cell_size %d, padding %g, lambda %g, learning_rate %g, "
+        "max_patch_area %g, scale_step %g)", p->cell_size, p->padding, p->lambda,
+        p->learning_rate, p->max_patch_area, p->scale_step);
+  if (p->hog_compressed_dims < 1 || p->hog_compressed_dims > MCVT_FHOG_CHANNELS
+      || p->cn_compressed_dims < 1 || p->cn_compressed_dims > MCVT_CN_CHANNELS)
+    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
+        "compressed dimensions: hog %d must be 1..%d, cn %d must be 1..%d",
+        p->hog_compressed_dims, MCVT_FHOG_CHANNELS, p->cn_compressed_dims, MCVT_CN_CHANNELS);
+  return MCVT_OK;
+}
+
+McvtTracker *
+mcvt_tracker_new (const McvtParams *params, McvtError *error)
+{
+  McvtTracker *t;
+  McvtParams defaults;
+
+  if (!params) {
+    mcvt_params_init (&defaults);
+    params = &defaults;
+  }
+  if (check_params (params, error) != MCVT_OK)
+    return NULL;
+  t = calloc (1, sizeof *t);
+  if (!t) {
+    mcvt_set_error (error, MCVT_ERROR_NO_MEMORY, "out of memory for the tracker");
+    return NULL;
+  }
+  t->params = *params;
+  for (int c = 0; c < MCVT_N_CUES; c++)
+    if (params->cues & MCVT_CUE_BIT (c))
+      t->cues[t->n_cues++] = (McvtCue) c;
+
+  if (params->cues & MCVT_CUE_BIT (MCVT_CUE_CN)) {
+    const char *path = params->colornames_path ? params->colornames_path
+        : mcvt_default_colornames_path ();
+    snprintf (t->colornames_path, sizeof t->colornames_path, "%s", path);
+    t->colornames = mcvt_colornames_load (t->colornames_path, error);
+    if (!t->colornames) {
+      free (t);
+      return NULL;
+    }
+  }
+  /* The copy must not point into the caller's memory. */
+  t->params.colornames_path = t->colornames ? t->colornames_path : NULL;
+  return t;
+}
+
+static void
+free_buffers (McvtTracker *t)
+{
+  for (int k = 0; k < t->n_cues; k++) {
+    mcvt_translation_filter_clear (&t->filters[k]);
+    free (t->features[k]);
+    free (t->responses[k]);
+    t->features[k] = t->responses[k] = NULL;
+  }
+  mcvt_scale_filter_clear (&t->scale_filter);
+  free (t->window);
+  free (t->label_spectrum);
+  free (t->cell_spectrum);
+  free (t->pixel_spectrum);
+  free (t->fused);
+  free (t->patch);
+  free (t->patch_scratch);
+  free (t->fhog_scratch);
+  t->window = t->fused = t->patch = NULL;
+  t->label_spectrum = t->cell_spectrum = t->pixel_spectrum = NULL;
+  t->patch_scratch = t->fhog_scratch = NULL;
+  t->initialised = 0;
+}
+
+void
+mcvt_tracker_free (McvtTracker *t)
+{
+  if (!t)
+    return;
+  free_buffers (t);
+  mcvt_colornames_free (t->colornames);
+  free (t);
+}
+
+const McvtParams *
+mcvt_tracker_get_params (const McvtTracker *t)
+{
+  return &t->params;
+}
+
+/* ---------------------------------------------------------------- checks */
+
+static McvtStatus
+check_image (const McvtImage *im, McvtError *error)
+{
+  int planar;
+
+  if (!im)
+    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "no image given");
+  if ((unsigned) im->format > MCVT_FORMAT_NV12)
+    return mcvt_set_error (error, MCVT_ERROR_UNSUPPORTED_FORMAT,
+        "unsupported pixel format %d", (int) im->format);
+  if (im->width < MIN_IMAGE_SIDE || im->height < MIN_IMAGE_SIDE)
+    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
+        "image %dx%d is too small: the tracker needs at least %dx%d pixels",
+        im->width, im->height, MIN_IMAGE_SIDE, MIN_IMAGE_SIDE);
+  planar = im->format == MCVT_FORMAT_I420 || im->format == MCVT_FORMAT_NV12;
+  if (!im->plane[0] || (planar && !im->plane[1])
+      || (im->format == MCVT_FORMAT_I420 && !im->plane[2]))
+    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "image plane missing");
+  if (im->stride[0] < im->width)
+    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
+        "image stride %d is shorter than its width %d", im->stride[0], im->width);
+  return MCVT_OK;
+}
+
+static McvtStatus
+check_box (const McvtBox *b, const McvtImage *im, McvtError *error)
+{
+  if (!b)
+    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "no box given");
+  if (!isfinite (b->x) || !isfinite (b->y) || !isfinite (b->width) || !isfinite (b->height))
+    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "box has a non-finite coordinate");
+  if (b->width < 1 || b->height < 1)
+    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
+        "box %gx%g is smaller than one pixel", b->width, b->height);
+  if (b->width > im->width || b->height > im->height)
+    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
+        "box %gx%g is larger than the %dx%d image", b->width, b->height,
+        im->width, im->height);
+  if (b->x + b->width <= 0 || b->y + b->height <= 0 || b->x >= im->width
+      || b->y >= im->height)
+    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
+        "box (%g, %g, %g, %g) lies outside the %dx%d image", b->x, b->y,
+        b->width, b->height, im->width, im->height);
+  return MCVT_OK;
+}
+
+/* -------------------------------------------------------------- geometry */
+
+/* Cells along one side of the search patch: the padded target at patch
+ * resolution, at least MIN_CELLS, rounded up to a size the FFT likes. */
+static int
+grid_side (double padded_frame_pixels, double patch_step, int cell)
+{
+  int cells = (int) floor (padded_frame_pixels / patch_step / cell);
+  return mcvt_fft_good_size (cells < MIN_CELLS ? MIN_CELLS : cells);
+}
+
+static void
+set_geometry (McvtTracker *t, const McvtImage *im, const McvtBox *box)
+{
+  const McvtParams *p = &t->params;
+  double padded_w = floor (box->width * (1 + p->padding));
+  double padded_h = floor (box->height * (1 + p->padding));
+  double area = padded_w * padded_h;
+
+  t->base_width = box->width;
+  t->base_height = box->height;
+  t->cx = box->x + box->width / 2;
+  t->cy = box->y + box->height / 2;
+  t->scale = 1.0;
+  t->patch_step = area > p->max_patch_area ? sqrt (area / p->max_patch_area) : 1.0;
+  t->cols = grid_side (padded_w, t->patch_step, p->cell_size);
+  t->rows = grid_side (padded_h, t->patch_step, p->cell_size);
+  t->patch_width = t->cols * p->cell_size;
+  t->patch_height = t->rows * p->cell_size;
+
+  /* fDSST's limits: the patch keeps at least 5 pixels, the target fits the
+   * frame; both on the grid of scale steps. */
+  double log_step = log (p->scale_step);
+  double smallest = fmin (t->patch_width, t->patch_height) * t->patch_step;
+  t->min_scale = pow (p->scale_step, ceil (log (5.0 / smallest) / log_step));
+  t->max_scale = pow (p->scale_step, floor (log (fmin (im->width / box->width,
+              im->height / box->height)) / log_step));
+}
+
+/* The Hann window and the spectrum of the Gaussian label, centred at (0, 0)
+ * of the periodic grid. */
+static void
+init_window_and_label (McvtTracker *t)
+{
+  const McvtParams *p = &t->params;
+  int rows = t->rows, cols = t->cols;
+  double target_cells = sqrt (t->base_width * t->base_height) / t->patch_step / p->cell_size;
+  double sigma = target_cells * p->output_sigma_factor;
+  float *label = t->fused;  /* free until the first frame is tracked */
+
+  for (int r = 0; r < rows; r++) {
+    double wr = 0.5 * (1 - cos (TWO_PI * r / (rows - 1)));
+    double dr = mcvt_wrapped_offset (r, rows);
+    for (int c = 0; c < cols; c++) {
+      double wc = 0.5 * (1 - cos (TWO_PI * c / (cols - 1)));
+      double dc = mcvt_wrapped_offset (c, cols);
+      t->window[r * cols + c] = (float) (wr * wc);
+      label[r * cols + c] = (float) exp (-0.5 * (dr * dr + dc * dc) / (sigma * sigma));
+    }
+  }
+  mcvt_fft2_forward (label, rows, cols, (float *) t->label_spectrum);
+}
+
+static McvtStatus
+alloc_buffers (McvtTracker *t, McvtError *error)
+{
+  size_t cells = (size_t) t->rows * t->cols;
+  size_t pixels = (size_t) t->patch_width * t->patch_height;
+  McvtStatus status;
+
+  for (int k = 0; k < t->n_cues; k++) {
+    int dims = cue_dims (t->cues[k]);
+    status = mcvt_translation_filter_init (&t->filters[k], t->rows, t->cols, dims,
+        cue_compressed_dims (&t->params, t->cues[k]), error);
+    if (status != MCVT_OK)
+      return status;
+    t->features[k] = malloc (sizeof (float) * dims * cells);
+    t->responses[k] = malloc (sizeof (float) * pixels);
+    if (!t->features[k] || !t->responses[k])
+      return mcvt_set_error (error, MCVT_ERROR_NO_MEMORY, "out of memory for the cue buffers");
+  }
+  t->window = malloc (sizeof (float) * cells);
+  t->label_spectrum = malloc (sizeof (float complex) * cells);
+  t->cell_spectrum = malloc (sizeof (float complex) * cells);
+  t->pixel_spectrum = malloc (sizeof (float complex) * pixels);
+  t->fused = malloc (sizeof (float) * (pixels > cells ? pixels : cells));
+  t->patch = malloc (sizeof (float) * 3 * pixels);
+  t->patch_scratch = malloc (mcvt_sample_patch_scratch_size (t->patch_width, t->patch_height));
+  t->fhog_scratch = malloc (mcvt_fhog_scratch_size (t->patch_width, t->patch_height,
+          t->params.cell_size));
+  if (!t->window || !t->label_spectrum || !t->cell_spectrum || !t->pixel_spectrum
+      || !t->fused || !t->patch || !t->patch_scratch || !t->fhog_scratch)
+    return mcvt_set_error (error, MCVT_ERROR_NO_MEMORY, "out of memory for the tracker buffers");
+  return mcvt_scale_filter_init (&t->scale_filter, &t->params, t->base_width,
+      t->base_height, error);
+}
+
+/* -------------------------------------------------------------- per frame */
+
+/* Samples the search patch at the current centre and scale and computes the
+ * features of every enabled cue. */
+static void
+extract_features (McvtTracker *t, const McvtImage *im)
+{
+  int cell = t->params.cell_size;
+  double extent = t->patch_step * t->scale;
+
+  mcvt_sample_patch (im, t->cx, t->cy, t->patch_width * extent,
+      t->patch_height * extent, t->patch_width, t->patch_height, t->patch,
+      t->patch_scratch);
+  for (int k = 0; k < t->n_cues; k++) {
+    switch (t->cues[k]) {
+      case MCVT_CUE_HOG:
+        mcvt_fhog (t->patch, t->patch_width, t->patch_height, 3, cell,
+            t->features[k], t->fhog_scratch);
+        break;
+      case MCVT_CUE_GRAY:
+        mcvt_gray_cells (t->patch, t->patch_width, t->patch_height, cell, t->features[k]);
+        break;
+      case MCVT_CUE_CN:
+        mcvt_cn_cells (t->colornames, t->patch, t->patch_width, t->patch_height,
+            cell, t->features[k]);
+        break;
+      default:
+        break;
+    }
+  }
+}
+
+static void
+train (McvtTracker *t, const McvtImage *im, double learning_rate)
+{
+  extract_features (t, im);
+  for (int k = 0; k < t->n_cues; k++)
+    mcvt_translation_filter_train (&t->filters[k], t->features[k], t->window,
+        t->label_spectrum, learning_rate);
+  mcvt_scale_filter_train (&t->scale_filter, im, t->cx, t->cy,
+      t->base_width * t->scale, t->base_height * t->scale, learning_rate);
+}
+
+/* Each cue's response at pixel resolution, its peak and its ISLR. */
+static void
+respond (McvtTracker *t, McvtResult *result)
+{
+  for (int k = 0; k < t->n_cues; k++) {
+    McvtCue cue = t->cues[k];
+    McvtPeak peak;
+
+    mcvt_translation_filter_respond (&t->filters[k], t->features[k], t->window,
+        t->params.lambda, t->cell_spectrum);
+    mcvt_spectrum_resize (t->cell_spectrum, t->rows, t->cols, t->pixel_spectrum,
+        t->patch_height, t->patch_width);
+    mcvt_fft2_inverse ((float *) t->pixel_spectrum, t->patch_height,
+        t->patch_width, t->responses[k]);
+    peak = mcvt_map_peak (t->responses[k], t->patch_height, t->patch_width);
+    result->peak[cue] = peak.value;
+    result->islr[cue] = mcvt_islr (t->responses[k], t->patch_height, t->patch_width,
+        peak, t->params.islr_form, NULL);
+  }
+}
+
+static double
+clamp (double v, double lo, double hi)
+{
+  return v < lo ? lo : (v > hi ? hi : v);
+}
+
+/* Moves the centre to the fused map's peak. */
+static void
+fuse_and_move (McvtTracker *t, const McvtImage *im, McvtResult *result)
+{
+  size_t n = (size_t) t->patch_width * t->patch_height;
+  size_t best = mcvt_fuse ((const float *const *) t->responses, t->n_cues, n, t->fused);
+  int row = (int) (best / t->patch_width), col = (int) (best % t->patch_width);
+  double step = t->patch_step * t->scale;
+
+  result->fused_peak = t->fused[best];
+  t->cx = clamp (t->cx + mcvt_wrapped_offset (col, t->patch_width) * step, 0, im->width);
+  t->cy = clamp (t->cy + mcvt_wrapped_offset (row, t->patch_height) * step, 0, im->height);
+}
+
+static void
+fill_box (const McvtTracker *t, McvtResult *result)
+{
+  double w = t->base_width * t->scale, h = t->base_height * t->scale;
+  result->box.x = t->cx - w / 2;
+  result->box.y = t->cy - h / 2;
+  result->box.width = w;
+  result->box.height = h;
+  result->scale = t->scale;
+  result->cues = t->params.cues;
+}
+
+McvtStatus
+mcvt_tracker_init (McvtTracker *t, const McvtImage *im, const McvtBox *box,
+    McvtError *error)
+{
+  McvtStatus status;
+
+  if (!t)
+    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "no tracker given");
+  if ((status = check_image (im, error)) != MCVT_OK
+      || (status = check_box (box, im, error)) != MCVT_OK)
+    return status;
+  free_buffers (t);
+  set_geometry (t, im, box);
+  if ((status = alloc_buffers (t, error)) != MCVT_OK) {
+    free_buffers (t);
+    return status;
+  }
+  init_window_and_label (t);
+  train (t, im, 1.0);
+  t->initialised = 1;
+  return MCVT_OK;
+}
+
+McvtStatus
+mcvt_tracker_track (McvtTracker *t, const McvtImage *im, McvtResult *result,
+    McvtError *error)
+{
+  McvtStatus status;
+  double islr[MCVT_N_CUES];
+  const McvtParams *p;
+
+  if (!t || !result)
+    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "no tracker or result given");
+  if (!t->initialised)
+    return mcvt_set_error (error, MCVT_ERROR_NOT_INITIALISED,
+        "mcvt_tracker_track() called before mcvt_tracker_init()");
+  if ((status = check_image (im, error)) != MCVT_OK)
+    return status;
+  p = &t->params;
+  memset (result, 0, sizeof *result);
+  for (int c = 0; c < MCVT_N_CUES; c++)
+    result->peak[c] = result->islr[c] = NAN;
+
+  extract_features (t, im);
+  respond (t, result);
+  fuse_and_move (t, im, result);
+  for (int k = 0; k < t->n_cues; k++)
+    islr[k] = result->islr[t->cues[k]];
+  result->gate = mcvt_gate (islr, t->n_cues, p->gate_g1, p->gate_g2, p->gate_g3);
+
+  t->scale = clamp (t->scale * mcvt_scale_filter_detect (&t->scale_filter, im,
+          t->cx, t->cy, t->base_width * t->scale, t->base_height * t->scale),
+      t->min_scale, t->max_scale);
+  train (t, im, p->learning_rate);
+  fill_box (t, result);
+  return MCVT_OK;
+}

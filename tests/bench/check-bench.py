@@ -1,0 +1,334 @@
+#!/usr/bin/env python3
+"""Runs mcvt-bench on real sequences and checks what it wrote.
+
+usage: check-bench.py MODE MCVT_BENCH SHARED_DIR
+
+MODE is one of:
+  run             mcvt-cf and kcf on wakeboard7 and Deer with --json, --results
+                  and --plots; checks the result files, the JSON schema, the
+                  scores (recomputed here from the result files) and the PNGs
+  reference       reference=<anchors> on wakeboard7 (and Deer, which has no
+                  stored result and must be skipped)
+  not-a-sequence  folders without img/ or without groundtruth_rect.txt
+  short-gt        a ground truth with fewer lines than frames
+  bad-line        a ground truth line that is not four numbers
+  bad-frame       a frame that is not an image
+The error modes expect a non-zero exit that is not a signal, and a message
+naming the offending path. No timing is checked anywhere.
+"""
+
+import json
+import math
+import os
+import re
+import shutil
+import struct
+import subprocess
+import sys
+import tempfile
+import zlib
+
+TRACKERS = ["mcvt-cf", "kcf"]
+SEQUENCES = {"wakeboard7": "UAV123_10fps/wakeboard7", "Deer": "OTB100/Deer"}
+
+failures = []
+
+
+def check(ok, what):
+    if not ok:
+        failures.append(what)
+        print("FAIL:", what, file=sys.stderr)
+    return ok
+
+
+def read_boxes(path):
+    boxes = []
+    with open(path) as f:
+        for line in f:
+            line = line.strip()
+            if line:
+                boxes.append([float(v) for v in re.split(r"[,\s]+", line)])
+    return boxes
+
+
+def run(bench, args):
+    proc = subprocess.run([bench] + args, capture_output=True, text=True)
+    sys.stderr.write(proc.stderr)
+    return proc
+
+
+# ----------------------------------------------------------------- scoring
+# Written from the OTB protocol independently of score.c, so that a mistake
+# in one shows up as a disagreement.
+
+def scored(t):
+    return all(math.isfinite(v) for v in t) and t[2] > 0 and t[3] > 0
+
+
+def centre_error(a, b):
+    if not all(math.isfinite(v) for v in a + b):
+        return math.inf
+    return math.hypot((a[0] + a[2] / 2) - (b[0] + b[2] / 2),
+                      (a[1] + a[3] / 2) - (b[1] + b[3] / 2))
+
+
+def iou(a, b):
+    if not all(math.isfinite(v) for v in a + b) or min(a[2], a[3], b[2], b[3]) <= 0:
+        return 0.0
+    iw = min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0])
+    ih = min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1])
+    if iw <= 0 or ih <= 0:
+        return 0.0
+    inter = iw * ih
+    return inter / (a[2] * a[3] + b[2] * b[3] - inter)
+
+
+def counts(results, truth):
+    """(scored frames, frames within 20 px, sum over thresholds of successes)"""
+    n = hits20 = succ = 0
+    for r, t in zip(results, truth):
+        if not scored(t):
+            continue
+        n += 1
+        hits20 += centre_error(r, t) <= 20
+        o = iou(r, t)
+        succ += sum(o > i / 20 for i in range(21))
+    return n, hits20, succ
+
+
+def near(a, b, tol=1e-6):
+    return a is not None and b is not None and abs(a - b) <= tol
+
+
+# -------------------------------------------------------------------- PNGs
+
+def check_png(path):
+    if not check(os.path.isfile(path), f"{path} exists"):
+        return
+    data = open(path, "rb").read()
+    check(len(data) > 10000, f"{path} has a non-trivial size ({len(data)} bytes)")
+    if not check(data[:8] == b"\x89PNG\r\n\x1a\n", f"{path} has the PNG signature"):
+        return
+    pos, idat, width, height = 8, b"", 0, 0
+    while pos < len(data):
+        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        crc = struct.unpack(">I", data[pos + 8 + length:pos + 12 + length])[0]
+        check(zlib.crc32(kind + body) == crc, f"{path}: chunk {kind} CRC")
+        if kind == b"IHDR":
+            width, height = struct.unpack(">II", body[:8])
+        elif kind == b"IDAT":
+            idat += body
+        pos += 12 + length
+    check(width >= 400 and height >= 300, f"{path} is {width}x{height}, a real plot size")
+    pixels = zlib.decompress(idat)
+    check(len(set(pixels)) > 16, f"{path} holds a drawing, not a blank image")
+
+
+# ------------------------------------------------------------------- modes
+
+def check_tracker_json(name, entry, truth, results_dir, expect_fps):
+    overall = entry.get("overall", {})
+    for key in ("p20", "auc", "p20_seq_mean", "auc_seq_mean", "fps", "frames"):
+        check(key in overall, f"{name}: overall has {key}")
+    for key in ("p20", "auc", "p20_seq_mean", "auc_seq_mean"):
+        v = overall.get(key)
+        check(isinstance(v, (int, float)) and 0 <= v <= 1, f"{name}: overall {key} = {v} in [0, 1]")
+    if expect_fps:
+        check(isinstance(overall.get("fps"), (int, float)) and overall["fps"] > 0,
+              f"{name}: overall fps is a number")
+    else:
+        check(overall.get("fps", 0) is None, f"{name}: fps is null for stored results")
+
+    total = [0, 0, 0]
+    seq_p20, seq_auc = [], []
+    for seq, boxes_truth in truth.items():
+        s = entry.get("sequences", {}).get(seq)
+        if not check(s is not None, f"{name}: sequences has {seq}"):
+            continue
+        for key in ("p20", "auc", "fps", "frames"):
+            check(key in s, f"{name}/{seq} has {key}")
+        check(s.get("frames") == len(boxes_truth),
+              f"{name}/{seq}: frames {s.get('frames')} == {len(boxes_truth)} frames in the sequence")
+        for key in ("p20", "auc"):
+            v = s.get(key)
+            check(isinstance(v, (int, float)) and 0 <= v <= 1, f"{name}/{seq}: {key} = {v} in [0, 1]")
+        if expect_fps:
+            check(isinstance(s.get("fps"), (int, float)) and s["fps"] > 0, f"{name}/{seq}: fps is a number")
+        else:
+            check(s.get("fps", 0) is None, f"{name}/{seq}: fps is null for stored results")
+
+        if results_dir is None:
+            continue
+        path = os.path.join(results_dir, seq + ".txt")
+        if not check(os.path.isfile(path), f"{path} exists"):
+            continue
+        boxes = read_boxes(path)
+        check(len(boxes) == len(boxes_truth), f"{path}: {len(boxes)} lines for {len(boxes_truth)} frames")
+        check(all(len(b) == 4 and all(math.isfinite(v) for v in b) for b in boxes),
+              f"{path}: every line holds 4 finite numbers")
+        if expect_fps and boxes:
+            check(boxes[0] == boxes_truth[0], f"{path}: line 1 {boxes[0]} is the first ground-truth box {boxes_truth[0]}")
+        n, hits20, succ = counts(boxes, boxes_truth)
+        check(near(s.get("p20"), hits20 / n), f"{name}/{seq}: p20 {s.get('p20')} == {hits20 / n} recomputed")
+        check(near(s.get("auc"), succ / (21 * n)), f"{name}/{seq}: auc {s.get('auc')} == {succ / (21 * n)} recomputed")
+        total = [total[0] + n, total[1] + hits20, total[2] + succ]
+        seq_p20.append(hits20 / n)
+        seq_auc.append(succ / (21 * n))
+
+    check(overall.get("frames") == sum(len(t) for t in truth.values()),
+          f"{name}: overall frames {overall.get('frames')} == total frames")
+    if results_dir is not None and total[0]:
+        check(near(overall.get("p20"), total[1] / total[0]), f"{name}: overall p20 frame-weighted")
+        check(near(overall.get("auc"), total[2] / (21 * total[0])), f"{name}: overall auc frame-weighted")
+        check(near(overall.get("p20_seq_mean"), sum(seq_p20) / len(seq_p20)), f"{name}: p20_seq_mean")
+        check(near(overall.get("auc_seq_mean"), sum(seq_auc) / len(seq_auc)), f"{name}: auc_seq_mean")
+
+
+def load_truth(shared, names):
+    return {n: read_boxes(os.path.join(shared, "data", SEQUENCES[n], "groundtruth_rect.txt")) for n in names}
+
+
+def mode_run(bench, shared, tmp):
+    paths = [os.path.join(shared, "data", SEQUENCES[n]) for n in SEQUENCES]
+    out_json = os.path.join(tmp, "bench.json")
+    results = os.path.join(tmp, "results")
+    plots = os.path.join(tmp, "plots")
+    proc = run(bench, ["--trackers", ",".join(TRACKERS), "--json", out_json,
+                       "--results", results, "--plots", plots] + paths)
+    if not check(proc.returncode == 0, f"mcvt-bench exits 0 (got {proc.returncode})"):
+        return
+    for name in TRACKERS:
+        check(name in proc.stdout, f"stdout table names {name}")
+    check("P@20" in proc.stdout and "AUC" in proc.stdout, "stdout table has P@20 and AUC columns")
+
+    report = json.load(open(out_json))
+    for key in ("trackers", "peak_rss_mb", "threads", "command"):
+        check(key in report, f"JSON has top-level {key}")
+    check(report.get("threads") == 1, "threads defaults to 1")
+    check(isinstance(report.get("peak_rss_mb"), (int, float)) and report["peak_rss_mb"] > 0, "peak_rss_mb is a number")
+    check(report.get("command", [None])[1:3] == ["--trackers", ",".join(TRACKERS)], "command holds the command line")
+    check(list(report.get("trackers", {})) == TRACKERS, f"trackers are keyed by name: {list(report.get('trackers', {}))}")
+
+    truth = load_truth(shared, SEQUENCES)
+    for name in TRACKERS:
+        entry = report["trackers"].get(name, {})
+        check_tracker_json(name, entry, truth, os.path.join(results, name), expect_fps=True)
+        check(isinstance(entry.get("overall", {}).get("failures"), int), f"{name}: overall failures")
+        # wakeboard7 is SV, ARC and VC; Deer has no attributes.txt.
+        sv = entry.get("attributes", {}).get("SV", {})
+        check(sv.get("sequences") == 1 and sv.get("frames") == len(truth["wakeboard7"]),
+              f"{name}: attribute SV covers wakeboard7 only: {sv}")
+        check(near(sv.get("p20"), entry["sequences"]["wakeboard7"]["p20"]), f"{name}: SV p20 is wakeboard7's")
+        check("OCC" not in entry.get("attributes", {}), f"{name}: no attribute without a flagged sequence")
+
+    check_png(os.path.join(plots, "precision.png"))
+    check_png(os.path.join(plots, "success.png"))
+
+
+def mode_reference(bench, shared, tmp):
+    anchors = os.path.join(shared, "anchors", "mcvt-reference", "UAV123_10fps")
+    name = "reference=" + anchors
+    out_json = os.path.join(tmp, "bench.json")
+    results = os.path.join(tmp, "results")
+    proc = run(bench, ["--trackers", name, "--json", out_json, "--results", results,
+                       os.path.join(shared, "data", SEQUENCES["wakeboard7"]),
+                       os.path.join(shared, "data", SEQUENCES["Deer"])])
+    if not check(proc.returncode == 0, f"mcvt-bench exits 0 (got {proc.returncode})"):
+        return
+    check("Deer" in proc.stderr and "skipped" in proc.stderr, "a note says Deer is skipped")
+    report = json.load(open(out_json))
+    check(list(report.get("trackers", {})) == [name], "the tracker key is the name as given")
+    entry = report["trackers"].get(name, {})
+    check(list(entry.get("sequences", {})) == ["wakeboard7"], "only wakeboard7 is scored")
+    check(entry.get("skipped") == ["Deer"], "Deer is listed as skipped")
+    truth = load_truth(shared, ["wakeboard7"])
+    check_tracker_json(name, entry, truth, os.path.join(results, "reference"), expect_fps=False)
+    # The result file written is the stored one.
+    check(read_boxes(os.path.join(results, "reference", "wakeboard7.txt"))
+          == read_boxes(os.path.join(anchors, "wakeboard7.txt")), "results/reference holds the stored boxes")
+
+
+def expect_error(bench, args, path_named, what):
+    proc = run(bench, ["--trackers", "kcf"] + args)
+    check(proc.returncode > 0, f"{what}: exit status {proc.returncode} is non-zero and not a signal")
+    check(path_named in proc.stderr, f"{what}: the message names {path_named}")
+
+
+def make_sequence(shared, tmp, name, n_frames, n_truth):
+    """A sequence of the first @n_frames frames of wakeboard7 (symlinked) and
+    its first @n_truth ground-truth lines."""
+    src = os.path.join(shared, "data", SEQUENCES["wakeboard7"])
+    seq = os.path.join(tmp, name)
+    os.makedirs(os.path.join(seq, "img"))
+    for i in range(1, n_frames + 1):
+        f = "%06d.jpg" % i
+        os.symlink(os.path.join(src, "img", f), os.path.join(seq, "img", f))
+    lines = open(os.path.join(src, "groundtruth_rect.txt")).read().splitlines()[:n_truth]
+    with open(os.path.join(seq, "groundtruth_rect.txt"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    return seq
+
+
+def mode_not_a_sequence(bench, shared, tmp):
+    empty = os.path.join(tmp, "empty")
+    os.makedirs(os.path.join(empty, "nothing-here"))
+    expect_error(bench, [empty], empty, "a folder holding no sequence")
+    no_gt = os.path.join(tmp, "no-gt")
+    os.makedirs(os.path.join(no_gt, "img"))
+    expect_error(bench, [no_gt], no_gt, "a folder with img/ but no groundtruth_rect.txt")
+    expect_error(bench, [os.path.join(shared, "data", "annotations")],
+                 os.path.join(shared, "data", "annotations"), "the annotations folder")
+
+
+def mode_short_gt(bench, shared, tmp):
+    seq = make_sequence(shared, tmp, "short", 5, 3)
+    expect_error(bench, [seq], os.path.join(seq, "groundtruth_rect.txt"), "3 ground-truth lines for 5 frames")
+
+
+def mode_bad_line(bench, shared, tmp):
+    seq = make_sequence(shared, tmp, "bad-line", 5, 5)
+    gt = os.path.join(seq, "groundtruth_rect.txt")
+    lines = open(gt).read().splitlines()
+    lines[2] = "623,299,eleven,38"
+    open(gt, "w").write("\n".join(lines) + "\n")
+    expect_error(bench, [seq], gt, "an unparsable ground-truth line")
+
+
+def mode_bad_frame(bench, shared, tmp):
+    seq = make_sequence(shared, tmp, "bad-frame", 5, 5)
+    frame = os.path.join(seq, "img", "000003.jpg")
+    os.unlink(frame)
+    open(frame, "wb").write(b"this is not a JPEG\n" * 10)
+    expect_error(bench, [seq], frame, "a frame that is not an image")
+
+
+MODES = {
+    "run": mode_run,
+    "reference": mode_reference,
+    "not-a-sequence": mode_not_a_sequence,
+    "short-gt": mode_short_gt,
+    "bad-line": mode_bad_line,
+    "bad-frame": mode_bad_frame,
+}
+
+
+def main():
+    if len(sys.argv) != 4 or sys.argv[1] not in MODES:
+        print(__doc__, file=sys.stderr)
+        return 2
+    mode, bench, shared = sys.argv[1:]
+    tmp = tempfile.mkdtemp(prefix="mcvt-bench-" + mode + "-")
+    try:
+        MODES[mode](bench, os.path.abspath(shared), tmp)
+    finally:
+        if failures:
+            print(f"{len(failures)} checks failed; output kept in {tmp}", file=sys.stderr)
+        else:
+            shutil.rmtree(tmp)
+    print("ok" if not failures else "FAILED")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,186 @@
+/* The gray and Colour-Names cues and the patch sampler, on inputs whose
+ * answer is known by hand. */
+#define _POSIX_C_SOURCE 200809L  /* mkstemp */
+#include "colornames.h"
+#include "gray.h"
+#include "mcvt.h"
+#include "patch.h"
+#include "test-common.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+static void
+fill_rgb (float *rgb, int n, float r, float g, float b)
+{
+  for (int i = 0; i < n; i++) {
+    rgb[3 * i] = r;
+    rgb[3 * i + 1] = g;
+    rgb[3 * i + 2] = b;
+  }
+}
+
+static void
+test_gray_uniform_and_step (void)
+{
+  float rgb[16 * 8 * 3], cells[4 * 2];
+
+  /* White is +0.5, black -0.5, and pure red 0.299 - 0.5. */
+  fill_rgb (rgb, 16 * 8, 255, 255, 255);
+  mcvt_gray_cells (rgb, 16, 8, 4, cells);
+  for (int i = 0; i < 8; i++)
+    CHECK_NEAR (cells[i], 0.5, 1e-6);
+  fill_rgb (rgb, 16 * 8, 255, 0, 0);
+  mcvt_gray_cells (rgb, 16, 8, 4, cells);
+  CHECK_NEAR (cells[5], 0.299 - 0.5, 1e-6);
+
+  /* A vertical step at x = 6 (inside the second cell column): that cell
+   * averages two black and two white columns. */
+  for (int y = 0; y < 8; y++)
+    for (int x = 0; x < 16; x++) {
+      float v = x < 6 ? 0.f : 255.f;
+      float *p = rgb + 3 * (y * 16 + x);
+      p[0] = p[1] = p[2] = v;
+    }
+  mcvt_gray_cells (rgb, 16, 8, 4, cells);
+  CHECK_NEAR (cells[0], -0.5, 1e-6);
+  CHECK_NEAR (cells[1], 0.0, 1e-6);
+  CHECK_NEAR (cells[2], 0.5, 1e-6);
+  CHECK_NEAR (cells[4 + 1], 0.0, 1e-6);
+}
+
+static void
+test_colornames_pure_colours (const McvtColorNames *cn)
+{
+  /* A pure colour maps every cell to the table row of that colour. */
+  const float colours[][3] = { { 255, 0, 0 }, { 0, 255, 0 }, { 0, 0, 255 },
+    { 255, 255, 0 }, { 0, 0, 0 }, { 128, 64, 200 } };
+  float rgb[8 * 8 * 3], cells[MCVT_CN_CHANNELS * 4];
+
+  for (size_t k = 0; k < sizeof colours / sizeof colours[0]; k++) {
+    const float *c = colours[k];
+    int index = ((int) c[0] >> 3) + 32 * ((int) c[1] >> 3) + 1024 * ((int) c[2] >> 3);
+    fill_rgb (rgb, 64, c[0], c[1], c[2]);
+    mcvt_cn_cells (cn, rgb, 8, 8, 4, cells);
+    for (int ch = 0; ch < MCVT_CN_CHANNELS; ch++)
+      for (int cell = 0; cell < 4; cell++)
+        CHECK_NEAR (cells[ch * 4 + cell], cn->table[index][ch], 1e-6);
+  }
+  /* Red and blue are different colour names. */
+  CHECK (memcmp (cn->table[31], cn->table[31 * 1024], sizeof cn->table[0]) != 0);
+}
+
+static void
+test_colornames_errors (void)
+{
+  McvtError error = { 0 };
+  const char *missing = "/nonexistent/w2crs.f32";
+  char truncated[] = "/tmp/mcvt-test-cn-XXXXXX";
+  int fd;
+
+  CHECK (mcvt_colornames_load (missing, &error) == NULL);
+  CHECK (error.code == MCVT_ERROR_IO);
+  CHECK (strstr (error.message, missing) != NULL);
+
+  fd = mkstemp (truncated);
+  CHECK (fd >= 0);
+  CHECK (write (fd, "0123456789", 10) == 10);
+  close (fd);
+  CHECK (mcvt_colornames_load (truncated, &error) == NULL);
+  CHECK (error.code == MCVT_ERROR_BAD_FILE);
+  CHECK (strstr (error.message, truncated) != NULL);
+  unlink (truncated);
+}
+
+/* A 32 x 16 test frame whose colour varies along x and y. */
+static void
+make_frame (uint8_t *rgb, int w, int h)
+{
+  for (int y = 0; y < h; y++)
+    for (int x = 0; x < w; x++) {
+      uint8_t *p = rgb + 3 * (y * w + x);
+      p[0] = (uint8_t) (x * 8);
+      p[1] = (uint8_t) (y * 16);
+      p[2] = (uint8_t) (255 - x * 4);
+    }
+}
+
+static void
+test_patch_formats (void)
+{
+  enum { W = 32, H = 16 };
+  uint8_t rgb[W * H * 3], bgr[W * H * 3], rgbx[W * H * 4], bgrx[W * H * 4];
+  uint8_t i420[W * H * 3 / 2], nv12[W * H * 3 / 2];
+  float ref[8 * 8 * 3], out[8 * 8 * 3];
+  McvtImage im;
+  char scratch[4096];
+
+  make_frame (rgb, W, H);
+  for (int i = 0; i < W * H; i++) {
+    const uint8_t *p = rgb + 3 * i;
+    bgr[3 * i] = p[2], bgr[3 * i + 1] = p[1], bgr[3 * i + 2] = p[0];
+    rgbx[4 * i] = p[0], rgbx[4 * i + 1] = p[1], rgbx[4 * i + 2] = p[2], rgbx[4 * i + 3] = 77;
+    bgrx[4 * i] = p[2], bgrx[4 * i + 1] = p[1], bgrx[4 * i + 2] = p[0], bgrx[4 * i + 3] = 77;
+  }
+
+  /* Identity sampling: an 8x8 patch over pixels 4..11 x 4..11 reads them back. */
+  mcvt_image_init_packed (&im, MCVT_FORMAT_RGB, W, H, rgb, W * 3);
+  mcvt_sample_patch (&im, 8.0, 8.0, 8.0, 8.0, 8, 8, ref, scratch);
+  CHECK_NEAR (ref[0], rgb[3 * (4 * W + 4)], 1e-4);
+  CHECK_NEAR (ref[(7 * 8 + 7) * 3 + 2], rgb[3 * (11 * W + 11) + 2], 1e-4);
+
+  /* Every packed layout gives the same RGB patch, here at a fractional
+   * position and a scale so that interpolation and clamping are in play. */
+  const struct { McvtFormat format; const uint8_t *data; int stride; } packed[] = {
+    { MCVT_FORMAT_BGR, bgr, W * 3 }, { MCVT_FORMAT_RGBX, rgbx, W * 4 },
+    { MCVT_FORMAT_BGRX, bgrx, W * 4 } };
+  mcvt_sample_patch (&im, 3.3, 2.7, 13.0, 9.0, 8, 8, ref, scratch);
+  for (int k = 0; k < 3; k++) {
+    mcvt_image_init_packed (&im, packed[k].format, W, H, packed[k].data, packed[k].stride);
+    mcvt_sample_patch (&im, 3.3, 2.7, 13.0, 9.0, 8, 8, out, scratch);
+    CHECK (memcmp (ref, out, sizeof ref) == 0);
+  }
+
+  /* YUV: a frame of one colour converts to that colour (within rounding). */
+  memset (i420, 0, sizeof i420);
+  for (int i = 0; i < W * H; i++)
+    i420[i] = 120;                                            /* Y */
+  memset (i420 + W * H, 90, W * H / 4);                       /* U */
+  memset (i420 + W * H * 5 / 4, 200, W * H / 4);              /* V */
+  for (int i = 0; i < W * H; i++)
+    nv12[i] = 120;
+  for (int i = 0; i < W * H / 4; i++)
+    nv12[W * H + 2 * i] = 90, nv12[W * H + 2 * i + 1] = 200;
+  float r = 120 + 1.402f * 72, g = 120 - 0.344136f * -38 - 0.714136f * 72, b = 120 + 1.772f * -38;
+  const struct { McvtFormat format; const uint8_t *data; } yuv[] = {
+    { MCVT_FORMAT_I420, i420 }, { MCVT_FORMAT_NV12, nv12 } };
+  for (int k = 0; k < 2; k++) {
+    CHECK (mcvt_image_init_planar (&im, yuv[k].format, W, H, yuv[k].data) == MCVT_OK);
+    mcvt_sample_patch (&im, 16.0, 8.0, 20.0, 10.0, 8, 8, out, scratch);
+    CHECK_NEAR (out[0], r > 255 ? 255 : r, 1e-3);
+    CHECK_NEAR (out[1], g, 1e-3);
+    CHECK_NEAR (out[2], b, 1e-3);
+  }
+  CHECK (mcvt_image_init_planar (&im, MCVT_FORMAT_I420, 31, 16, i420) == MCVT_ERROR_INVALID_ARGUMENT);
+  CHECK (mcvt_image_init_packed (&im, MCVT_FORMAT_NV12, W, H, nv12, W) == MCVT_ERROR_UNSUPPORTED_FORMAT);
+}
+
+int
+main (void)
+{
+  McvtError error = { 0 };
+  McvtColorNames *cn = mcvt_colornames_load (test_assets_path ("colornames/w2crs.f32"), &error);
+
+  test_gray_uniform_and_step ();
+  CHECK (cn != NULL);
+  if (cn)
+    test_colornames_pure_colours (cn);
+  else
+    fprintf (stderr, "%s\n", error.message);
+  test_colornames_errors ();
+  test_patch_formats ();
+  mcvt_colornames_free (cn);
+  return test_finish ();
+}

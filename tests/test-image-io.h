@@ -1,0 +1,27 @@
+/* Reading real frames for the tests (through OpenCV's imgcodecs). */
+#ifndef MCVT_TEST_IMAGE_IO_H
+#define MCVT_TEST_IMAGE_IO_H
+
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Decodes @path into newly allocated packed RGB (stride = 3 * width); NULL
+ * when it cannot be read. Free with free(). */
+uint8_t *test_load_rgb (const char *path, int *width, int *height);
+
+/* Frame @index (1-based) of the OTB sequence folder @sequence: the index-th
+ * file of img/ in name order. Returns a static path. */
+const char *test_frame_path (const char *sequence, int index);
+
+/* Reads line @index (1-based) of @sequence/groundtruth_rect.txt into box
+ * (x, y, w, h); returns 0 on success. */
+int test_groundtruth (const char *sequence, int index, double box[4]);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

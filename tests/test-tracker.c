@@ -1,0 +1,278 @@
+/* The tracker object end to end: on a real sequence, in every pixel format,
+ * twice the same, and refusing bad input with a clear error. */
+#define _POSIX_C_SOURCE 200809L  /* mkstemp */
+#include "mcvt.h"
+#include "test-common.h"
+#include "test-image-io.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+static double
+iou (const McvtBox *a, const double b[4])
+{
+  double ix = fmin (a->x + a->width, b[0] + b[2]) - fmax (a->x, b[0]);
+  double iy = fmin (a->y + a->height, b[1] + b[3]) - fmax (a->y, b[1]);
+  double inter = ix > 0 && iy > 0 ? ix * iy : 0;
+  return inter / (a->width * a->height + b[2] * b[3] - inter);
+}
+
+static McvtTracker *
+new_tracker (unsigned cues)
+{
+  McvtParams params;
+  McvtError error = { 0 };
+  McvtTracker *t;
+
+  mcvt_params_init (&params);
+  params.cues = cues;
+  t = mcvt_tracker_new (&params, &error);
+  if (!t)
+    fprintf (stderr, "mcvt_tracker_new: %s\n", error.message);
+  return t;
+}
+
+/* Converts packed RGB into @format (the test's own full-range BT.601 for
+ * YUV). Returns a malloc'd buffer and fills @image. */
+static uint8_t *
+convert (const uint8_t *rgb, int w, int h, McvtFormat format, McvtImage *image)
+{
+  size_t n = (size_t) w * h;
+  uint8_t *out;
+
+  if (format == MCVT_FORMAT_I420 || format == MCVT_FORMAT_NV12) {
+    out = malloc (n * 3 / 2);
+    for (size_t i = 0; i < n; i++) {
+      const uint8_t *p = rgb + 3 * i;
+      out[i] = (uint8_t) lrint (0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2]);
+    }
+    for (int y = 0; y < h / 2; y++)
+      for (int x = 0; x < w / 2; x++) {
+        const uint8_t *p = rgb + 3 * ((size_t) 2 * y * w + 2 * x);
+        double u = 128 - 0.168736 * p[0] - 0.331264 * p[1] + 0.5 * p[2];
+        double v = 128 + 0.5 * p[0] - 0.418688 * p[1] - 0.081312 * p[2];
+        size_t c = (size_t) y * (w / 2) + x;
+        if (format == MCVT_FORMAT_I420) {
+          out[n + c] = (uint8_t) lrint (u);
+          out[n + n / 4 + c] = (uint8_t) lrint (v);
+        } else {
+          out[n + 2 * c] = (uint8_t) lrint (u);
+          out[n + 2 * c + 1] = (uint8_t) lrint (v);
+        }
+      }
+    mcvt_image_init_planar (image, format, w, h, out);
+    return out;
+  }
+  int bpp = format == MCVT_FORMAT_RGB || format == MCVT_FORMAT_BGR ? 3 : 4;
+  int swap = format == MCVT_FORMAT_BGR || format == MCVT_FORMAT_BGRX;
+  out = malloc (n * bpp);
+  for (size_t i = 0; i < n; i++) {
+    const uint8_t *p = rgb + 3 * i;
+    uint8_t *q = out + bpp * i;
+    q[0] = swap ? p[2] : p[0];
+    q[1] = p[1];
+    q[2] = swap ? p[0] : p[2];
+    if (bpp == 4)
+      q[3] = 255;
+  }
+  mcvt_image_init_packed (image, format, w, h, out, w * bpp);
+  return out;
+}
+
+/* Runs @frames frames of @sequence in @format, the boxes into @boxes
+ * (frames entries). Returns the number of frames tracked. */
+static int
+run (const char *sequence, int frames, McvtFormat format, unsigned cues, McvtBox *boxes)
+{
+  McvtTracker *t = new_tracker (cues);
+  McvtError error = { 0 };
+  double gt[4];
+  int done = 0;
+
+  if (!t || test_groundtruth (sequence, 1, gt) != 0)
+    return 0;
+  for (int i = 1; i <= frames; i++) {
+    int w, h;
+    uint8_t *rgb = test_load_rgb (test_frame_path (sequence, i), &w, &h);
+    McvtImage image;
+    if (!rgb)
+      break;
+    uint8_t *pixels = convert (rgb, w, h, format, &image);
+    McvtStatus status;
+    if (i == 1) {
+      McvtBox box = { gt[0], gt[1], gt[2], gt[3] };
+      status = mcvt_tracker_init (t, &image, &box, &error);
+      boxes[0] = box;
+    } else {
+      McvtResult result;
+      status = mcvt_tracker_track (t, &image, &result, &error);
+      boxes[i - 1] = result.box;
+      CHECK (result.gate == MCVT_GATE_PASS || result.gate == MCVT_GATE_FAIL);
+      CHECK (isfinite (result.islr[MCVT_CUE_HOG]) || !(cues & MCVT_CUE_BIT (MCVT_CUE_HOG)));
+    }
+    free (pixels);
+    free (rgb);
+    if (status != MCVT_OK) {
+      fprintf (stderr, "frame %d: %s\n", i, error.message);
+      break;
+    }
+    done = i;
+  }
+  mcvt_tracker_free (t);
+  return done;
+}
+
+/* Deer (OTB100): a fast-moving, blurred head, to the last of its 71 frames. */
+static void
+test_real_sequence_ends_on_target (void)
+{
+  const char *deer = test_shared_path ("data/OTB100/Deer");
+  char sequence[4096];
+  McvtBox boxes[71], again[71];
+  double last[4];
+
+  snprintf (sequence, sizeof sequence, "%s", deer);
+  CHECK (run (sequence, 71, MCVT_FORMAT_RGB, MCVT_CUES_ALL, boxes) == 71);
+  CHECK (test_groundtruth (sequence, 71, last) == 0);
+  printf ("Deer frame 71: IoU %.3f with the ground truth\n", iou (&boxes[70], last));
+  CHECK (iou (&boxes[70], last) > 0.5);
+
+  /* Deterministic: the same input gives the same boxes, bit for bit. */
+  CHECK (run (sequence, 71, MCVT_FORMAT_RGB, MCVT_CUES_ALL, again) == 71);
+  CHECK (memcmp (boxes, again, sizeof boxes) == 0);
+}
+
+/* Every pixel format tracks the first 20 frames of Deer: packed formats give
+ * the RGB run exactly, YUV (a lossy conversion) stays on the target. */
+static void
+test_formats (void)
+{
+  const McvtFormat formats[] = { MCVT_FORMAT_BGR, MCVT_FORMAT_RGBX, MCVT_FORMAT_BGRX,
+    MCVT_FORMAT_I420, MCVT_FORMAT_NV12 };
+  char sequence[4096];
+  McvtBox rgb[20], other[20];
+  double gt[4];
+
+  snprintf (sequence, sizeof sequence, "%s", test_shared_path ("data/OTB100/Deer"));
+  CHECK (run (sequence, 20, MCVT_FORMAT_RGB, MCVT_CUES_ALL, rgb) == 20);
+  CHECK (test_groundtruth (sequence, 20, gt) == 0);
+  for (size_t k = 0; k < sizeof formats / sizeof formats[0]; k++) {
+    CHECK (run (sequence, 20, formats[k], MCVT_CUES_ALL, other) == 20);
+    if (formats[k] == MCVT_FORMAT_I420 || formats[k] == MCVT_FORMAT_NV12)
+      CHECK (iou (&other[19], gt) > 0.5);
+    else
+      CHECK (memcmp (rgb, other, sizeof rgb) == 0);
+  }
+}
+
+/* Each cue alone is the same tracker with a smaller mask. */
+static void
+test_single_cues (void)
+{
+  char sequence[4096];
+  McvtBox boxes[10];
+
+  snprintf (sequence, sizeof sequence, "%s", test_shared_path ("data/OTB100/Deer"));
+  for (int c = 0; c < MCVT_N_CUES; c++)
+    CHECK (run (sequence, 10, MCVT_FORMAT_RGB, MCVT_CUE_BIT (c), boxes) == 10);
+}
+
+static McvtStatus
+init_on (int w, int h, McvtBox box, McvtError *error)
+{
+  uint8_t *pixels = calloc ((size_t) w * h, 3);
+  McvtTracker *t = new_tracker (MCVT_CUES_ALL);
+  McvtImage image;
+  McvtStatus status;
+
+  for (size_t i = 0; i < (size_t) w * h * 3; i++)
+    pixels[i] = (uint8_t) ((i * 2654435761u) >> 24);  /* texture */
+  mcvt_image_init_packed (&image, MCVT_FORMAT_RGB, w, h, pixels, w * 3);
+  status = mcvt_tracker_init (t, &image, &box, error);
+  if (status == MCVT_OK) {
+    McvtResult result;
+    status = mcvt_tracker_track (t, &image, &result, error);
+    CHECK (status == MCVT_OK);
+    CHECK (isfinite (result.box.x) && result.box.width > 0);
+  }
+  mcvt_tracker_free (t);
+  free (pixels);
+  return status;
+}
+
+static void
+test_bad_input (void)
+{
+  McvtError error = { 0 };
+  McvtTracker *t = new_tracker (MCVT_CUES_ALL);
+  McvtResult result;
+  uint8_t pixel[3] = { 0 };
+  McvtImage tiny;
+
+  CHECK (init_on (64, 48, (McvtBox) { 100, 100, 10, 10 }, &error) == MCVT_ERROR_INVALID_ARGUMENT);
+  CHECK (strstr (error.message, "outside") != NULL);
+  CHECK (init_on (64, 48, (McvtBox) { 10, 10, 0, 10 }, &error) == MCVT_ERROR_INVALID_ARGUMENT);
+  CHECK (strstr (error.message, "smaller than one pixel") != NULL);
+  CHECK (init_on (64, 48, (McvtBox) { 0, 0, 65, 20 }, &error) == MCVT_ERROR_INVALID_ARGUMENT);
+  CHECK (strstr (error.message, "larger than") != NULL);
+  CHECK (init_on (64, 48, (McvtBox) { NAN, 0, 5, 5 }, &error) == MCVT_ERROR_INVALID_ARGUMENT);
+
+  /* A box partly outside the frame is fine; so are a box as large as the
+   * frame, a tiny box, and a big frame. */
+  CHECK (init_on (64, 48, (McvtBox) { -5, -5, 20, 20 }, &error) == MCVT_OK);
+  CHECK (init_on (64, 48, (McvtBox) { 0, 0, 64, 48 }, &error) == MCVT_OK);
+  CHECK (init_on (64, 48, (McvtBox) { 30, 20, 1, 1 }, &error) == MCVT_OK);
+  CHECK (init_on (4000, 3000, (McvtBox) { 1800, 1400, 300, 200 }, &error) == MCVT_OK);
+  CHECK (init_on (4000, 3000, (McvtBox) { 0, 0, 4000, 3000 }, &error) == MCVT_OK);
+
+  /* 1x1 image: refused, clearly. */
+  mcvt_image_init_packed (&tiny, MCVT_FORMAT_RGB, 1, 1, pixel, 3);
+  CHECK (mcvt_tracker_init (t, &tiny, &(McvtBox) { 0, 0, 1, 1 }, &error) == MCVT_ERROR_INVALID_ARGUMENT);
+  CHECK (strstr (error.message, "1x1") != NULL);
+  /* track() before a successful init(). */
+  CHECK (mcvt_tracker_track (t, &tiny, &result, &error) == MCVT_ERROR_NOT_INITIALISED);
+  mcvt_tracker_free (t);
+  mcvt_tracker_free (NULL);
+}
+
+static void
+test_colornames_table_errors (void)
+{
+  McvtParams params;
+  McvtError error = { 0 };
+  char truncated[] = "/tmp/mcvt-test-cn-XXXXXX";
+  int fd;
+
+  mcvt_params_init (&params);
+  params.colornames_path = "/nonexistent/colornames/w2crs.f32";
+  CHECK (mcvt_tracker_new (&params, &error) == NULL);
+  CHECK (strstr (error.message, params.colornames_path) != NULL);
+
+  fd = mkstemp (truncated);
+  CHECK (fd >= 0 && write (fd, "short", 5) == 5);
+  close (fd);
+  params.colornames_path = truncated;
+  CHECK (mcvt_tracker_new (&params, &error) == NULL);
+  CHECK (error.code == MCVT_ERROR_BAD_FILE);
+  CHECK (strstr (error.message, truncated) != NULL);
+  unlink (truncated);
+
+  /* Without the CN cue the table is not read at all. */
+  params.cues = MCVT_CUE_BIT (MCVT_CUE_HOG);
+  McvtTracker *t = mcvt_tracker_new (&params, &error);
+  CHECK (t != NULL);
+  mcvt_tracker_free (t);
+}
+
+int
+main (void)
+{
+  test_real_sequence_ends_on_target ();
+  test_formats ();
+  test_single_cues ();
+  test_bad_input ();
+  test_colornames_table_errors ();
+  return test_finish ();
+}

@@ -1,0 +1,385 @@
+/* mcvt-bench: the one-pass (OPE) benchmark of MCVT against OpenCV's trackers
+ * on OTB-layout sequences.
+ *
+ *   mcvt-bench --trackers mcvt-cf,csrt,kcf --json out/bench.json \
+ *       --plots out/plots ../shared/data
+ *
+ * main() parses the command line, finds the sequences, runs every tracker on
+ * every sequence, and hands the results to the report, the result files and
+ * the plots. Everything else lives in the files named in the includes. */
+#include "boxfile.h"
+#include "error.h"
+#include "frames.h"
+#include "plot.h"
+#include "progress.h"
+#include "report.h"
+#include "results.h"
+#include "run.h"
+#include "sequence.h"
+#include "trackers.h"
+
+#include <errno.h>
+#include <getopt.h>
+#include <glib.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+
+#define DEFAULT_TRACKERS "mcvt-cf,csrt,kcf"
+
+enum { EXIT_DATA_ERROR = 1, EXIT_USAGE = 2 };
+
+typedef struct {
+  const char *trackers;
+  const char *json;
+  const char *results_dir;
+  const char *plots_dir;
+  int threads;
+  char **paths;
+  int n_paths;
+} Options;
+
+/* -------------------------------------------------------------- the CLI */
+
+static void
+print_help (FILE *out)
+{
+  int n;
+  const BenchTrackerInfo *table = bench_trackers_table (&n);
+
+  fputs (
+      "Usage: mcvt-bench [OPTION]... PATH...\n"
+      "Runs trackers over OTB-layout sequences, one pass each (OPE) from the first\n"
+      "ground-truth box, and scores them: precision at 20 px (P@20) and success AUC.\n"
+      "\n"
+      "PATH is a sequence folder (img/ with the frames, groundtruth_rect.txt with an\n"
+      "x,y,w,h line per frame, optionally attributes.txt) or a folder holding sequence\n"
+      "folders at any depth; folders without img/ are walked into, not run.\n"
+      "\n"
+      "Options:\n"
+      "  -t, --trackers LIST  comma-separated trackers to run\n"
+      "                       (default: " DEFAULT_TRACKERS ": MCVT's filters against\n"
+      "                       OpenCV's strongest and its classic correlation filter)\n"
+      "  -j, --json FILE      write the whole report to FILE as JSON\n"
+      "  -r, --results DIR    write DIR/<tracker>/<sequence>.txt: an x,y,w,h line per\n"
+      "                       frame, frame 1 being the start box (\"reference=DIR\"\n"
+      "                       is written as reference/)\n"
+      "  -p, --plots DIR      write DIR/precision.png and DIR/success.png\n"
+      "      --threads N      threads OpenCV may use (default 1: each tracker runs on\n"
+      "                       one thread, as on the target board)\n"
+      "  -h, --help           print this help and exit\n"
+      "\n"
+      "Trackers:\n", out);
+  for (int i = 0; i < n; i++) {
+    char *name = g_strconcat (table[i].name,
+        table[i].kind == BENCH_KIND_STORED ? "=DIR" : "", NULL);
+    fprintf (out, "  %-15s%s\n", name, table[i].summary);
+    g_free (name);
+  }
+  fputs (
+      "\n"
+      "Scoring (the OTB toolkit's OPE; frames whose ground truth is NaN or has zero\n"
+      "size are not scored, as in the UAV123 toolkit; frame 1 is scored):\n"
+      "  P@20  fraction of frames whose centre error is <= 20 px\n"
+      "  AUC   mean over IoU thresholds 0, 0.05, ..., 1 of the fraction of frames\n"
+      "        with IoU > threshold\n"
+      "Both are frame-weighted over all sequences and also given as the mean over\n"
+      "sequences, and per attribute (over the sequences flagged with it). fps counts\n"
+      "the tracker's init and track calls only; JPEG decoding is timed apart. When a\n"
+      "tracker fails on a frame, its previous box is kept and the failure counted.\n"
+      "\n"
+      "Sequences are named by their folder's base name; where two share one, by as\n"
+      "many trailing path components as tell them apart (e.g. DTB70/Gull2).\n"
+      "Progress goes to stderr, the tables to stdout.\n"
+      "\n"
+      "Exit status: 0 on success, 1 when a sequence, frame, file or tracker fails,\n"
+      "2 on a bad command line.\n", out);
+}
+
+static bool
+parse_int (const char *text, int *value)
+{
+  char *end;
+  long v = strtol (text, &end, 10);
+  if (end == text || *end || v < 1 || v > 1024)
+    return false;
+  *value = (int) v;
+  return true;
+}
+
+/* Returns -1 to go on, or the exit status. */
+static int
+parse_options (int argc, char **argv, Options *opt)
+{
+  enum { OPT_THREADS = 1000 };
+  static const struct option longopts[] = {
+    { "trackers", required_argument, NULL, 't' },
+    { "json", required_argument, NULL, 'j' },
+    { "results", required_argument, NULL, 'r' },
+    { "plots", required_argument, NULL, 'p' },
+    { "threads", required_argument, NULL, OPT_THREADS },
+    { "help", no_argument, NULL, 'h' },
+    { NULL, 0, NULL, 0 },
+  };
+  int c;
+
+  *opt = (Options) { .trackers = DEFAULT_TRACKERS, .threads = 1 };
+  while ((c = getopt_long (argc, argv, "t:j:r:p:h", longopts, NULL)) != -1) {
+    switch (c) {
+      case 't': opt->trackers = optarg; break;
+      case 'j': opt->json = optarg; break;
+      case 'r': opt->results_dir = optarg; break;
+      case 'p': opt->plots_dir = optarg; break;
+      case OPT_THREADS:
+        if (!parse_int (optarg, &opt->threads)) {
+          fprintf (stderr, "mcvt-bench: --threads wants a whole number from 1, not \"%s\"\n", optarg);
+          return EXIT_USAGE;
+        }
+        break;
+      case 'h':
+        print_help (stdout);
+        return EXIT_SUCCESS;
+      default:
+        fputs ("Try 'mcvt-bench --help'.\n", stderr);
+        return EXIT_USAGE;
+    }
+  }
+  if (optind >= argc) {
+    fputs ("mcvt-bench: no PATH given (a sequence folder or a folder of them)\n"
+        "Try 'mcvt-bench --help'.\n", stderr);
+    return EXIT_USAGE;
+  }
+  opt->paths = argv + optind;
+  opt->n_paths = argc - optind;
+  return -1;
+}
+
+/* ---------------------------------------------------------------- outputs */
+
+static bool
+make_dir (const char *path, GError **error)
+{
+  if (g_mkdir_with_parents (path, 0755) == 0)
+    return true;
+  g_set_error (error, BENCH_ERROR, BENCH_ERROR_IO, "%s: cannot create the folder: %s",
+      path, g_strerror (errno));
+  return false;
+}
+
+/* Fails now rather than after an hour of tracking. */
+static bool
+check_outputs (const Options *opt, GError **error)
+{
+  if (opt->results_dir && !make_dir (opt->results_dir, error))
+    return false;
+  if (opt->plots_dir && !make_dir (opt->plots_dir, error))
+    return false;
+  if (opt->json) {
+    char *dir = g_path_get_dirname (opt->json);
+    bool ok = g_file_test (dir, G_FILE_TEST_IS_DIR);
+    if (!ok)
+      g_set_error (error, BENCH_ERROR, BENCH_ERROR_IO,
+          "%s: cannot write the JSON there: %s is not a folder", opt->json, dir);
+    g_free (dir);
+    if (!ok)
+      return false;
+  }
+  return true;
+}
+
+/* DIR/<tracker label>/<sequence name>.txt; a name like DTB70/Gull2 makes a
+ * sub-folder. */
+static bool
+write_result_file (const char *dir, const BenchTrackerSpec *spec,
+    const BenchSequence *seq, const BenchRun *run, GError **error)
+{
+  char *file = g_strconcat (seq->name, ".txt", NULL);
+  char *path = g_build_filename (dir, spec->label, file, NULL);
+  char *parent = g_path_get_dirname (path);
+  bool ok = make_dir (parent, error)
+      && bench_boxfile_write (path, (const BenchBox *) run->boxes->data, run->boxes->len, error);
+  g_free (parent);
+  g_free (path);
+  g_free (file);
+  return ok;
+}
+
+static char *
+plot_label (const BenchResults *results, const BenchTrackerSpec *spec, const BenchTotals *tot)
+{
+  if (tot->sequences < (int) results->sequences->len)
+    return g_strdup_printf ("%s (%d/%u seq)", spec->label, tot->sequences,
+        results->sequences->len);
+  return g_strdup (spec->label);
+}
+
+static bool
+write_plots (const char *dir, const BenchResults *results, GError **error)
+{
+  int n = results->trackers->len;
+  BenchTotals *tot = g_new (BenchTotals, n);
+  BenchPlotCurve *precision = g_new (BenchPlotCurve, n);
+  BenchPlotCurve *success = g_new (BenchPlotCurve, n);
+  double *values = g_new (double, (gsize) n * (BENCH_N_PRECISION_POINTS + BENCH_N_SUCCESS_POINTS));
+  double x_precision[BENCH_N_PRECISION_POINTS], x_success[BENCH_N_SUCCESS_POINTS];
+  char **labels = g_new0 (char *, n + 1);
+  int frames = 0;
+
+  for (int p = 0; p < BENCH_N_PRECISION_POINTS; p++)
+    x_precision[p] = p;
+  for (int i = 0; i < BENCH_N_SUCCESS_POINTS; i++)
+    x_success[i] = bench_success_threshold (i);
+  for (guint s = 0; s < results->sequences->len; s++)
+    frames += ((BenchSequence *) results->sequences->pdata[s])->frames->len;
+
+  for (int t = 0; t < n; t++) {
+    double *yp = values + (gsize) t * (BENCH_N_PRECISION_POINTS + BENCH_N_SUCCESS_POINTS);
+    double *ys = yp + BENCH_N_PRECISION_POINTS;
+    bench_results_totals (results, t, &tot[t]);
+    for (int p = 0; p < BENCH_N_PRECISION_POINTS; p++)
+      yp[p] = bench_curves_precision (&tot[t].curves, p);
+    for (int i = 0; i < BENCH_N_SUCCESS_POINTS; i++)
+      ys[i] = bench_curves_success (&tot[t].curves, i);
+    labels[t] = plot_label (results, results->trackers->pdata[t], &tot[t]);
+    precision[t] = (BenchPlotCurve) { labels[t], bench_curves_p20 (&tot[t].curves), yp, t };
+    success[t] = (BenchPlotCurve) { labels[t], bench_curves_auc (&tot[t].curves), ys, t };
+  }
+
+  char *subtitle = g_strdup_printf ("%u sequences, %d frames", results->sequences->len, frames);
+  BenchPlotAxes pa = { "Precision plots of OPE", subtitle, "Location error threshold",
+      "Precision", x_precision, BENCH_N_PRECISION_POINTS, BENCH_PRECISION_MAX_PX, 5,
+      BENCH_LEGEND_LOWER_RIGHT };
+  BenchPlotAxes sa = { "Success plots of OPE", subtitle, "Overlap threshold",
+      "Success rate", x_success, BENCH_N_SUCCESS_POINTS, 1, 0.1, BENCH_LEGEND_LOWER_LEFT };
+  char *precision_png = g_build_filename (dir, "precision.png", NULL);
+  char *success_png = g_build_filename (dir, "success.png", NULL);
+
+  bool ok = bench_plot_write (precision_png, &pa, precision, n, error)
+      && bench_plot_write (success_png, &sa, success, n, error);
+
+  g_free (precision_png);
+  g_free (success_png);
+  g_free (subtitle);
+  g_strfreev (labels);
+  g_free (values);
+  g_free (success);
+  g_free (precision);
+  g_free (tot);
+  return ok;
+}
+
+static double
+peak_rss_mb (void)
+{
+  struct rusage usage;
+  if (getrusage (RUSAGE_SELF, &usage) != 0)
+    return -1;
+  return usage.ru_maxrss / 1024.0;  /* Linux gives kilobytes */
+}
+
+/* --------------------------------------------------------------- the run */
+
+static bool
+find_sequences (const Options *opt, GPtrArray *sequences, GError **error)
+{
+  for (int i = 0; i < opt->n_paths; i++)
+    if (!bench_sequences_find (opt->paths[i], sequences, error))
+      return false;
+  bench_sequences_name (sequences);
+  return true;
+}
+
+static void
+note_run (BenchProgress *progress, const BenchTrackerSpec *spec,
+    const BenchSequence *seq, const BenchCell *cell)
+{
+  if (cell->run.skipped) {
+    bench_progress_clear (progress);
+    fprintf (stderr, "  %-12s note: no %s.txt in %s; %s skipped for this tracker\n",
+        spec->label, seq->base, spec->dir, seq->name);
+    return;
+  }
+  bench_progress_done (progress, spec->label, bench_curves_p20 (&cell->curves),
+      bench_curves_auc (&cell->curves), bench_cell_fps (cell), cell->run.failures,
+      cell->run.note);
+}
+
+static bool
+run_all (const Options *opt, BenchResults *results, GError **error)
+{
+  BenchProgress progress;
+  bench_progress_init (&progress, results->sequences->len);
+
+  /* Sequence by sequence, so the progress reads like the per-sequence table
+   * and every tracker has met the first sequence (and failed early, say on a
+   * missing Colour-Names table) within seconds. */
+  for (guint s = 0; s < results->sequences->len; s++) {
+    const BenchSequence *seq = results->sequences->pdata[s];
+    bench_progress_sequence (&progress, s, seq->name, seq->frames->len);
+    for (guint t = 0; t < results->trackers->len; t++) {
+      const BenchTrackerSpec *spec = results->trackers->pdata[t];
+      BenchCell *cell = bench_results_cell (results, t, s);
+      if (!bench_run_sequence (spec, seq, &progress, &cell->run, error)) {
+        bench_progress_clear (&progress);
+        return false;
+      }
+      bench_cell_score (cell, seq);
+      note_run (&progress, spec, seq, cell);
+      if (opt->results_dir && !cell->run.skipped
+          && !write_result_file (opt->results_dir, spec, seq, &cell->run, error))
+        return false;
+    }
+  }
+  return true;
+}
+
+int
+main (int argc, char **argv)
+{
+  Options opt;
+  GError *error = NULL;
+  GPtrArray *trackers = NULL;
+  GPtrArray *sequences = g_ptr_array_new_with_free_func ((GDestroyNotify) bench_sequence_free);
+  BenchResults *results = NULL;
+  int status = parse_options (argc, argv, &opt);
+  gint64 start = g_get_monotonic_time ();
+
+  if (status >= 0)
+    goto out;
+  status = EXIT_DATA_ERROR;
+
+  int opencv_threads = bench_opencv_set_threads (opt.threads);
+  if (!(trackers = bench_tracker_specs_parse (opt.trackers, &error))) {
+    status = EXIT_USAGE;
+    goto out;
+  }
+  if (!check_outputs (&opt, &error) || !find_sequences (&opt, sequences, &error))
+    goto out;
+
+  results = bench_results_new (trackers, sequences);
+  if (!run_all (&opt, results, &error))
+    goto out;
+
+  BenchReportContext context = { argc, argv, opt.threads, opencv_threads,
+      peak_rss_mb (), (g_get_monotonic_time () - start) / 1e6 };
+  bench_report_print (stdout, results, &context);
+  if (opt.json && !bench_report_write_json (opt.json, results, &context, &error))
+    goto out;
+  if (opt.plots_dir && !write_plots (opt.plots_dir, results, &error))
+    goto out;
+  status = EXIT_SUCCESS;
+
+out:
+  if (error) {
+    fprintf (stderr, "mcvt-bench: error: %s\n", error->message);
+    if (error->code == BENCH_ERROR_USAGE)
+      fputs ("Try 'mcvt-bench --help'.\n", stderr);
+    g_error_free (error);
+  }
+  bench_results_free (results);
+  g_ptr_array_unref (sequences);
+  if (trackers)
+    g_ptr_array_unref (trackers);
+  return status;
+}

@@ -1,0 +1,469 @@
+/* The stdout tables and the JSON report.
+ *
+ * JSON schema (keys always present; numbers that are not known are null):
+ *
+ * {
+ *   "tool": "mcvt-bench",
+ *   "command": [argv...],
+ *   "threads": N,              --threads
+ *   "opencv_threads": N,       cv::getNumThreads() after setting it
+ *   "opencv_version": "4.6.0",
+ *   "peak_rss_mb": MB,         getrusage ru_maxrss, the whole run
+ *   "wall_s": S,
+ *   "sequences": {SEQ: {"path", "frames", "scored_frames", "attributes": [...] or null}},
+ *   "trackers": {
+ *     NAME: {                  NAME exactly as given in --trackers
+ *       "label", "kind" ("mcvt", "opencv", "stored"), "dir" (stored) or null,
+ *       "overall": {"p20", "auc", "p20_seq_mean", "auc_seq_mean", "fps",
+ *                   "frames", "scored_frames", "sequences", "failures",
+ *                   "decode_ms", "track_ms"},
+ *       "sequences": {SEQ: {"p20", "auc", "fps", "frames", "scored_frames",
+ *                           "failures", "decode_ms", "track_ms"}},
+ *       "skipped": [SEQ...],   stored results without a file for SEQ
+ *       "attributes": {ATTR: {"p20", "auc", "frames", "scored_frames", "sequences"}},
+ *       "curves": {"precision": [51 values, 0..50 px],
+ *                  "success": [21 values, IoU 0, 0.05, ..., 1]}
+ *     }
+ *   }
+ * }
+ *
+ * p20 and auc are frame-weighted; "frames" counts every frame tracked,
+ * "scored_frames" those whose ground truth is scored (see score.h). fps,
+ * decode_ms and track_ms are null for stored results. */
+#include "report.h"
+
+#include "error.h"
+#include "frames.h"
+#include "json.h"
+
+#include <errno.h>
+#include <math.h>
+#include <string.h>
+
+#define SEQUENCE_CELL_WIDTH 20   /* "0.712 0.523 1234.5" and a gap */
+#define ATTRIBUTE_CELL_WIDTH 12  /* "0.712 0.523" and a gap */
+
+/* ------------------------------------------------------------- formatting */
+
+/* Scores as 0.712, unknown as "-"; into a caller's buffer of 16. */
+static const char *
+fmt_score (char *buf, double v)
+{
+  if (isfinite (v))
+    g_snprintf (buf, 16, "%.3f", v);
+  else
+    g_snprintf (buf, 16, "-");
+  return buf;
+}
+
+/* fps with one decimal, or none from 1000 on to keep columns narrow. */
+static const char *
+fmt_fps (char *buf, double v)
+{
+  if (isfinite (v))
+    g_snprintf (buf, 16, v < 1000 ? "%.1f" : "%.0f", v);
+  else
+    g_snprintf (buf, 16, "-");
+  return buf;
+}
+
+static BenchTrackerSpec *
+tracker_at (const BenchResults *results, guint t)
+{
+  return results->trackers->pdata[t];
+}
+
+static BenchSequence *
+sequence_at (const BenchResults *results, guint s)
+{
+  return results->sequences->pdata[s];
+}
+
+static int
+label_width (const BenchResults *results, int at_least)
+{
+  int width = at_least;
+  for (guint t = 0; t < results->trackers->len; t++)
+    width = MAX (width, (int) strlen (tracker_at (results, t)->label));
+  return width;
+}
+
+static int
+sequence_width (const BenchResults *results)
+{
+  int width = (int) strlen ("sequence");
+  for (guint s = 0; s < results->sequences->len; s++)
+    width = MAX (width, (int) strlen (sequence_at (results, s)->name));
+  return width;
+}
+
+/* ----------------------------------------------------------------- tables */
+
+static void
+print_header (FILE *out, const BenchResults *results, const BenchReportContext *ctx)
+{
+  int frames = 0, scored = 0;
+  for (guint s = 0; s < results->sequences->len; s++) {
+    const BenchSequence *seq = sequence_at (results, s);
+    frames += seq->frames->len;
+    for (guint i = 0; i < seq->truth->len; i++)
+      scored += bench_box_is_scored (&g_array_index (seq->truth, BenchBox, i));
+  }
+  fprintf (out, "mcvt-bench: %u sequences, %d frames (%d scored), %u trackers; "
+      "OpenCV %s on %d thread%s; peak memory %.1f MB; %.1f s\n\n",
+      results->sequences->len, frames, scored, results->trackers->len,
+      bench_opencv_version (), ctx->opencv_threads,
+      ctx->opencv_threads == 1 ? "" : "s", ctx->peak_rss_mb, ctx->wall_s);
+}
+
+static void
+print_overall (FILE *out, const BenchResults *results)
+{
+  int w = label_width (results, (int) strlen ("tracker"));
+  char a[16], b[16], c[16], d[16], e[16], f[16];
+
+  fprintf (out, "Overall: P@20 = precision at 20 px, AUC = success AUC, frame-weighted and as the\n"
+      "mean over sequences; fps over init + track calls; decode = JPEG decoding, ms/frame\n");
+  fprintf (out, "%-*s  %6s %6s %14s %13s %8s %7s %8s %7s\n", w, "tracker", "P@20", "AUC",
+      "P@20 seq-mean", "AUC seq-mean", "fps", "frames", "failures", "decode");
+  for (guint t = 0; t < results->trackers->len; t++) {
+    BenchTotals tot;
+    bench_results_totals (results, t, &tot);
+    double decode_ms = tot.timed && tot.curves.frames
+        ? 1000 * tot.decode_s / tot.curves.frames : NAN;
+    fprintf (out, "%-*s  %6s %6s %14s %13s %8s %7d %8d %7s", w, tracker_at (results, t)->label,
+        fmt_score (a, bench_curves_p20 (&tot.curves)), fmt_score (b, bench_curves_auc (&tot.curves)),
+        fmt_score (c, tot.p20_seq_mean), fmt_score (d, tot.auc_seq_mean),
+        fmt_fps (e, tot.fps), tot.curves.frames, tot.failures, fmt_fps (f, decode_ms));
+    if (tot.sequences < (int) results->sequences->len)
+      fprintf (out, "  (%d of %u sequences)", tot.sequences, results->sequences->len);
+    fputc ('\n', out);
+  }
+
+  /* Stored results are labelled "reference"; say where they came from. */
+  for (guint t = 0; t < results->trackers->len; t++) {
+    const BenchTrackerSpec *spec = tracker_at (results, t);
+    if (strcmp (spec->label, spec->name) != 0)
+      fprintf (out, "  %s: %s\n", spec->label, spec->name);
+  }
+  fputc ('\n', out);
+}
+
+static void
+print_sequences (FILE *out, const BenchResults *results)
+{
+  int w = sequence_width (results);
+  char a[16], b[16], c[16];
+
+  fprintf (out, "Per sequence: P@20, AUC, fps\n%-*s %6s", w, "sequence", "frames");
+  for (guint t = 0; t < results->trackers->len; t++)
+    fprintf (out, "  %-*s", SEQUENCE_CELL_WIDTH - 2, tracker_at (results, t)->label);
+  fputc ('\n', out);
+
+  for (guint s = 0; s < results->sequences->len; s++) {
+    const BenchSequence *seq = sequence_at (results, s);
+    fprintf (out, "%-*s %6u", w, seq->name, seq->frames->len);
+    for (guint t = 0; t < results->trackers->len; t++) {
+      const BenchCell *cell = bench_results_cell (results, t, s);
+      char cellbuf[64];
+      if (cell->run.skipped)
+        g_snprintf (cellbuf, sizeof cellbuf, "(no results)");
+      else
+        g_snprintf (cellbuf, sizeof cellbuf, "%s %s %6s",
+            fmt_score (a, bench_curves_p20 (&cell->curves)),
+            fmt_score (b, bench_curves_auc (&cell->curves)),
+            fmt_fps (c, bench_cell_fps (cell)));
+      fprintf (out, "  %-*s", SEQUENCE_CELL_WIDTH - 2, cellbuf);
+    }
+    fputc ('\n', out);
+  }
+  fputc ('\n', out);
+}
+
+static void
+print_attributes (FILE *out, const BenchResults *results)
+{
+  char a[16], b[16];
+  int w = 9;  /* "attribute" */
+
+  if (results->attributes->len == 0)
+    return;
+  for (guint i = 0; i < results->attributes->len; i++)
+    w = MAX (w, (int) strlen (results->attributes->pdata[i]));
+
+  fprintf (out, "Per attribute: P@20, AUC over the sequences flagged with it (attributes.txt)\n"
+      "%-*s %4s %6s", w, "attribute", "seqs", "frames");
+  for (guint t = 0; t < results->trackers->len; t++)
+    fprintf (out, "  %-*s", ATTRIBUTE_CELL_WIDTH - 2, tracker_at (results, t)->label);
+  fputc ('\n', out);
+
+  for (guint i = 0; i < results->attributes->len; i++) {
+    const char *attribute = results->attributes->pdata[i];
+    int n_seqs = 0, n_frames = 0;
+    for (guint s = 0; s < results->sequences->len; s++) {
+      const BenchSequence *seq = sequence_at (results, s);
+      if (bench_sequence_has_attribute (seq, attribute)) {
+        n_seqs++;
+        n_frames += seq->frames->len;
+      }
+    }
+    fprintf (out, "%-*s %4d %6d", w, attribute, n_seqs, n_frames);
+    for (guint t = 0; t < results->trackers->len; t++) {
+      BenchCurves curves;
+      int n;
+      char cellbuf[32];
+      bench_results_attribute (results, t, attribute, &curves, &n);
+      g_snprintf (cellbuf, sizeof cellbuf, "%s %s", fmt_score (a, bench_curves_p20 (&curves)),
+          fmt_score (b, bench_curves_auc (&curves)));
+      fprintf (out, "  %-*s", ATTRIBUTE_CELL_WIDTH - 2, cellbuf);
+    }
+    fputc ('\n', out);
+  }
+  fputc ('\n', out);
+}
+
+void
+bench_report_print (FILE *out, const BenchResults *results,
+    const BenchReportContext *context)
+{
+  print_header (out, results, context);
+  print_overall (out, results);
+  print_sequences (out, results);
+  print_attributes (out, results);
+  fflush (out);
+}
+
+/* ------------------------------------------------------------------- JSON */
+
+static const char *
+kind_name (BenchKind kind)
+{
+  switch (kind) {
+    case BENCH_KIND_MCVT: return "mcvt";
+    case BENCH_KIND_OPENCV: return "opencv";
+    case BENCH_KIND_STORED: return "stored";
+  }
+  return "unknown";
+}
+
+static void
+json_ms (BenchJson *j, const char *key, bool timed, double seconds)
+{
+  bench_json_key (j, key);
+  bench_json_number (j, timed ? seconds * 1000 : NAN);
+}
+
+static void
+json_scores (BenchJson *j, const BenchCurves *curves)
+{
+  bench_json_key (j, "p20");
+  bench_json_number (j, bench_curves_p20 (curves));
+  bench_json_key (j, "auc");
+  bench_json_number (j, bench_curves_auc (curves));
+}
+
+static void
+json_overall (BenchJson *j, const BenchTotals *tot)
+{
+  bench_json_key (j, "overall");
+  bench_json_begin_object (j);
+  json_scores (j, &tot->curves);
+  bench_json_key (j, "p20_seq_mean");
+  bench_json_number (j, tot->p20_seq_mean);
+  bench_json_key (j, "auc_seq_mean");
+  bench_json_number (j, tot->auc_seq_mean);
+  bench_json_key (j, "fps");
+  bench_json_number (j, tot->fps);
+  bench_json_key (j, "frames");
+  bench_json_int (j, tot->curves.frames);
+  bench_json_key (j, "scored_frames");
+  bench_json_int (j, tot->curves.scored);
+  bench_json_key (j, "sequences");
+  bench_json_int (j, tot->sequences);
+  bench_json_key (j, "failures");
+  bench_json_int (j, tot->failures);
+  json_ms (j, "decode_ms", tot->timed, tot->decode_s);
+  json_ms (j, "track_ms", tot->timed, tot->track_s);
+  bench_json_end_object (j);
+}
+
+static void
+json_tracker_sequences (BenchJson *j, const BenchResults *results, int t)
+{
+  bench_json_key (j, "sequences");
+  bench_json_begin_object (j);
+  for (guint s = 0; s < results->sequences->len; s++) {
+    const BenchCell *cell = bench_results_cell (results, t, s);
+    if (cell->run.skipped)
+      continue;
+    bench_json_key (j, sequence_at (results, s)->name);
+    bench_json_begin_object (j);
+    json_scores (j, &cell->curves);
+    bench_json_key (j, "fps");
+    bench_json_number (j, bench_cell_fps (cell));
+    bench_json_key (j, "frames");
+    bench_json_int (j, cell->curves.frames);
+    bench_json_key (j, "scored_frames");
+    bench_json_int (j, cell->curves.scored);
+    bench_json_key (j, "failures");
+    bench_json_int (j, cell->run.failures);
+    json_ms (j, "decode_ms", cell->run.timed, cell->run.decode_s);
+    json_ms (j, "track_ms", cell->run.timed, cell->run.track_s);
+    bench_json_end_object (j);
+  }
+  bench_json_end_object (j);
+
+  bench_json_key (j, "skipped");
+  bench_json_begin_array (j);
+  for (guint s = 0; s < results->sequences->len; s++)
+    if (bench_results_cell (results, t, s)->run.skipped)
+      bench_json_string (j, sequence_at (results, s)->name);
+  bench_json_end_array (j);
+}
+
+static void
+json_tracker_attributes (BenchJson *j, const BenchResults *results, int t)
+{
+  bench_json_key (j, "attributes");
+  bench_json_begin_object (j);
+  for (guint i = 0; i < results->attributes->len; i++) {
+    BenchCurves curves;
+    int n;
+    bench_results_attribute (results, t, results->attributes->pdata[i], &curves, &n);
+    bench_json_key (j, results->attributes->pdata[i]);
+    bench_json_begin_object (j);
+    json_scores (j, &curves);
+    bench_json_key (j, "frames");
+    bench_json_int (j, curves.frames);
+    bench_json_key (j, "scored_frames");
+    bench_json_int (j, curves.scored);
+    bench_json_key (j, "sequences");
+    bench_json_int (j, n);
+    bench_json_end_object (j);
+  }
+  bench_json_end_object (j);
+}
+
+static void
+json_curves (BenchJson *j, const BenchCurves *curves)
+{
+  bench_json_key (j, "curves");
+  bench_json_begin_object (j);
+  bench_json_key (j, "precision");
+  bench_json_begin_array (j);
+  for (int p = 0; p < BENCH_N_PRECISION_POINTS; p++)
+    bench_json_number (j, bench_curves_precision (curves, p));
+  bench_json_end_array (j);
+  bench_json_key (j, "success");
+  bench_json_begin_array (j);
+  for (int i = 0; i < BENCH_N_SUCCESS_POINTS; i++)
+    bench_json_number (j, bench_curves_success (curves, i));
+  bench_json_end_array (j);
+  bench_json_end_object (j);
+}
+
+static void
+json_tracker (BenchJson *j, const BenchResults *results, int t)
+{
+  const BenchTrackerSpec *spec = tracker_at (results, t);
+  BenchTotals tot;
+
+  bench_results_totals (results, t, &tot);
+  bench_json_key (j, spec->name);
+  bench_json_begin_object (j);
+  bench_json_key (j, "label");
+  bench_json_string (j, spec->label);
+  bench_json_key (j, "kind");
+  bench_json_string (j, kind_name (spec->info->kind));
+  bench_json_key (j, "dir");
+  bench_json_string (j, spec->dir);
+  json_overall (j, &tot);
+  json_tracker_sequences (j, results, t);
+  json_tracker_attributes (j, results, t);
+  json_curves (j, &tot.curves);
+  bench_json_end_object (j);
+}
+
+static void
+json_sequences (BenchJson *j, const BenchResults *results)
+{
+  bench_json_key (j, "sequences");
+  bench_json_begin_object (j);
+  for (guint s = 0; s < results->sequences->len; s++) {
+    const BenchSequence *seq = sequence_at (results, s);
+    int scored = 0;
+    for (guint i = 0; i < seq->truth->len; i++)
+      scored += bench_box_is_scored (&g_array_index (seq->truth, BenchBox, i));
+    bench_json_key (j, seq->name);
+    bench_json_begin_object (j);
+    bench_json_key (j, "path");
+    bench_json_string (j, seq->path);
+    bench_json_key (j, "frames");
+    bench_json_int (j, seq->frames->len);
+    bench_json_key (j, "scored_frames");
+    bench_json_int (j, scored);
+    bench_json_key (j, "attributes");
+    if (seq->has_attributes) {
+      bench_json_begin_array (j);
+      for (guint a = 0; a < seq->attributes->len; a++)
+        bench_json_string (j, seq->attributes->pdata[a]);
+      bench_json_end_array (j);
+    } else {
+      bench_json_null (j);
+    }
+    bench_json_end_object (j);
+  }
+  bench_json_end_object (j);
+}
+
+static void
+json_report (BenchJson *j, const BenchResults *results, const BenchReportContext *ctx)
+{
+  bench_json_begin_object (j);
+  bench_json_key (j, "tool");
+  bench_json_string (j, "mcvt-bench");
+  bench_json_key (j, "command");
+  bench_json_begin_array (j);
+  for (int i = 0; i < ctx->argc; i++)
+    bench_json_string (j, ctx->argv[i]);
+  bench_json_end_array (j);
+  bench_json_key (j, "threads");
+  bench_json_int (j, ctx->threads);
+  bench_json_key (j, "opencv_threads");
+  bench_json_int (j, ctx->opencv_threads);
+  bench_json_key (j, "opencv_version");
+  bench_json_string (j, bench_opencv_version ());
+  bench_json_key (j, "peak_rss_mb");
+  bench_json_number (j, ctx->peak_rss_mb);
+  bench_json_key (j, "wall_s");
+  bench_json_number (j, ctx->wall_s);
+  json_sequences (j, results);
+  bench_json_key (j, "trackers");
+  bench_json_begin_object (j);
+  for (guint t = 0; t < results->trackers->len; t++)
+    json_tracker (j, results, t);
+  bench_json_end_object (j);
+  bench_json_end_object (j);
+}
+
+bool
+bench_report_write_json (const char *path, const BenchResults *results,
+    const BenchReportContext *context, GError **error)
+{
+  FILE *f = fopen (path, "w");
+  if (!f) {
+    g_set_error (error, BENCH_ERROR, BENCH_ERROR_IO, "%s: cannot write: %s",
+        path, g_strerror (errno));
+    return false;
+  }
+  BenchJson json;
+  bench_json_init (&json, f);
+  json_report (&json, results, context);
+  bool ok = !ferror (f);
+  if (fclose (f) != 0)
+    ok = false;
+  if (!ok)
+    g_set_error (error, BENCH_ERROR, BENCH_ERROR_IO, "%s: write failed: %s",
+        path, g_strerror (errno));
+  return ok;
+}

@@ -1,0 +1,32 @@
+/* The report: tables on stdout and the JSON file of --json. */
+#ifndef BENCH_REPORT_H
+#define BENCH_REPORT_H
+
+#include "results.h"
+
+#include <glib.h>
+#include <stdbool.h>
+#include <stdio.h>
+
+/* What the report says about the run beyond the scores. */
+typedef struct {
+  int argc;
+  char **argv;           /* the command line, recorded in the JSON */
+  int threads;           /* --threads */
+  int opencv_threads;    /* what OpenCV then reported */
+  double peak_rss_mb;    /* getrusage ru_maxrss of the whole run */
+  double wall_s;         /* wall-clock seconds of the whole run */
+} BenchReportContext;
+
+/* Prints to @out the overall table (a row per tracker), the per-sequence
+ * table (a row per sequence, a column per tracker) and, when any sequence
+ * has attributes, the per-attribute table. */
+void bench_report_print (FILE *out, const BenchResults *results,
+    const BenchReportContext *context);
+
+/* Writes the JSON report to @path (schema: see the comment in report.c).
+ * Fails, naming @path, when it cannot be written. */
+bool bench_report_write_json (const char *path, const BenchResults *results,
+    const BenchReportContext *context, GError **error);
+
+#endif

@@ -1,0 +1,273 @@
+/* The table of trackers and the harness that runs any of them: MCVT through
+ * lib/mcvt.h, OpenCV's through peers.h. */
+#include "trackers.h"
+
+#include "error.h"
+#include "peers.h"
+
+#include <string.h>
+
+/* ------------------------------------------------------------------ table */
+
+static void
+cues_all (McvtParams *params)
+{
+  params->cues = MCVT_CUES_ALL;
+}
+
+static void
+cue_hog (McvtParams *params)
+{
+  params->cues = MCVT_CUE_BIT (MCVT_CUE_HOG);
+}
+
+static void
+cue_gray (McvtParams *params)
+{
+  params->cues = MCVT_CUE_BIT (MCVT_CUE_GRAY);
+}
+
+static void
+cue_cn (McvtParams *params)
+{
+  params->cues = MCVT_CUE_BIT (MCVT_CUE_CN);
+}
+
+/* OpenCV's KCF and MOSSE keep their box and model when they report a loss,
+ * so after one they search the old place and rarely recover; their scores
+ * say as much about that check as about the filters. kcf-ungated turns the
+ * check off. */
+static const BenchTrackerInfo table[] = {
+  { "mcvt-cf", BENCH_KIND_MCVT, "MCVT's correlation filters on fHOG, gray and CN, fused", cues_all, NULL },
+  { "mcvt-hog", BENCH_KIND_MCVT, "MCVT's correlation filter on the fHOG cue alone", cue_hog, NULL },
+  { "mcvt-gray", BENCH_KIND_MCVT, "MCVT's correlation filter on the grayscale cue alone", cue_gray, NULL },
+  { "mcvt-cn", BENCH_KIND_MCVT, "MCVT's correlation filter on the Colour-Names cue alone", cue_cn, NULL },
+  { "csrt", BENCH_KIND_OPENCV, "OpenCV CSRT (cv::TrackerCSRT)", NULL, "csrt" },
+  { "kcf", BENCH_KIND_OPENCV, "OpenCV KCF (cv::TrackerKCF); stalls after a reported loss", NULL, "kcf" },
+  { "kcf-ungated", BENCH_KIND_OPENCV, "OpenCV KCF, loss check off (detect_thresh -inf), as published", NULL, "kcf-ungated" },
+  { "mil", BENCH_KIND_OPENCV, "OpenCV MIL (cv::TrackerMIL)", NULL, "mil" },
+  { "mosse", BENCH_KIND_OPENCV, "OpenCV MOSSE (cv::legacy::TrackerMOSSE); stalls like kcf", NULL, "mosse" },
+  { "medianflow", BENCH_KIND_OPENCV, "OpenCV MedianFlow (cv::legacy::TrackerMedianFlow)", NULL, "medianflow" },
+  { "reference", BENCH_KIND_STORED, "stored result files DIR/<sequence>.txt (fps unknown)", NULL, NULL },
+};
+
+const BenchTrackerInfo *
+bench_trackers_table (int *n)
+{
+  *n = G_N_ELEMENTS (table);
+  return table;
+}
+
+static const BenchTrackerInfo *
+lookup (const char *name)
+{
+  for (size_t i = 0; i < G_N_ELEMENTS (table); i++)
+    if (strcmp (table[i].name, name) == 0)
+      return &table[i];
+  return NULL;
+}
+
+/* ------------------------------------------------------------------ specs */
+
+void
+bench_tracker_spec_free (BenchTrackerSpec *spec)
+{
+  if (!spec)
+    return;
+  g_free (spec->name);
+  g_free (spec->label);
+  g_free (spec->dir);
+  g_free (spec);
+}
+
+static bool
+label_taken (GPtrArray *specs, const char *label)
+{
+  for (guint i = 0; i < specs->len; i++)
+    if (strcmp (((BenchTrackerSpec *) specs->pdata[i])->label, label) == 0)
+      return true;
+  return false;
+}
+
+/* The table name with anything but [A-Za-z0-9._-] replaced, made unique by
+ * a "-2", "-3" suffix (two reference= folders give reference, reference-2). */
+static char *
+make_label (GPtrArray *specs, const char *table_name)
+{
+  char *base = g_strdup (table_name);
+  for (char *p = base; *p; p++)
+    if (!g_ascii_isalnum (*p) && *p != '.' && *p != '_' && *p != '-')
+      *p = '_';
+  char *label = g_strdup (base);
+  for (int n = 2; label_taken (specs, label); n++) {
+    g_free (label);
+    label = g_strdup_printf ("%s-%d", base, n);
+  }
+  g_free (base);
+  return label;
+}
+
+static BenchTrackerSpec *
+parse_one (const char *text, GPtrArray *specs, GError **error)
+{
+  const char *eq = strchr (text, '=');
+  char *table_name = eq ? g_strndup (text, eq - text) : g_strdup (text);
+  const BenchTrackerInfo *info = lookup (table_name);
+  BenchTrackerSpec *spec = NULL;
+
+  if (!info) {
+    g_set_error (error, BENCH_ERROR, BENCH_ERROR_USAGE,
+        "unknown tracker \"%s\" (see --help for the list)", text);
+  } else if (info->kind == BENCH_KIND_STORED && (!eq || !eq[1])) {
+    g_set_error (error, BENCH_ERROR, BENCH_ERROR_USAGE,
+        "%s needs a folder of result files: %s=DIR", text, table_name);
+  } else if (info->kind != BENCH_KIND_STORED && eq) {
+    g_set_error (error, BENCH_ERROR, BENCH_ERROR_USAGE,
+        "tracker %s takes no \"=...\" (in \"%s\")", table_name, text);
+  } else if (eq && !g_file_test (eq + 1, G_FILE_TEST_IS_DIR)) {
+    g_set_error (error, BENCH_ERROR, BENCH_ERROR_USAGE,
+        "%s: %s is not a folder", text, eq + 1);
+  } else {
+    spec = g_new0 (BenchTrackerSpec, 1);
+    spec->name = g_strdup (text);
+    spec->info = info;
+    spec->dir = eq ? g_strdup (eq + 1) : NULL;
+    spec->label = make_label (specs, table_name);
+  }
+  g_free (table_name);
+  return spec;
+}
+
+GPtrArray *
+bench_tracker_specs_parse (const char *list, GError **error)
+{
+  GPtrArray *specs = g_ptr_array_new_with_free_func ((GDestroyNotify) bench_tracker_spec_free);
+  char **names = g_strsplit (list, ",", -1);
+
+  for (char **n = names; *n; n++) {
+    char *name = g_strstrip (*n);
+    if (!*name) {
+      g_set_error (error, BENCH_ERROR, BENCH_ERROR_USAGE,
+          "empty tracker name in --trackers \"%s\"", list);
+      goto fail;
+    }
+    for (guint i = 0; i < specs->len; i++) {
+      if (strcmp (((BenchTrackerSpec *) specs->pdata[i])->name, name) == 0) {
+        g_set_error (error, BENCH_ERROR, BENCH_ERROR_USAGE,
+            "tracker %s is listed twice in --trackers", name);
+        goto fail;
+      }
+    }
+    BenchTrackerSpec *spec = parse_one (name, specs, error);
+    if (!spec)
+      goto fail;
+    g_ptr_array_add (specs, spec);
+  }
+  if (specs->len == 0) {
+    g_set_error (error, BENCH_ERROR, BENCH_ERROR_USAGE, "--trackers lists no tracker");
+    goto fail;
+  }
+  g_strfreev (names);
+  return specs;
+
+fail:
+  g_strfreev (names);
+  g_ptr_array_unref (specs);
+  return NULL;
+}
+
+/* ---------------------------------------------------------------- harness */
+
+struct _BenchTracker {
+  const BenchTrackerInfo *info;
+  McvtTracker *mcvt;
+  BenchPeer *peer;
+};
+
+static void
+image_of (McvtImage *image, const BenchFrame *frame)
+{
+  mcvt_image_init_packed (image, MCVT_FORMAT_BGR, frame->width, frame->height,
+      frame->data, frame->stride);
+}
+
+BenchTracker *
+bench_tracker_new (const BenchTrackerInfo *info, GError **error)
+{
+  BenchTracker *tracker = g_new0 (BenchTracker, 1);
+  tracker->info = info;
+
+  if (info->kind == BENCH_KIND_MCVT) {
+    McvtParams params;
+    McvtError mcvt_error = { 0 };
+    mcvt_params_init (&params);
+    info->setup (&params);
+    tracker->mcvt = mcvt_tracker_new (&params, &mcvt_error);
+    if (!tracker->mcvt) {
+      g_set_error (error, BENCH_ERROR, BENCH_ERROR_TRACKER, "%s: %s", info->name,
+          mcvt_error.message[0] ? mcvt_error.message : "cannot create the tracker");
+      g_free (tracker);
+      return NULL;
+    }
+  } else if (info->kind == BENCH_KIND_OPENCV) {
+    tracker->peer = bench_peer_new (info->peer, error);
+    if (!tracker->peer) {
+      g_free (tracker);
+      return NULL;
+    }
+  } else {
+    g_set_error (error, BENCH_ERROR, BENCH_ERROR_TRACKER,
+        "%s: stored results are not a tracker that runs", info->name);
+    g_free (tracker);
+    return NULL;
+  }
+  return tracker;
+}
+
+bool
+bench_tracker_init (BenchTracker *tracker, const BenchFrame *frame,
+    const BenchBox *box, GError **error)
+{
+  if (tracker->peer)
+    return bench_peer_init (tracker->peer, frame, box, error);
+
+  McvtImage image;
+  McvtBox start = { box->x, box->y, box->w, box->h };
+  McvtError mcvt_error = { 0 };
+  image_of (&image, frame);
+  if (mcvt_tracker_init (tracker->mcvt, &image, &start, &mcvt_error) == MCVT_OK)
+    return true;
+  g_set_error (error, BENCH_ERROR, BENCH_ERROR_TRACKER, "%s: %s",
+      tracker->info->name, mcvt_error.message[0] ? mcvt_error.message : "init failed");
+  return false;
+}
+
+bool
+bench_tracker_track (BenchTracker *tracker, const BenchFrame *frame,
+    BenchBox *box, GError **error)
+{
+  if (tracker->peer)
+    return bench_peer_update (tracker->peer, frame, box, error);
+
+  McvtImage image;
+  McvtResult result;
+  McvtError mcvt_error = { 0 };
+  image_of (&image, frame);
+  if (mcvt_tracker_track (tracker->mcvt, &image, &result, &mcvt_error) != MCVT_OK) {
+    g_set_error (error, BENCH_ERROR, BENCH_ERROR_TRACKER, "%s: %s",
+        tracker->info->name, mcvt_error.message[0] ? mcvt_error.message : "track failed");
+    return false;
+  }
+  *box = (BenchBox) { result.box.x, result.box.y, result.box.width, result.box.height };
+  return true;
+}
+
+void
+bench_tracker_free (BenchTracker *tracker)
+{
+  if (!tracker)
+    return;
+  mcvt_tracker_free (tracker->mcvt);
+  bench_peer_free (tracker->peer);
+  g_free (tracker);
+}
