@@ -2,25 +2,28 @@
  * "Object Detection with Discriminatively Trained Part Based Models",
  * PAMI 2010, sections 6.1-6.3, with the 31-dimensional analytic projection.
  *
- * One pass over the pixel rows, then one over the cell rows:
+ * One pass over the pixel rows, then one over the cells:
  *   1. per pixel: centred-difference gradient (coordinates clamped at the
  *      border; for colour, the channel of largest magnitude), its magnitude
  *      and its contrast-sensitive orientation bin, the nearest of 18 centres
- *      at k * 20 degrees (found by comparisons with the bin boundaries, no
- *      atan2);
+ *      at k * 20 degrees (found by comparisons, no atan2);
  *   2. the magnitude is voted bilinearly into the 4 nearest cell centres,
  *      which sit at (c + 0.5) * cell_size; votes off the grid are dropped;
- *   3. per cell: the gradient energy of the contrast-insensitive histogram,
- *      four normalisation factors from the four 2x2 blocks of cells that
- *      contain the cell (neighbours off the grid clamp to the border cell),
- *      and the 18 + 9 + 4 truncated, projected features.
+ *   3. per cell: the gradient energy of its contrast-insensitive histogram;
+ *      per 2x2 block of cells, 1 / sqrt (block energy + eps) (neighbours off
+ *      the grid clamp to the border cell); per cell, the four blocks that
+ *      contain it normalise the 18 + 9 + 4 truncated, projected features.
  *
- * Everything lives in the caller's scratch: the cell histograms (planar, one
- * plane per sensitive bin, so that step 3 runs along contiguous cells), the
- * cell energies, per-row buffers and the bilinear offsets and weights of
- * every pixel column and row, computed once per call (so there is no
- * per-pixel division). The per-row loops are written branch-free so that
- * compilers vectorise them. */
+ * Everything lives in the caller's scratch:
+ *   - the histograms, one plane per sensitive bin, each padded by one cell on
+ *     every side so that votes off the grid land in the padding with no test
+ *     (a pixel's four cells are then o, o + 1, o + pw, o + pw + 1);
+ *   - the cell energies, padded likewise, the padding holding copies of the
+ *     border cells (the clamping), and the block normalisers;
+ *   - per-row buffers, and the bilinear offsets and weights of every pixel
+ *     column and row, computed once per call (no per-pixel division).
+ * The per-row loops are branch-free and contiguous so that compilers
+ * vectorise them. */
 #include "fhog.h"
 
 #include <math.h>
@@ -29,7 +32,7 @@
 #define NSENS MCVT_FHOG_SENSITIVE_BINS
 #define NINSENS MCVT_FHOG_INSENSITIVE_BINS
 
-/* Added to the sum of block energies before the inverse square root: keeps a
+/* Added to the block energy before the inverse square root: keeps a
  * gradient-free block finite (its features are then exactly 0) and damps
  * noise in nearly flat blocks. Felzenszwalb's value; negligible for images
  * in [0, 1] or [0, 255] with visible structure. */
@@ -49,12 +52,19 @@
 
 /* ------------------------------------------------------------ scratch */
 
-/* Offsets of the scratch blocks; each starts on a 64-byte boundary. */
+/* Byte offsets of the scratch blocks; each starts on a 64-byte boundary. */
 typedef struct {
-  size_t hist, energy, norm, tex;      /* per cell / per cell column */
-  size_t ring;                         /* 3 rows x 3 planar channels */
-  size_t m2, bin;                      /* per pixel of a row */
-  size_t xoff, xw, yoff, yw;           /* bilinear tables */
+  size_t hist;   /* NSENS planes of (rows + 2) x (cols + 2) */
+  size_t energy; /* (rows + 2) x (cols + 2) */
+  size_t norm;   /* (rows + 1) x (cols + 1) block normalisers */
+  size_t tex;    /* 4 x cols texture sums of a cell row */
+  size_t ring;   /* 3 pixel rows x 3 planar channels x width */
+  size_t m2;     /* width: squared gradient magnitudes of a row */
+  size_t bin;    /* width: bins of a row */
+  size_t xoff;   /* width: padded column of the left cell */
+  size_t xw;     /* 2 x width: weights of the left and right cells */
+  size_t yoff;   /* height: padded row of the upper cell, times (cols + 2) */
+  size_t yw;     /* 2 x height: weights of the upper and lower cells */
   size_t total;
 } Layout;
 
@@ -76,19 +86,19 @@ layout (int width, int height, int cell_size, Layout *l)
     rows = h / (size_t) cell_size;
     cols = w / (size_t) cell_size;
   }
-  size_t cells = rows * cols;
+  size_t padded = (rows + 2) * (cols + 2);
 
 #define BLOCK(field, bytes) l->field = at; at = align_up (at + (bytes))
-  BLOCK (hist, cells * NSENS * sizeof (float));
-  BLOCK (energy, cells * sizeof (float));
-  BLOCK (norm, 4 * cols * sizeof (float));
+  BLOCK (hist, NSENS * padded * sizeof (float));
+  BLOCK (energy, padded * sizeof (float));
+  BLOCK (norm, (rows + 1) * (cols + 1) * sizeof (float));
   BLOCK (tex, 4 * cols * sizeof (float));
   BLOCK (ring, 9 * w * sizeof (float));
   BLOCK (m2, w * sizeof (float));
   BLOCK (bin, w * sizeof (int32_t));
-  BLOCK (xoff, 2 * w * sizeof (int32_t));
+  BLOCK (xoff, w * sizeof (int32_t));
   BLOCK (xw, 2 * w * sizeof (float));
-  BLOCK (yoff, 2 * h * sizeof (int32_t));
+  BLOCK (yoff, h * sizeof (int32_t));
   BLOCK (yw, 2 * h * sizeof (float));
 #undef BLOCK
   /* + 63: the caller's pointer need not be aligned; we align it ourselves. */
@@ -103,34 +113,29 @@ mcvt_fhog_scratch_size (int width, int height, int cell_size)
   return l.total;
 }
 
-/* Bilinear vote of pixel @i along one axis of @n pixels into @ncells cells of
- * @cell_size: the two cells (as offsets, multiplied by @stride) and their
- * weights. Pixel i is centred at i + 0.5, cell c at (c + 0.5) * cell_size. A
- * cell off the grid gets weight 0 and offset 0 (a harmless vote of 0). */
-static void
+/* Bilinear vote along one axis of @n pixels into @ncells cells of
+ * @cell_size: pixel i, centred at i + 0.5, lies between the centres
+ * (c + 0.5) * cell_size of cells c0 and c0 + 1 (c0 >= -1). Stores the padded
+ * index c0 + 1 of the first cell times @stride and the two weights; returns
+ * the number of leading pixels that have a cell on the grid (the pixels
+ * after them, whose cells are both off the grid, are skipped). */
+static int
 axis_weights (int n, int cell_size, int ncells, int32_t stride,
     int32_t *off, float *wt)
 {
-  double inv = 1.0 / cell_size;
+  const double inv = 1.0 / cell_size;
+  int end = n;
   for (int i = 0; i < n; i++) {
-    double u = (i + 0.5) * inv - 0.5;
-    int c0 = (int) floor (u);
-    float f = (float) (u - c0);
-    int c1 = c0 + 1;
-    float w0 = 1.0f - f, w1 = f;
-    if (c0 < 0 || c0 >= ncells) {
-      c0 = 0;
-      w0 = 0.0f;
-    }
-    if (c1 < 0 || c1 >= ncells) {
-      c1 = 0;
-      w1 = 0.0f;
-    }
-    off[2 * i] = c0 * stride;
-    off[2 * i + 1] = c1 * stride;
-    wt[2 * i] = w0;
-    wt[2 * i + 1] = w1;
+    const double u = (i + 0.5) * inv - 0.5;
+    const int c0 = (int) floor (u);
+    const float f = (float) (u - c0);
+    if (c0 >= ncells && end == n)
+      end = i;
+    off[i] = (c0 + 1) * stride;
+    wt[2 * i] = 1.0f - f;
+    wt[2 * i + 1] = f;
   }
+  return end;
 }
 
 /* ------------------------------------------------------- pixel rows */
@@ -143,11 +148,11 @@ axis_weights (int n, int cell_size, int ncells, int32_t stride,
  * 9 - k (gx < 0: angle 180 - a) and then b to 18 - b (gy < 0: 360 - a).
  * Written with ifs rather than ?:, which GCC 12 if-converts (and so
  * vectorises) more readily. */
-static inline int
+static inline int32_t
 bin_of (float gx, float gy)
 {
   const float ax = fabsf (gx), ay = fabsf (gy);
-  int b = (COS10 * ay > SIN10 * ax) + (COS30 * ay > SIN30 * ax)
+  int32_t b = (COS10 * ay > SIN10 * ax) + (COS30 * ay > SIN30 * ax)
       + (COS50 * ay > SIN50 * ax) + (COS70 * ay > SIN70 * ax);
   if (gx < 0.0f)
     b = NINSENS - b;
@@ -158,9 +163,9 @@ bin_of (float gx, float gy)
   return b;
 }
 
-/* Gradient, squared magnitude and bin of pixels [@x0, @x1) of a 1-channel
- * row; @up, @row, @down are the rows y - 1, y, y + 1 (already clamped) and
- * x0 > 0, x1 < width (the caller clamps the ends). */
+/* Squared gradient magnitude and bin of pixels [@x0, @x1) of a 1-channel
+ * row; @up, @row, @down are the rows y - 1, y, y + 1 (already clamped), and
+ * 0 < x0, x1 < width (the caller does the two end pixels). */
 static void
 row_grad1 (const float *restrict up, const float *restrict row,
     const float *restrict down, int x0, int x1, float *restrict m2,
@@ -173,8 +178,8 @@ row_grad1 (const float *restrict up, const float *restrict row,
   }
 }
 
-/* The same for 3 planar channel rows (u[k], c[k], d[k]): at each pixel the
- * gradient of the channel of largest squared magnitude (the first on ties). */
+/* The same for 3 planar channel rows: at each pixel the gradient of the
+ * channel of largest squared magnitude (the first one on ties). */
 static void
 row_grad3 (const float *restrict u0, const float *restrict u1,
     const float *restrict u2, const float *restrict c0,
@@ -205,8 +210,8 @@ row_grad3 (const float *restrict u0, const float *restrict u1,
   }
 }
 
-/* Pixel @x of a row of @width, with clamped neighbours, for the row ends:
- * @nch planar channel rows in u[], c[], d[]. */
+/* Pixel @x of a row of @width with clamped horizontal neighbours (for the
+ * two end pixels): @nch planar channel rows in u[], c[], d[]. */
 static void
 grad_edge (const float *const *u, const float *const *c,
     const float *const *d, int nch, int width, int x, float *m2,
@@ -239,28 +244,27 @@ deinterleave3 (const float *restrict src, int width, float *restrict p0,
   }
 }
 
-/* Bilinear votes of the magnitudes (square roots of @m2) of one pixel row
- * into the two cell rows @h0 and @h1 (of weights @wy0 and @wy1), histogram
- * planes @plane apart. h0 and h1, and the two cells of a pixel, coincide
- * when a vote is dropped (weight 0 at offset 0), hence no restrict there. */
+/* Bilinear votes of the magnitudes (square roots of @m2) of one pixel row:
+ * @h points at the upper-left cell of the row's cell pair in plane 0,
+ * planes are @plane apart and padded rows @pw apart; @wy0, @wy1 are the
+ * weights of the upper and lower cell rows. */
 static void
 row_vote (const float *restrict m2, const int32_t *restrict bin,
-    int32_t plane, const int32_t *restrict xoff, const float *restrict xw,
-    int width, float *h0, float *h1, float wy0, float wy1)
+    const int32_t *restrict xoff, const float *restrict xw, int width,
+    float *restrict h, int32_t plane, int32_t pw, float wy0, float wy1)
 {
   for (int x = 0; x < width; x++) {
+    float *p = h + xoff[x] + bin[x] * plane;
     const float m = sqrtf (m2[x]);
-    const int32_t o = bin[x] * plane;
-    const int32_t o0 = xoff[2 * x] + o, o1 = xoff[2 * x + 1] + o;
     const float v0 = m * xw[2 * x], v1 = m * xw[2 * x + 1];
-    h0[o0] += wy0 * v0;
-    h0[o1] += wy0 * v1;
-    h1[o0] += wy1 * v0;
-    h1[o1] += wy1 * v1;
+    p[0] += wy0 * v0;
+    p[1] += wy0 * v1;
+    p[pw] += wy1 * v0;
+    p[pw + 1] += wy1 * v1;
   }
 }
 
-/* -------------------------------------------------------- cell rows */
+/* -------------------------------------------------------------- cells */
 
 static inline float
 clip (float v)
@@ -268,40 +272,27 @@ clip (float v)
   return v < FHOG_TRUNC ? v : FHOG_TRUNC;
 }
 
-/* Features of cell row @r. @hist: planes of @ncells; @norm, @tex: 4 x @cols
- * temporaries. */
+/* Features of cell row @r: @h0 is the row's first cell in histogram plane 0
+ * (planes @plane apart), @na and @nb the block normalisers above and below
+ * it (the cell at column c lies in blocks c and c + 1 of both), @tex 4 x
+ * @cols temporaries, @out the row's first cell in output channel 0 (channels
+ * @ncells apart). */
 static void
-cell_row (const float *restrict hist, const float *restrict energy,
-    int rows, int cols, int r, float *restrict norm, float *restrict tex,
-    float *restrict out)
+cell_row (const float *restrict h0, size_t plane, const float *restrict na,
+    const float *restrict nb, int cols, float *restrict tex,
+    float *restrict out, size_t ncells)
 {
-  const size_t ncells = (size_t) rows * cols;
-  const float *e_r = energy + (size_t) r * cols;
-  const float *e_u = energy + (size_t) (r > 0 ? r - 1 : 0) * cols;
-  const float *e_d = energy + (size_t) (r < rows - 1 ? r + 1 : r) * cols;
-  float *restrict n0 = norm, *restrict n1 = norm + cols;
-  float *restrict n2 = norm + 2 * cols, *restrict n3 = norm + 3 * cols;
   float *restrict t0 = tex, *restrict t1 = tex + cols;
   float *restrict t2 = tex + 2 * cols, *restrict t3 = tex + 3 * cols;
 
-  /* The four 2x2 blocks containing the cell: up-left, up-right, down-left,
-   * down-right. */
-  for (int c = 0; c < cols; c++) {
-    const int cl = c > 0 ? c - 1 : 0, cr = c < cols - 1 ? c + 1 : c;
-    n0[c] = 1.0f / sqrtf (e_r[c] + e_r[cl] + e_u[c] + e_u[cl] + FHOG_EPS);
-    n1[c] = 1.0f / sqrtf (e_r[c] + e_r[cr] + e_u[c] + e_u[cr] + FHOG_EPS);
-    n2[c] = 1.0f / sqrtf (e_r[c] + e_r[cl] + e_d[c] + e_d[cl] + FHOG_EPS);
-    n3[c] = 1.0f / sqrtf (e_r[c] + e_r[cr] + e_d[c] + e_d[cr] + FHOG_EPS);
+  for (int c = 0; c < cols; c++)
     t0[c] = t1[c] = t2[c] = t3[c] = 0.0f;
-  }
-
-  const size_t first = (size_t) r * cols;
   for (int b = 0; b < NSENS; b++) {
-    const float *restrict h = hist + b * ncells + first;
-    float *restrict o = out + b * ncells + first;
+    const float *restrict h = h0 + b * plane;
+    float *restrict o = out + b * ncells;
     for (int c = 0; c < cols; c++) {
-      const float a0 = clip (h[c] * n0[c]), a1 = clip (h[c] * n1[c]);
-      const float a2 = clip (h[c] * n2[c]), a3 = clip (h[c] * n3[c]);
+      const float a0 = clip (h[c] * na[c]), a1 = clip (h[c] * na[c + 1]);
+      const float a2 = clip (h[c] * nb[c]), a3 = clip (h[c] * nb[c + 1]);
       o[c] = 0.5f * (a0 + a1 + a2 + a3);
       t0[c] += a0;
       t1[c] += a1;
@@ -310,17 +301,17 @@ cell_row (const float *restrict hist, const float *restrict energy,
     }
   }
   for (int b = 0; b < NINSENS; b++) {
-    const float *restrict h = hist + b * ncells + first;
-    const float *restrict hh = hist + (b + NINSENS) * ncells + first;
-    float *restrict o = out + (NSENS + b) * ncells + first;
+    const float *restrict h = h0 + b * plane;
+    const float *restrict hh = h0 + (b + NINSENS) * plane;
+    float *restrict o = out + (NSENS + b) * ncells;
     for (int c = 0; c < cols; c++) {
       const float v = h[c] + hh[c];
-      const float a0 = clip (v * n0[c]), a1 = clip (v * n1[c]);
-      const float a2 = clip (v * n2[c]), a3 = clip (v * n3[c]);
+      const float a0 = clip (v * na[c]), a1 = clip (v * na[c + 1]);
+      const float a2 = clip (v * nb[c]), a3 = clip (v * nb[c + 1]);
       o[c] = 0.5f * (a0 + a1 + a2 + a3);
     }
   }
-  float *restrict o = out + (NSENS + NINSENS) * ncells + first;
+  float *restrict o = out + (NSENS + NINSENS) * ncells;
   for (int c = 0; c < cols; c++) {
     o[c] = FHOG_TEXTURE * t0[c];
     o[ncells + c] = FHOG_TEXTURE * t1[c];
@@ -341,9 +332,11 @@ mcvt_fhog (const float *image, int width, int height, int channels,
   const int cols = width / cell_size;
   if (rows == 0 || cols == 0)
     return;
-  const int ncells = rows * cols;
   const int nch = channels == 3 ? 3 : 1;
   const size_t stride = (size_t) width * (size_t) channels;
+  const int pw = cols + 2;                       /* padded row */
+  const int plane = (rows + 2) * pw;             /* padded plane */
+  const size_t ncells = (size_t) rows * (size_t) cols;
 
   Layout l;
   layout (width, height, cell_size, &l);
@@ -351,7 +344,8 @@ mcvt_fhog (const float *image, int width, int height, int channels,
 #define AT(type, field) ((type *) (void *) (base + l.field))
   float *hist = AT (float, hist);
   float *energy = AT (float, energy);
-  float *norm = AT (float, norm), *tex = AT (float, tex);
+  float *norm = AT (float, norm);
+  float *tex = AT (float, tex);
   float *ring = AT (float, ring);
   float *m2 = AT (float, m2);
   int32_t *bin = AT (int32_t, bin);
@@ -359,23 +353,14 @@ mcvt_fhog (const float *image, int width, int height, int channels,
   float *xw = AT (float, xw), *yw = AT (float, yw);
 #undef AT
 
-  for (int i = 0; i < ncells * NSENS; i++)
+  for (int i = 0; i < NSENS * plane; i++)
     hist[i] = 0.0f;
-  axis_weights (width, cell_size, cols, 1, xoff, xw);
-  axis_weights (height, cell_size, rows, cols, yoff, yw);
-
-  /* Pixel columns and rows whose votes all fall off the grid (at the right
-   * and bottom) need no gradient. */
-  int x_end = width;
-  while (x_end > 0 && xw[2 * x_end - 2] == 0.0f && xw[2 * x_end - 1] == 0.0f)
-    x_end--;
-  int y_end = height;
-  while (y_end > 0 && yw[2 * y_end - 2] == 0.0f && yw[2 * y_end - 1] == 0.0f)
-    y_end--;
+  const int x_end = axis_weights (width, cell_size, cols, 1, xoff, xw);
+  const int y_end = axis_weights (height, cell_size, rows, pw, yoff, yw);
 
   /* 1 + 2: gradients and bilinear votes, one pixel row at a time. A colour
-   * image is split into planar channel rows first, through a ring of the
-   * three rows y - 1, y, y + 1 (slot = row % 3), each row split once. */
+   * image is first split into planar channel rows, through a ring holding
+   * the rows y - 1, y, y + 1 (slot = row % 3), each row split once. */
   if (nch == 3) {
     deinterleave3 (image, width, ring, ring + width, ring + 2 * width);
     if (height > 1)
@@ -387,10 +372,11 @@ mcvt_fhog (const float *image, int width, int height, int channels,
     const int yu = y > 0 ? y - 1 : 0, yd = y < height - 1 ? y + 1 : y;
     const float *u[3], *c[3], *d[3];
     if (nch == 3) {
-      float *next = ring + (size_t) (yd % 3) * 3 * width;
-      if (yd > 1 && yd == y + 1)
+      if (yd > 1 && yd == y + 1) {
+        float *next = ring + (size_t) (yd % 3) * 3 * width;
         deinterleave3 (image + (size_t) yd * stride, width, next,
             next + width, next + 2 * width);
+      }
       for (int k = 0; k < 3; k++) {
         u[k] = ring + (size_t) ((yu % 3) * 3 + k) * width;
         c[k] = ring + (size_t) ((y % 3) * 3 + k) * width;
@@ -412,22 +398,43 @@ mcvt_fhog (const float *image, int width, int height, int channels,
     }
     if (x_end == width && width > 1)
       grad_edge (u, c, d, nch, width, width - 1, m2, bin);
-    row_vote (m2, bin, ncells, xoff, xw, x_end, hist + yoff[2 * y],
-        hist + yoff[2 * y + 1], yw[2 * y], yw[2 * y + 1]);
+    row_vote (m2, bin, xoff, xw, x_end, hist + yoff[y], plane, pw,
+        yw[2 * y], yw[2 * y + 1]);
   }
 
-  /* 3: energies of the contrast-insensitive histograms, then the features
-   * one cell row at a time. */
-  for (int i = 0; i < ncells; i++)
+  /* 3a: cell energies (over the padded planes: the padding is overwritten
+   * next), then the padding made a copy of the border cells. */
+  for (int i = 0; i < plane; i++)
     energy[i] = 0.0f;
   for (int b = 0; b < NINSENS; b++) {
-    const float *restrict h = hist + (size_t) b * ncells;
-    const float *restrict hh = hist + (size_t) (b + NINSENS) * ncells;
-    for (int i = 0; i < ncells; i++) {
+    const float *restrict h = hist + (size_t) b * plane;
+    const float *restrict hh = hist + (size_t) (b + NINSENS) * plane;
+    for (int i = 0; i < plane; i++) {
       const float s = h[i] + hh[i];
       energy[i] += s * s;
     }
   }
+  for (int r = 1; r <= rows; r++) {
+    energy[r * pw] = energy[r * pw + 1];
+    energy[r * pw + cols + 1] = energy[r * pw + cols];
+  }
+  for (int i = 0; i < pw; i++) {
+    energy[i] = energy[pw + i];
+    energy[(rows + 1) * pw + i] = energy[rows * pw + i];
+  }
+
+  /* 3b: block normalisers; block (i, j) covers padded cells (i..i+1,
+   * j..j+1), i.e. grid cells (i-1..i, j-1..j). */
+  for (int i = 0; i <= rows; i++) {
+    const float *e0 = energy + (size_t) i * pw, *e1 = e0 + pw;
+    float *n = norm + (size_t) i * (cols + 1);
+    for (int j = 0; j <= cols; j++)
+      n[j] = 1.0f / sqrtf (e0[j] + e0[j + 1] + e1[j] + e1[j + 1] + FHOG_EPS);
+  }
+
+  /* 3c: features, one cell row at a time. */
   for (int r = 0; r < rows; r++)
-    cell_row (hist, energy, rows, cols, r, norm, tex, out);
+    cell_row (hist + (size_t) (r + 1) * pw + 1, (size_t) plane,
+        norm + (size_t) r * (cols + 1), norm + (size_t) (r + 1) * (cols + 1),
+        cols, tex, out + (size_t) r * cols, ncells);
 }

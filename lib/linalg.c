@@ -71,7 +71,9 @@ mcvt_symmetric_eigen (double *a, int n, double *values, double *vectors)
   scale += off_diagonal_norm (a, n);
 
   for (int sweep = 0; sweep < 50; sweep++) {
-    if (off_diagonal_norm (a, n) <= 1e-24 * scale)
+    /* Off-diagonal energy 1e-20 of the total: eigenvalues to ~1e-10 relative,
+     * far past what a PCA basis of float features needs. */
+    if (off_diagonal_norm (a, n) <= 1e-20 * scale)
       break;
     for (int p = 0; p < n - 1; p++) {
       for (int q = p + 1; q < n; q++) {
@@ -91,30 +93,30 @@ mcvt_symmetric_eigen (double *a, int n, double *values, double *vectors)
   sort_descending (values, vectors, n);
 }
 
-static double
-dot (const double *a, const double *b, int n)
+static float
+dot (const float *a, const float *b, int n)
 {
-  double sum = 0.0;
+  float sum = 0.f;
   for (int i = 0; i < n; i++)
     sum += a[i] * b[i];
   return sum;
 }
 
 void
-mcvt_orthonormalise (double *a, int count, int length)
+mcvt_orthonormalise (float *a, int count, int length)
 {
   for (int j = 0; j < count; j++) {
-    double *v = a + (size_t) j * length;
-    double original = dot (v, v, length), norm;
+    float *v = a + (size_t) j * length;
+    float original = dot (v, v, length), norm;
     for (int i = 0; i < j; i++) {
-      const double *q = a + (size_t) i * length;
-      double d = dot (q, v, length);
+      const float *q = a + (size_t) i * length;
+      float d = dot (q, v, length);
       for (int k = 0; k < length; k++)
         v[k] -= d * q[k];
     }
     norm = dot (v, v, length);
     /* What is left of a dependent vector is rounding noise: drop it. */
-    double inv = norm > 1e-20 * original && norm > 0 ? 1.0 / sqrt (norm) : 0.0;
+    float inv = norm > 1e-10f * original && norm > 0 ? 1.f / sqrtf (norm) : 0.f;
     for (int k = 0; k < length; k++)
       v[k] *= inv;
   }

@@ -5,16 +5,16 @@
 #define MCVT_LINALG_H
 
 /* Eigen-decomposition of the symmetric n x n row-major matrix @a by cyclic
- * Jacobi rotations (deterministic, exact to double precision for the n <= 31
+ * Jacobi rotations (deterministic; eigenvalues to about 1e-10 relative for the n <= 31
  * used here). @a is overwritten. @values receives the eigenvalues in
  * descending order, @vectors (n x n, row-major) the matching unit
  * eigenvectors as columns. */
 void mcvt_symmetric_eigen (double *a, int n, double *values, double *vectors);
 
-/* Orthonormalises the @count vectors of @length doubles stored one after
+/* Orthonormalises the @count vectors of @length floats stored one after
  * the other in @a, in place, by modified Gram-Schmidt (the Q of a thin QR of
  * the matrix whose columns they are). A vector that is (numerically) in the
  * span of the ones before it becomes zero. */
-void mcvt_orthonormalise (double *a, int count, int length);
+void mcvt_orthonormalise (float *a, int count, int length);
 
 #endif

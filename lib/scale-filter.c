@@ -74,24 +74,23 @@ mcvt_scale_filter_init (McvtScaleFilter *f, const McvtParams *p,
   f->label_spectrum = malloc (sizeof (double complex) * s);
   f->dft = malloc (sizeof (double complex) * s * s);
   f->idft = malloc (sizeof (double complex) * f->n_interp * f->n_interp);
-  f->appearance = malloc (sizeof (double) * f->dims * s);
-  f->basis = malloc (sizeof (double) * f->dims * s);
-  f->sample = malloc (sizeof (double) * f->dims * s);
-  f->basis_den = malloc (sizeof (double) * f->dims * s);
+  f->appearance = malloc (sizeof (float) * f->dims * s);
+  f->basis = malloc (sizeof (float) * f->dims * s);
+  f->sample = malloc (sizeof (float) * f->dims * s);
+  f->basis_den = malloc (sizeof (float) * f->dims * s);
   f->projected = malloc (sizeof (double) * s * s);
   f->spectrum = malloc (sizeof (double complex) * s * s);
   f->interp = malloc (sizeof (double complex) * f->n_interp);
   f->numerator = malloc (sizeof (double complex) * s * s);
   f->denominator = malloc (sizeof (double) * s);
   f->patch = malloc (sizeof (float) * 3 * f->model_width * f->model_height);
-  f->features = malloc (sizeof (float) * f->dims);
   f->patch_scratch = malloc (mcvt_sample_patch_scratch_size (f->model_width, f->model_height));
   f->fhog_scratch = malloc (mcvt_fhog_scratch_size (f->model_width, f->model_height, f->cell));
   if (!f->size_factors || !f->interp_factors || !f->window || !f->label_spectrum
       || !f->dft || !f->idft
       || !f->appearance || !f->basis || !f->sample || !f->basis_den
       || !f->projected || !f->spectrum || !f->interp
-      || !f->numerator || !f->denominator || !f->patch || !f->features
+      || !f->numerator || !f->denominator || !f->patch
       || !f->patch_scratch || !f->fhog_scratch) {
     mcvt_scale_filter_clear (f);
     return mcvt_set_error (error, MCVT_ERROR_NO_MEMORY, "out of memory for the scale filter");
@@ -119,7 +118,6 @@ mcvt_scale_filter_clear (McvtScaleFilter *f)
   free (f->numerator);
   free (f->denominator);
   free (f->patch);
-  free (f->features);
   free (f->patch_scratch);
   free (f->fhog_scratch);
   memset (f, 0, sizeof *f);
@@ -139,25 +137,23 @@ sample_pyramid (McvtScaleFilter *f, const McvtImage *image, double cx,
     mcvt_sample_patch (image, cx, cy, w, h, f->model_width, f->model_height,
         f->patch, f->patch_scratch);
     mcvt_fhog (f->patch, f->model_width, f->model_height, 3, f->cell,
-        f->features, f->fhog_scratch);
-    for (int d = 0; d < f->dims; d++)
-      f->sample[(size_t) k * f->dims + d] = f->features[d];
+        f->sample + (size_t) k * f->dims, f->fhog_scratch);
   }
 }
 
 /* projected[c][k] = <basis_c, x_k> * window[k], then its DFT along k. */
 static void
-project_and_transform (const McvtScaleFilter *f, const double *basis,
-    const double *x, double complex *spectrum)
+project_and_transform (const McvtScaleFilter *f, const float *basis,
+    const float *x, double complex *spectrum)
 {
   int s = f->n_scales, dims = f->dims;
   double *z = f->projected;
 
   for (int c = 0; c < s; c++) {
-    const double *b = basis + (size_t) c * dims;
+    const float *b = basis + (size_t) c * dims;
     for (int k = 0; k < s; k++) {
-      const double *xk = x + (size_t) k * dims;
-      double sum = 0.0;
+      const float *xk = x + (size_t) k * dims;
+      float sum = 0.f;
       for (int d = 0; d < dims; d++)
         sum += b[d] * xk[d];
       z[c * s + k] = sum * f->window[k];
@@ -178,23 +174,23 @@ mcvt_scale_filter_train (McvtScaleFilter *f, const McvtImage *image,
 {
   int s = f->n_scales;
   size_t total = (size_t) f->dims * s;
-  double lr = f->trained ? learning_rate : 1.0;
+  float lr = f->trained ? (float) learning_rate : 1.f;
   double complex *xsf = f->spectrum;
 
   sample_pyramid (f, image, cx, cy, width, height);
   for (size_t k = 0; k < total; k++)
-    f->appearance[k] = f->trained ? (1 - lr) * f->appearance[k] + lr * f->sample[k]
+    f->appearance[k] = f->trained ? (1.f - lr) * f->appearance[k] + lr * f->sample[k]
         : f->sample[k];
 
   /* Numerator on the basis of the running appearance (fDSST's scale_basis). */
-  memcpy (f->basis, f->appearance, sizeof (double) * total);
+  memcpy (f->basis, f->appearance, sizeof (float) * total);
   mcvt_orthonormalise (f->basis, s, f->dims);
   project_and_transform (f, f->basis, f->appearance, xsf);
   for (int i = 0; i < s * s; i++)
     f->numerator[i] = f->label_spectrum[i % s] * conj (xsf[i]);
 
   /* Denominator on the basis of the new sample alone (scale_basis_den). */
-  memcpy (f->basis_den, f->sample, sizeof (double) * total);
+  memcpy (f->basis_den, f->sample, sizeof (float) * total);
   mcvt_orthonormalise (f->basis_den, s, f->dims);
   project_and_transform (f, f->basis_den, f->sample, xsf);
   for (int u = 0; u < s; u++) {

@@ -24,10 +24,10 @@ typedef struct {
   double complex *idft;            /* n_interp x n_interp: exp(2 pi i u j / n_interp) */
 
   /* n_scales vectors of dims values each, one after the other */
-  double *appearance;              /* running mean of the samples */
-  double *basis;                   /* orthonormal basis of the appearance */
-  double *sample;                  /* this frame's pyramid */
-  double *basis_den;               /* orthonormal basis of the sample */
+  float *appearance;               /* running mean of the samples */
+  float *basis;                    /* orthonormal basis of the appearance */
+  float *sample;                   /* this frame's pyramid */
+  float *basis_den;                /* orthonormal basis of the sample */
   double *projected;               /* n_scales x n_scales */
   double complex *spectrum;        /* n_scales x n_scales */
   double complex *interp;          /* n_interp */
@@ -35,7 +35,6 @@ typedef struct {
   double *denominator;             /* n_scales */
 
   float *patch;                    /* model_height x model_width x 3 */
-  float *features;                 /* dims: one sample's fHOG */
   void *patch_scratch, *fhog_scratch;
 } McvtScaleFilter;
 

@@ -179,7 +179,7 @@ test_linalg (void)
 
   /* Three vectors, the third the sum of the first two: two orthonormal
    * vectors and a zero one. */
-  double v[3 * 5] = { 1, 2, 0, 1, 0, 0, 1, 1, 0, 3, 1, 3, 1, 1, 3 };
+  float v[3 * 5] = { 1, 2, 0, 1, 0, 0, 1, 1, 0, 3, 1, 3, 1, 1, 3 };
   mcvt_orthonormalise (v, 3, 5);
   double d01 = 0, n0 = 0, n1 = 0, n2 = 0;
   for (int k = 0; k < 5; k++) {
@@ -188,10 +188,10 @@ test_linalg (void)
     n1 += v[5 + k] * v[5 + k];
     n2 += v[10 + k] * v[10 + k];
   }
-  CHECK_NEAR (d01, 0, 1e-12);
-  CHECK_NEAR (n0, 1, 1e-12);
-  CHECK_NEAR (n1, 1, 1e-12);
-  CHECK_NEAR (n2, 0, 1e-12);
+  CHECK_NEAR (d01, 0, 1e-6);
+  CHECK_NEAR (n0, 1, 1e-6);
+  CHECK_NEAR (n1, 1, 1e-6);
+  CHECK_NEAR (n2, 0, 1e-6);
 }
 
 int
