@@ -123,12 +123,15 @@ static int
 axis_weights (int n, int cell_size, int ncells, int32_t stride,
     int32_t *off, float *wt)
 {
-  const double inv = 1.0 / cell_size;
+  /* In cell units the pixel sits at u = (2 i + 1 - cell_size) / (2 cell_size)
+   * past the centre of cell 0: c0 = floor (u) in integers, f = u - c0. */
+  const int den = 2 * cell_size;
+  const float inv = 1.0f / (float) den;
   int end = n;
   for (int i = 0; i < n; i++) {
-    const double u = (i + 0.5) * inv - 0.5;
-    const int c0 = (int) floor (u);
-    const float f = (float) (u - c0);
+    const int num = 2 * i + 1 - cell_size;
+    const int c0 = num >= 0 ? num / den : -((-num + den - 1) / den);
+    const float f = (float) (num - c0 * den) * inv;
     if (c0 >= ncells && end == n)
       end = i;
     off[i] = (c0 + 1) * stride;
@@ -326,13 +329,14 @@ void
 mcvt_fhog (const float *image, int width, int height, int channels,
     int cell_size, float *out, void *scratch)
 {
-  if (width <= 0 || height <= 0 || cell_size <= 0)
+  if (width <= 0 || height <= 0 || cell_size <= 0
+      || (channels != 1 && channels != 3))
     return;
   const int rows = height / cell_size;
   const int cols = width / cell_size;
   if (rows == 0 || cols == 0)
     return;
-  const int nch = channels == 3 ? 3 : 1;
+  const int nch = channels;
   const size_t stride = (size_t) width * (size_t) channels;
   const int pw = cols + 2;                       /* padded row */
   const int plane = (rows + 2) * pw;             /* padded plane */

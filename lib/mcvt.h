@@ -100,6 +100,18 @@ typedef enum {
   MCVT_GATE_FAIL = 1,
 } McvtGateVerdict;
 
+/* How the cue responses are normalised before their softmax product. */
+typedef enum {
+  /* Each response rescaled to mean 0 and peak 1 first, so that no cue
+   * outweighs the others by the range of its response (the default:
+   * docs/design.md has the measurement). */
+  MCVT_FUSION_RANGE_SOFTMAX,
+  /* The softmax of the raw responses, as the paper and the reference code
+   * write it; the fused arg-max is then that of their sum, and the cue with
+   * the widest range (gray and CN here, the weaker cues) dominates. */
+  MCVT_FUSION_SOFTMAX,
+} McvtFusion;
+
 /* --------------------------------------------------------------- parameters */
 
 typedef struct {
@@ -121,6 +133,8 @@ typedef struct {
   double scale_step;           /* 1.02 */
   double scale_sigma_factor;   /* 1/16 */
   double scale_model_max_area; /* 512 */
+
+  McvtFusion fusion;           /* MCVT_FUSION_RANGE_SOFTMAX */
 
   /* ISLR gate: fails when all three ISLRs < g1, two < g2, or one < g3 (dB) */
   McvtIslrForm islr_form;

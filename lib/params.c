@@ -32,6 +32,7 @@ mcvt_params_init (McvtParams *p)
   p->scale_sigma_factor = 1.0 / 16.0;
   p->scale_model_max_area = 512.0;
 
+  p->fusion = MCVT_FUSION_RANGE_SOFTMAX;
   p->islr_form = MCVT_ISLR_2D;
   p->gate_g1 = 0.8;
   p->gate_g2 = 0.5;

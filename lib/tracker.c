@@ -394,7 +394,8 @@ static void
 fuse_and_move (McvtTracker *t, const McvtImage *im, McvtResult *result)
 {
   size_t n = (size_t) t->patch_width * t->patch_height;
-  size_t best = mcvt_fuse ((const float *const *) t->responses, t->n_cues, n, t->fused);
+  size_t best = mcvt_fuse ((const float *const *) t->responses, t->n_cues, n,
+      t->params.fusion, t->fused);
   int row = (int) (best / t->patch_width), col = (int) (best % t->patch_width);
   double step = t->patch_step * t->scale;
 

@@ -126,7 +126,7 @@ test_fusion (void)
     total += sa[i];
   CHECK_NEAR (total, 1.0, 1e-5);
 
-  size_t best = mcvt_fuse (maps, 3, N, fused);
+  size_t best = mcvt_fuse (maps, 3, N, MCVT_FUSION_SOFTMAX, fused);
   size_t direct_best = 0;
   for (int i = 0; i < N; i++) {
     double product = (double) sa[i] * sb[i] * sc[i];
@@ -137,7 +137,7 @@ test_fusion (void)
   CHECK (best == direct_best);
 
   /* One map alone fuses to its softmax, peaked where the map is. */
-  best = mcvt_fuse (maps, 1, N, fused);
+  best = mcvt_fuse (maps, 1, N, MCVT_FUSION_SOFTMAX, fused);
   size_t a_best = 0;
   for (int i = 0; i < N; i++) {
     CHECK_NEAR (fused[i], sa[i], 1e-6);
@@ -145,6 +145,26 @@ test_fusion (void)
       a_best = i;
   }
   CHECK (best == a_best);
+
+  /* Range normalisation: a map scaled and shifted fuses like the original,
+   * and one map alone keeps its arg-max. */
+  float b_scaled[N];
+  const float *scaled_maps[3] = { a, b_scaled, c };
+  float fused_scaled[N];
+  for (int i = 0; i < N; i++)
+    b_scaled[i] = 7.f * b[i] - 3.f;
+  CHECK (mcvt_fuse (maps, 3, N, MCVT_FUSION_RANGE_SOFTMAX, fused)
+      == mcvt_fuse (scaled_maps, 3, N, MCVT_FUSION_RANGE_SOFTMAX, fused_scaled));
+  for (int i = 0; i < N; i++)
+    CHECK_NEAR (fused_scaled[i], fused[i], 1e-5 * fused[i]);
+  CHECK (mcvt_fuse (maps, 1, N, MCVT_FUSION_RANGE_SOFTMAX, fused) == a_best);
+  /* ... whereas the raw softmax lets the widest map decide: a map with
+   * seven times the range of the others wins its peak. */
+  float wide[N];
+  const float *raw_maps[2] = { a, wide };
+  for (int i = 0; i < N; i++)
+    wide[i] = 7.f * b[i];            /* peaks at the last index */
+  CHECK (mcvt_fuse (raw_maps, 2, N, MCVT_FUSION_SOFTMAX, fused) == N - 1);
 }
 
 int

@@ -462,6 +462,8 @@ test_reference (void)
   const struct { int w, h, ch, cs; } cases[] = {
     { 37, 29, 1, 4 }, { 37, 29, 3, 4 }, { 50, 50, 3, 6 }, { 8, 8, 1, 4 },
     { 9, 13, 3, 3 }, { 21, 17, 1, 5 }, { 6, 5, 3, 1 }, { 64, 48, 3, 8 },
+    /* remainders past the last cell centre: those pixels' votes drop */
+    { 39, 31, 3, 4 }, { 47, 45, 1, 8 }, { 2, 2, 1, 1 }, { 1, 1, 3, 1 },
   };
   for (size_t t = 0; t < sizeof cases / sizeof cases[0]; t++) {
     int w = cases[t].w, h = cases[t].h, ch = cases[t].ch, cs = cases[t].cs;

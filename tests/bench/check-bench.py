@@ -9,6 +9,10 @@ MODE is one of:
                   scores (recomputed here from the result files) and the PNGs
   reference       reference=<anchors> on wakeboard7 (and Deer, which has no
                   stored result and must be skipped)
+  reference-all   reference=<anchors> on all 123 UAV123@10fps sequences, made
+                  from annotations/ with empty placeholder frames (stored
+                  results need no pixels): the scores must be the published
+                  0.640 / 0.478 (frame-weighted) and 0.598 / 0.443 (mean)
   not-a-sequence  folders without img/ or without groundtruth_rect.txt
   short-gt        a ground truth with fewer lines than frames
   bad-line        a ground truth line that is not four numbers
@@ -249,6 +253,35 @@ def mode_reference(bench, shared, tmp):
           == read_boxes(os.path.join(anchors, "wakeboard7.txt")), "results/reference holds the stored boxes")
 
 
+def mode_reference_all(bench, shared, tmp):
+    anchors = os.path.join(shared, "anchors", "mcvt-reference", "UAV123_10fps")
+    annotations = os.path.join(shared, "data", "annotations", "UAV123_10fps")
+    tree = os.path.join(tmp, "UAV123_10fps")
+    n_frames = 0
+    names = sorted(f[:-4] for f in os.listdir(annotations) if f.endswith(".txt"))
+    for name in names:
+        lines = [l for l in open(os.path.join(annotations, name + ".txt")).read().splitlines() if l.strip()]
+        img = os.path.join(tree, name, "img")
+        os.makedirs(img)
+        for i in range(1, len(lines) + 1):
+            open(os.path.join(img, "%06d.jpg" % i), "w").close()
+        with open(os.path.join(tree, name, "groundtruth_rect.txt"), "w") as f:
+            f.write("\n".join(lines) + "\n")
+        n_frames += len(lines)
+    check(len(names) == 123, f"123 annotated sequences (found {len(names)})")
+
+    name = "reference=" + anchors
+    out_json = os.path.join(tmp, "bench.json")
+    proc = run(bench, ["--trackers", name, "--json", out_json, tree])
+    if not check(proc.returncode == 0, f"mcvt-bench exits 0 (got {proc.returncode})"):
+        return
+    overall = json.load(open(out_json))["trackers"][name]["overall"]
+    check(overall["frames"] == n_frames and overall["sequences"] == 123,
+          f"all {n_frames} frames of 123 sequences scored: {overall['frames']}, {overall['sequences']}")
+    for key, published in (("p20", 0.640), ("auc", 0.478), ("p20_seq_mean", 0.598), ("auc_seq_mean", 0.443)):
+        check(near(overall[key], published, 0.0005), f"{key} {overall[key]} rounds to the published {published}")
+
+
 def expect_error(bench, args, path_named, what):
     proc = run(bench, ["--trackers", "kcf"] + args)
     check(proc.returncode > 0, f"{what}: exit status {proc.returncode} is non-zero and not a signal")
@@ -306,6 +339,7 @@ def mode_bad_frame(bench, shared, tmp):
 MODES = {
     "run": mode_run,
     "reference": mode_reference,
+    "reference-all": mode_reference_all,
     "not-a-sequence": mode_not_a_sequence,
     "short-gt": mode_short_gt,
     "bad-line": mode_bad_line,

@@ -205,25 +205,42 @@ write_result_file (const char *dir, const BenchTrackerSpec *spec,
   return ok;
 }
 
-static char *
-plot_label (const BenchResults *results, const BenchTrackerSpec *spec, const BenchTotals *tot)
+/* One tracker's overall curves as the plots take them. */
+typedef struct {
+  char *label;  /* "reference (5/12 seq)" when it covers only some sequences */
+  double p20, auc;
+  double precision[BENCH_N_PRECISION_POINTS];
+  double success[BENCH_N_SUCCESS_POINTS];
+} PlotData;
+
+static void
+plot_data (const BenchResults *results, int t, PlotData *data)
 {
-  if (tot->sequences < (int) results->sequences->len)
-    return g_strdup_printf ("%s (%d/%u seq)", spec->label, tot->sequences,
+  const BenchTrackerSpec *spec = results->trackers->pdata[t];
+  BenchTotals tot;
+
+  bench_results_totals (results, t, &tot);
+  for (int p = 0; p < BENCH_N_PRECISION_POINTS; p++)
+    data->precision[p] = bench_curves_precision (&tot.curves, p);
+  for (int i = 0; i < BENCH_N_SUCCESS_POINTS; i++)
+    data->success[i] = bench_curves_success (&tot.curves, i);
+  data->p20 = bench_curves_p20 (&tot.curves);
+  data->auc = bench_curves_auc (&tot.curves);
+  if (tot.sequences < (int) results->sequences->len)
+    data->label = g_strdup_printf ("%s (%d/%u seq)", spec->label, tot.sequences,
         results->sequences->len);
-  return g_strdup (spec->label);
+  else
+    data->label = g_strdup (spec->label);
 }
 
 static bool
 write_plots (const char *dir, const BenchResults *results, GError **error)
 {
   int n = results->trackers->len;
-  BenchTotals *tot = g_new (BenchTotals, n);
+  PlotData *data = g_new0 (PlotData, n);
   BenchPlotCurve *precision = g_new (BenchPlotCurve, n);
   BenchPlotCurve *success = g_new (BenchPlotCurve, n);
-  double *values = g_new (double, (gsize) n * (BENCH_N_PRECISION_POINTS + BENCH_N_SUCCESS_POINTS));
   double x_precision[BENCH_N_PRECISION_POINTS], x_success[BENCH_N_SUCCESS_POINTS];
-  char **labels = g_new0 (char *, n + 1);
   int frames = 0;
 
   for (int p = 0; p < BENCH_N_PRECISION_POINTS; p++)
@@ -233,17 +250,11 @@ write_plots (const char *dir, const BenchResults *results, GError **error)
   for (guint s = 0; s < results->sequences->len; s++)
     frames += ((BenchSequence *) results->sequences->pdata[s])->frames->len;
 
+  /* The colour follows the --trackers order, so it is the same in both. */
   for (int t = 0; t < n; t++) {
-    double *yp = values + (gsize) t * (BENCH_N_PRECISION_POINTS + BENCH_N_SUCCESS_POINTS);
-    double *ys = yp + BENCH_N_PRECISION_POINTS;
-    bench_results_totals (results, t, &tot[t]);
-    for (int p = 0; p < BENCH_N_PRECISION_POINTS; p++)
-      yp[p] = bench_curves_precision (&tot[t].curves, p);
-    for (int i = 0; i < BENCH_N_SUCCESS_POINTS; i++)
-      ys[i] = bench_curves_success (&tot[t].curves, i);
-    labels[t] = plot_label (results, results->trackers->pdata[t], &tot[t]);
-    precision[t] = (BenchPlotCurve) { labels[t], bench_curves_p20 (&tot[t].curves), yp, t };
-    success[t] = (BenchPlotCurve) { labels[t], bench_curves_auc (&tot[t].curves), ys, t };
+    plot_data (results, t, &data[t]);
+    precision[t] = (BenchPlotCurve) { data[t].label, data[t].p20, data[t].precision, t };
+    success[t] = (BenchPlotCurve) { data[t].label, data[t].auc, data[t].success, t };
   }
 
   char *subtitle = g_strdup_printf ("%u sequences, %d frames", results->sequences->len, frames);
@@ -261,11 +272,11 @@ write_plots (const char *dir, const BenchResults *results, GError **error)
   g_free (precision_png);
   g_free (success_png);
   g_free (subtitle);
-  g_strfreev (labels);
-  g_free (values);
+  for (int t = 0; t < n; t++)
+    g_free (data[t].label);
+  g_free (data);
   g_free (success);
   g_free (precision);
-  g_free (tot);
   return ok;
 }
 

@@ -27,12 +27,13 @@ const cv::Scalar kGrey (110, 110, 110);
 const cv::Scalar kGrid (205, 205, 205);
 const cv::Scalar kWhite (255, 255, 255);
 
-// A ten-colour palette (BGR) that stays apart when printed or seen by the
-// colour-blind; beyond ten trackers the colours repeat with dashed lines.
+// Thirteen colours (BGR) that stay apart on screen and on paper; beyond
+// them the colours repeat with dashed lines.
 const cv::Scalar kPalette[] = {
   { 40, 39, 214 }, { 180, 119, 31 }, { 44, 160, 44 }, { 14, 127, 255 },
   { 189, 103, 148 }, { 75, 86, 140 }, { 194, 119, 227 }, { 0, 0, 0 },
-  { 34, 189, 188 }, { 207, 190, 23 },
+  { 34, 189, 188 }, { 207, 190, 23 }, { 112, 25, 25 }, { 128, 128, 0 },
+  { 180, 0, 180 },
 };
 constexpr int kPaletteSize = sizeof kPalette / sizeof kPalette[0];
 

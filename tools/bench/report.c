@@ -109,9 +109,10 @@ print_header (FILE *out, const BenchResults *results, const BenchReportContext *
     for (guint i = 0; i < seq->truth->len; i++)
       scored += bench_box_is_scored (&g_array_index (seq->truth, BenchBox, i));
   }
-  fprintf (out, "mcvt-bench: %u sequences, %d frames (%d scored), %u trackers; "
+  guint n_seqs = results->sequences->len, n_trackers = results->trackers->len;
+  fprintf (out, "mcvt-bench: %u sequence%s, %d frames (%d scored), %u tracker%s; "
       "OpenCV %s on %d thread%s; peak memory %.1f MB; %.1f s\n\n",
-      results->sequences->len, frames, scored, results->trackers->len,
+      n_seqs, n_seqs == 1 ? "" : "s", frames, scored, n_trackers, n_trackers == 1 ? "" : "s",
       bench_opencv_version (), ctx->opencv_threads,
       ctx->opencv_threads == 1 ? "" : "s", ctx->peak_rss_mb, ctx->wall_s);
 }
@@ -149,53 +150,90 @@ print_overall (FILE *out, const BenchResults *results)
   fputc ('\n', out);
 }
 
-static void
-print_sequences (FILE *out, const BenchResults *results)
+/* Trackers per block of columns, so that wide tables wrap into blocks
+ * rather than into unreadable lines. */
+#define TABLE_WIDTH 132
+
+static int
+cell_width (const BenchResults *results, int at_least)
 {
-  int w = sequence_width (results);
-  char a[16], b[16], c[16];
+  return label_width (results, at_least - 2) + 2;
+}
 
-  fprintf (out, "Per sequence: P@20, AUC, fps\n%-*s %6s", w, "sequence", "frames");
-  for (guint t = 0; t < results->trackers->len; t++)
-    fprintf (out, "  %-*s", SEQUENCE_CELL_WIDTH - 2, tracker_at (results, t)->label);
-  fputc ('\n', out);
+static guint
+trackers_per_block (const BenchResults *results, int fixed, int cell)
+{
+  int n = (TABLE_WIDTH - fixed) / cell;
+  return MAX (1, n);
+}
 
-  for (guint s = 0; s < results->sequences->len; s++) {
-    const BenchSequence *seq = sequence_at (results, s);
-    fprintf (out, "%-*s %6u", w, seq->name, seq->frames->len);
-    for (guint t = 0; t < results->trackers->len; t++) {
-      const BenchCell *cell = bench_results_cell (results, t, s);
-      char cellbuf[64];
-      if (cell->run.skipped)
-        g_snprintf (cellbuf, sizeof cellbuf, "(no results)");
-      else
-        g_snprintf (cellbuf, sizeof cellbuf, "%s %s %6s",
-            fmt_score (a, bench_curves_p20 (&cell->curves)),
-            fmt_score (b, bench_curves_auc (&cell->curves)),
-            fmt_fps (c, bench_cell_fps (cell)));
-      fprintf (out, "  %-*s", SEQUENCE_CELL_WIDTH - 2, cellbuf);
-    }
-    fputc ('\n', out);
-  }
+/* Prints @line without the padding of its last cell. */
+static void
+put_line (FILE *out, GString *line)
+{
+  fputs (g_strchomp (line->str), out);
   fputc ('\n', out);
 }
 
 static void
-print_attributes (FILE *out, const BenchResults *results)
+print_sequence_block (FILE *out, const BenchResults *results, guint first,
+    guint last, int name_w, int cell_w)
+{
+  char a[16], b[16], c[16];
+
+  GString *line = g_string_new (NULL);
+
+  g_string_printf (line, "%-*s %6s", name_w, "sequence", "frames");
+  for (guint t = first; t < last; t++)
+    g_string_append_printf (line, "  %-*s", cell_w - 2, tracker_at (results, t)->label);
+  put_line (out, line);
+
+  for (guint s = 0; s < results->sequences->len; s++) {
+    const BenchSequence *seq = sequence_at (results, s);
+    g_string_printf (line, "%-*s %6u", name_w, seq->name, seq->frames->len);
+    for (guint t = first; t < last; t++) {
+      const BenchCell *cell = bench_results_cell (results, t, s);
+      char text[64];
+      if (cell->run.skipped)
+        g_snprintf (text, sizeof text, "(no results)");
+      else
+        g_snprintf (text, sizeof text, "%s %s %6s",
+            fmt_score (a, bench_curves_p20 (&cell->curves)),
+            fmt_score (b, bench_curves_auc (&cell->curves)),
+            fmt_fps (c, bench_cell_fps (cell)));
+      g_string_append_printf (line, "  %-*s", cell_w - 2, text);
+    }
+    put_line (out, line);
+  }
+  fputc ('\n', out);
+  g_string_free (line, TRUE);
+}
+
+static void
+print_sequences (FILE *out, const BenchResults *results)
+{
+  int name_w = sequence_width (results);
+  int cell_w = cell_width (results, SEQUENCE_CELL_WIDTH);
+  guint per_block = trackers_per_block (results, name_w + 7, cell_w);
+
+  fprintf (out, "Per sequence: P@20, AUC, fps\n");
+  for (guint first = 0; first < results->trackers->len; first += per_block)
+    print_sequence_block (out, results, first,
+        MIN (first + per_block, results->trackers->len), name_w, cell_w);
+}
+
+static void
+print_attribute_block (FILE *out, const BenchResults *results, guint first,
+    guint last, int name_w, int cell_w)
 {
   char a[16], b[16];
-  int w = 9;  /* "attribute" */
 
-  if (results->attributes->len == 0)
-    return;
-  for (guint i = 0; i < results->attributes->len; i++)
-    w = MAX (w, (int) strlen (results->attributes->pdata[i]));
+  GString *line = g_string_new (NULL);
 
-  fprintf (out, "Per attribute: P@20, AUC over the sequences flagged with it (attributes.txt)\n"
-      "%-*s %4s %6s", w, "attribute", "seqs", "frames");
-  for (guint t = 0; t < results->trackers->len; t++)
-    fprintf (out, "  %-*s", ATTRIBUTE_CELL_WIDTH - 2, tracker_at (results, t)->label);
-  fputc ('\n', out);
+  g_string_printf (line, "%-*s %4s %6s", name_w, "attribute", "seqs", "frames");
+  for (guint t = first; t < last; t++)
+    g_string_append_printf (line, "  %-*s", cell_w - 2, tracker_at (results, t)->label);
+  put_line (out, line);
 
   for (guint i = 0; i < results->attributes->len; i++) {
     const char *attribute = results->attributes->pdata[i];
@@ -207,19 +245,41 @@ print_attributes (FILE *out, const BenchResults *results)
         n_frames += seq->frames->len;
       }
     }
-    fprintf (out, "%-*s %4d %6d", w, attribute, n_seqs, n_frames);
-    for (guint t = 0; t < results->trackers->len; t++) {
+    g_string_printf (line, "%-*s %4d %6d", name_w, attribute, n_seqs, n_frames);
+    for (guint t = first; t < last; t++) {
       BenchCurves curves;
       int n;
-      char cellbuf[32];
+      char text[32];
       bench_results_attribute (results, t, attribute, &curves, &n);
-      g_snprintf (cellbuf, sizeof cellbuf, "%s %s", fmt_score (a, bench_curves_p20 (&curves)),
-          fmt_score (b, bench_curves_auc (&curves)));
-      fprintf (out, "  %-*s", ATTRIBUTE_CELL_WIDTH - 2, cellbuf);
+      if (curves.scored == 0)
+        g_snprintf (text, sizeof text, "-");
+      else
+        g_snprintf (text, sizeof text, "%s %s", fmt_score (a, bench_curves_p20 (&curves)),
+            fmt_score (b, bench_curves_auc (&curves)));
+      g_string_append_printf (line, "  %-*s", cell_w - 2, text);
     }
-    fputc ('\n', out);
+    put_line (out, line);
   }
   fputc ('\n', out);
+  g_string_free (line, TRUE);
+}
+
+static void
+print_attributes (FILE *out, const BenchResults *results)
+{
+  int name_w = (int) strlen ("attribute");
+  int cell_w = cell_width (results, ATTRIBUTE_CELL_WIDTH);
+
+  if (results->attributes->len == 0)
+    return;
+  for (guint i = 0; i < results->attributes->len; i++)
+    name_w = MAX (name_w, (int) strlen (results->attributes->pdata[i]));
+  guint per_block = trackers_per_block (results, name_w + 12, cell_w);
+
+  fprintf (out, "Per attribute: P@20, AUC over the sequences flagged with it (attributes.txt)\n");
+  for (guint first = 0; first < results->trackers->len; first += per_block)
+    print_attribute_block (out, results, first,
+        MIN (first + per_block, results->trackers->len), name_w, cell_w);
 }
 
 void

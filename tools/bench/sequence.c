@@ -59,19 +59,23 @@ is_frame_file (const char *name)
   return false;
 }
 
+static const char *
+file_name_of (const char *path)
+{
+  const char *slash = strrchr (path, G_DIR_SEPARATOR);
+  return slash ? slash + 1 : path;
+}
+
 /* By number, then by name, so 0002.jpg < 0010.jpg and names without a
  * number (-1 is made the largest) come last in name order. */
 static int
 compare_frames (gconstpointer a, gconstpointer b)
 {
-  const char *na = g_path_get_basename (*(const char *const *) a);
-  const char *nb = g_path_get_basename (*(const char *const *) b);
+  const char *na = file_name_of (*(const char *const *) a);
+  const char *nb = file_name_of (*(const char *const *) b);
   guint64 ka = (guint64) bench_frame_number (na);
   guint64 kb = (guint64) bench_frame_number (nb);
-  int order = ka < kb ? -1 : ka > kb ? 1 : strcmp (na, nb);
-  g_free ((char *) na);
-  g_free ((char *) nb);
-  return order;
+  return ka < kb ? -1 : ka > kb ? 1 : strcmp (na, nb);
 }
 
 static GPtrArray *
