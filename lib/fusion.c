@@ -76,6 +76,6 @@ mcvt_fuse (const float *const *maps, int n_maps, size_t n, McvtFusion fusion,
   /* The arg-max of the product is the arg-max of the summed log-responses,
    * found above on exact sums; the exponentials only give the values. */
   for (size_t i = 0; i < n; i++)
-    out[i] = (float) exp (out[i] - log_z);
+    out[i] = expf (out[i] - (float) log_z);
   return best;
 }

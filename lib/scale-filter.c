@@ -124,12 +124,18 @@ mcvt_scale_filter_clear (McvtScaleFilter *f)
 }
 
 /* Vector k of f->sample: fHOG of the target at size factor k, resized to the
- * model size. */
+ * model size. When the scale does not change, training samples the very
+ * pyramid detection just sampled (same frame, centre and size): it is kept. */
 static void
 sample_pyramid (McvtScaleFilter *f, const McvtImage *image, double cx,
-    double cy, double width, double height)
+    double cy, double width, double height, int reuse)
 {
   int s = f->n_scales;
+  double key[4] = { cx, cy, width, height };
+
+  if (reuse && memcmp (key, f->sample_key, sizeof key) == 0)
+    return;
+  memcpy (f->sample_key, key, sizeof key);
 
   for (int k = 0; k < s; k++) {
     double w = fmax (floor (width * f->size_factors[k]), 2.0);
@@ -177,7 +183,7 @@ mcvt_scale_filter_train (McvtScaleFilter *f, const McvtImage *image,
   float lr = f->trained ? (float) learning_rate : 1.f;
   double complex *xsf = f->spectrum;
 
-  sample_pyramid (f, image, cx, cy, width, height);
+  sample_pyramid (f, image, cx, cy, width, height, f->trained);
   for (size_t k = 0; k < total; k++)
     f->appearance[k] = f->trained ? (1.f - lr) * f->appearance[k] + lr * f->sample[k]
         : f->sample[k];
@@ -212,7 +218,7 @@ mcvt_scale_filter_detect (McvtScaleFilter *f, const McvtImage *image,
   int best = 0;
   double best_value = -INFINITY;
 
-  sample_pyramid (f, image, cx, cy, width, height);
+  sample_pyramid (f, image, cx, cy, width, height, 0);
   project_and_transform (f, f->basis, f->sample, xsf);
 
   /* The response spectrum, zero-padded to n_interp bins (Fourier

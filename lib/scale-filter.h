@@ -26,7 +26,8 @@ typedef struct {
   /* n_scales vectors of dims values each, one after the other */
   float *appearance;               /* running mean of the samples */
   float *basis;                    /* orthonormal basis of the appearance */
-  float *sample;                   /* this frame's pyramid */
+  float *sample;                   /* the last pyramid sampled ... */
+  double sample_key[4];            /* ... at this centre and size */
   float *basis_den;                /* orthonormal basis of the sample */
   double *projected;               /* n_scales x n_scales */
   double complex *spectrum;        /* n_scales x n_scales */
@@ -47,7 +48,9 @@ McvtStatus mcvt_scale_filter_init (McvtScaleFilter *filter,
 void mcvt_scale_filter_clear (McvtScaleFilter *filter);
 
 /* Learns the scale pyramid of @image around (@cx, @cy) for a target of
- * @width x @height frame pixels (rate 1 the first time). */
+ * @width x @height frame pixels (rate 1 the first time). Called on the frame
+ * of the last mcvt_scale_filter_detect() with the same centre and size (the
+ * scale did not change), it reuses the pyramid detect sampled. */
 void mcvt_scale_filter_train (McvtScaleFilter *filter, const McvtImage *image,
     double cx, double cy, double width, double height, double learning_rate);
 

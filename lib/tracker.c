@@ -45,7 +45,8 @@ struct _McvtTracker {
   int n_cues;
   McvtCue cues[MCVT_N_CUES];
   McvtTranslationFilter filters[MCVT_N_CUES];
-  float *features[MCVT_N_CUES];    /* dims x rows x cols per cue */
+  float *features[MCVT_N_CUES];    /* dims x rows x cols per cue ... */
+  double features_key[3];          /* ... sampled at this centre and scale */
   float *responses[MCVT_N_CUES];   /* patch_height x patch_width per cue */
   McvtScaleFilter scale_filter;
 
@@ -322,12 +323,19 @@ alloc_buffers (McvtTracker *t, McvtError *error)
 /* -------------------------------------------------------------- per frame */
 
 /* Samples the search patch at the current centre and scale and computes the
- * features of every enabled cue. */
+ * features of every enabled cue. When the target neither moved nor changed
+ * size, training would sample what detection just sampled in the same frame:
+ * @reuse keeps those features. */
 static void
-extract_features (McvtTracker *t, const McvtImage *im)
+extract_features (McvtTracker *t, const McvtImage *im, int reuse)
 {
   int cell = t->params.cell_size;
   double extent = t->patch_step * t->scale;
+  double key[3] = { t->cx, t->cy, t->scale };
+
+  if (reuse && memcmp (key, t->features_key, sizeof key) == 0)
+    return;
+  memcpy (t->features_key, key, sizeof key);
 
   mcvt_sample_patch (im, t->cx, t->cy, t->patch_width * extent,
       t->patch_height * extent, t->patch_width, t->patch_height, t->patch,
@@ -354,7 +362,7 @@ extract_features (McvtTracker *t, const McvtImage *im)
 static void
 train (McvtTracker *t, const McvtImage *im, double learning_rate)
 {
-  extract_features (t, im);
+  extract_features (t, im, t->initialised);
   for (int k = 0; k < t->n_cues; k++)
     mcvt_translation_filter_train (&t->filters[k], t->features[k], t->window,
         t->label_spectrum, learning_rate);
@@ -459,7 +467,7 @@ mcvt_tracker_track (McvtTracker *t, const McvtImage *im, McvtResult *result,
   for (int c = 0; c < MCVT_N_CUES; c++)
     result->peak[c] = result->islr[c] = NAN;
 
-  extract_features (t, im);
+  extract_features (t, im, 0);
   respond (t, result);
   fuse_and_move (t, im, result);
   for (int k = 0; k < t->n_cues; k++)
