@@ -15,6 +15,7 @@ lib_sources = files(
   'patch.c',
   'response.c',
   'scale-filter.c',
+  'siamese.cpp',
   'tracker.c',
   'translation-filter.c',
 )
@@ -25,19 +26,21 @@ lib_c_args = ['-DMCVT_ASSETS_DIR="' + assets_dir + '"']
 # still gives the same result on every run.
 lib_c_args += cc.get_supported_arguments(['-fassociative-math', '-fno-signed-zeros',
   '-fno-trapping-math'])
+lib_cpp_args = ['-DMCVT_ASSETS_DIR="' + assets_dir + '"']
 
 mcvt_internal = static_library('mcvt-internal', lib_sources,
   c_args : lib_c_args,
-  dependencies : [fftw_dep, thread_dep, m_dep],
+  cpp_args : lib_cpp_args,
+  dependencies : [fftw_dep, thread_dep, m_dep, opencv['core'], opencv['dnn']],
   pic : true)
 
 mcvt_internal_dep = declare_dependency(link_with : mcvt_internal,
   include_directories : include_directories('.'),
-  dependencies : [fftw_dep, thread_dep, m_dep])
+  dependencies : [fftw_dep, thread_dep, m_dep, opencv['core'], opencv['dnn']])
 
 libmcvt = library('mcvt', link_whole : mcvt_internal,
   version : meson.project_version(),
-  dependencies : [fftw_dep, thread_dep, m_dep],
+  dependencies : [fftw_dep, thread_dep, m_dep, opencv['core'], opencv['dnn']],
   install : true)
 
 mcvt_dep = declare_dependency(link_with : libmcvt,

@@ -9,6 +9,7 @@ unit_tests = {
   'features' : ['test-features.c'],
   'fhog' : ['test-fhog.c'],
   'filter' : ['test-filter.c'],
+  'siamese' : ['test-siamese.c'],
   'tracker' : ['test-tracker.c'],
 }
 

@@ -7,6 +7,11 @@ MODE is one of:
   run             mcvt-cf and kcf on wakeboard7 and Deer with --json, --results
                   and --plots; checks the result files, the JSON schema, the
                   scores (recomputed here from the result files) and the PNGs
+  memory          mcvt-cf alone on wakeboard7 (1280x720): peak_rss_mb is in the
+                  JSON (printed, not judged), mcvt-bench-opencv.so was not
+                  loaded, and mcvt-bench itself links no OpenCV library
+  no-module       MCVT_BENCH_MODULE pointing nowhere: kcf and --plots fail
+                  naming the path, before tracking; mcvt-cf alone still runs
   reference       reference=<anchors> on wakeboard7 (and Deer, which has no
                   stored result and must be skipped)
   reference-all   reference=<anchors> on all 123 UAV123@10fps sequences, made
@@ -16,9 +21,10 @@ MODE is one of:
   not-a-sequence  folders without img/ or without groundtruth_rect.txt
   short-gt        a ground truth with fewer lines than frames
   bad-line        a ground truth line that is not four numbers
-  bad-frame       a frame that is not an image
+  bad-frame       frames that are not JPEG images, a truncated JPEG, and a PNG
+                  frame file; a JPEG with a harmless warning must run, noted
 The error modes expect a non-zero exit that is not a signal, and a message
-naming the offending path. No timing is checked anywhere.
+naming the offending path. No timing or memory is checked anywhere.
 """
 
 import json
@@ -210,6 +216,9 @@ def mode_run(bench, shared, tmp):
     for key in ("trackers", "peak_rss_mb", "threads", "command"):
         check(key in report, f"JSON has top-level {key}")
     check(report.get("threads") == 1, "threads defaults to 1")
+    # kcf and --plots load mcvt-bench-opencv.so.
+    check(isinstance(report.get("opencv_version"), str), "opencv_version is given when OpenCV is loaded")
+    check(report.get("opencv_threads") == 1, "OpenCV runs on the 1 thread asked for")
     check(isinstance(report.get("peak_rss_mb"), (int, float)) and report["peak_rss_mb"] > 0, "peak_rss_mb is a number")
     check(report.get("command", [None])[1:3] == ["--trackers", ",".join(TRACKERS)], "command holds the command line")
     check(list(report.get("trackers", {})) == TRACKERS, f"trackers are keyed by name: {list(report.get('trackers', {}))}")
@@ -282,10 +291,13 @@ def mode_reference_all(bench, shared, tmp):
         check(near(overall[key], published, 0.0005), f"{key} {overall[key]} rounds to the published {published}")
 
 
-def expect_error(bench, args, path_named, what):
-    proc = run(bench, ["--trackers", "kcf"] + args)
+def expect_error(bench, args, path_named, what, trackers="kcf", env=None):
+    proc = subprocess.run([bench, "--trackers", trackers] + args, capture_output=True, text=True,
+                          env=env)
+    sys.stderr.write(proc.stderr)
     check(proc.returncode > 0, f"{what}: exit status {proc.returncode} is non-zero and not a signal")
     check(path_named in proc.stderr, f"{what}: the message names {path_named}")
+    return proc
 
 
 def make_sequence(shared, tmp, name, n_frames, n_truth):
@@ -328,12 +340,93 @@ def mode_bad_line(bench, shared, tmp):
     expect_error(bench, [seq], gt, "an unparsable ground-truth line")
 
 
+def replace_frame(seq, name, data):
+    frame = os.path.join(seq, "img", name)
+    if os.path.lexists(frame):
+        os.unlink(frame)
+    open(frame, "wb").write(data)
+    return frame
+
+
 def mode_bad_frame(bench, shared, tmp):
     seq = make_sequence(shared, tmp, "bad-frame", 5, 5)
-    frame = os.path.join(seq, "img", "000003.jpg")
-    os.unlink(frame)
-    open(frame, "wb").write(b"this is not a JPEG\n" * 10)
+    frame = replace_frame(seq, "000003.jpg", b"this is not a JPEG\n" * 10)
     expect_error(bench, [seq], frame, "a frame that is not an image")
+    expect_error(bench, [seq], frame, "a frame that is not an image (MCVT)", trackers="mcvt-cf")
+
+    jpeg = open(os.path.join(shared, "data", SEQUENCES["wakeboard7"], "img", "000003.jpg"), "rb").read()
+    seq = make_sequence(shared, tmp, "truncated-frame", 5, 5)
+    frame = replace_frame(seq, "000003.jpg", jpeg[:len(jpeg) // 2])
+    proc = expect_error(bench, [seq], frame, "a truncated JPEG", trackers="mcvt-cf")
+    check("Premature end of JPEG file" in proc.stderr, "a truncated JPEG: libjpeg's reason is given")
+
+    png = (b"\x89PNG\r\n\x1a\n" + struct.pack(">I", 13) + b"IHDR" + struct.pack(">IIBBBBB", 1, 1, 8, 2, 0, 0, 0))
+    seq = make_sequence(shared, tmp, "png-content", 5, 5)
+    frame = replace_frame(seq, "000003.jpg", png)
+    proc = expect_error(bench, [seq], frame, "a PNG named .jpg", trackers="mcvt-cf")
+    check("only JPEG frames are supported" in proc.stderr, "a PNG named .jpg: the message says only JPEG")
+
+    # Bytes before the EOI marker: libjpeg warns, the image is whole; the run
+    # goes on and the warning is noted on the tracker's line.
+    seq = make_sequence(shared, tmp, "extraneous-bytes", 5, 5)
+    frame = replace_frame(seq, "000003.jpg", jpeg[:-2] + b"\x00\x11\x22" + jpeg[-2:])
+    proc = run(bench, ["--trackers", "mcvt-cf", seq])
+    check(proc.returncode == 0, f"a JPEG with extraneous bytes decodes (exit {proc.returncode})")
+    check(frame in proc.stderr and "extraneous bytes" in proc.stderr,
+          "a JPEG with extraneous bytes: the warning is noted with the file")
+
+    seq = make_sequence(shared, tmp, "png-frame", 5, 5)
+    os.unlink(os.path.join(seq, "img", "000003.jpg"))
+    frame = replace_frame(seq, "000003.png", png)
+    proc = expect_error(bench, [seq], frame, "a .png frame", trackers="mcvt-cf")
+    check("only JPEG frames" in proc.stderr, "a .png frame: the message says only JPEG")
+
+
+def mode_memory(bench, shared, tmp):
+    out_json = os.path.join(tmp, "bench.json")
+    proc = run(bench, ["--trackers", "mcvt-cf", "--json", out_json,
+                       os.path.join(shared, "data", SEQUENCES["wakeboard7"])])
+    if not check(proc.returncode == 0, f"mcvt-bench exits 0 (got {proc.returncode})"):
+        return
+    report = json.load(open(out_json))
+    rss = report.get("peak_rss_mb")
+    check(isinstance(rss, (int, float)) and rss > 0, f"peak_rss_mb is a number: {rss}")
+    print(f"peak_rss_mb of mcvt-cf on wakeboard7 (1280x720): {rss} (reported, not judged)")
+    check(f"peak memory {rss:.1f} MB" in proc.stdout, "stdout gives the same peak memory")
+    check(report.get("opencv_version") is None and report.get("opencv_threads") is None,
+          "the OpenCV module was not loaded: opencv_version and opencv_threads are null")
+    check("OpenCV module not loaded" in proc.stdout, "stdout says the OpenCV module was not loaded")
+
+    # What mcvt-bench itself links (its DT_NEEDED entries): no OpenCV, which
+    # lives in mcvt-bench-opencv.so. What libmcvt brings in is the library's
+    # business; it is printed, not judged.
+    readelf = shutil.which("readelf")
+    if readelf:
+        dynamic = subprocess.run([readelf, "-d", bench], capture_output=True, text=True).stdout
+        needed = re.findall(r"\(NEEDED\)\s+Shared library: \[([^\]]+)\]", dynamic)
+        check(any(n.startswith("libjpeg") for n in needed), f"mcvt-bench links libjpeg: {needed}")
+        check(not any("opencv" in n for n in needed), f"mcvt-bench links no OpenCV library: {needed}")
+    else:
+        print("no readelf: what mcvt-bench links is not checked")
+    ldd = shutil.which("ldd")
+    if ldd:
+        libs = subprocess.run([ldd, bench], capture_output=True, text=True).stdout.splitlines()
+        opencv = [l.split()[0] for l in libs if "opencv" in l]
+        print(f"mcvt-bench maps {len(libs)} libraries at start, OpenCV's through its dependencies: "
+              f"{' '.join(opencv) or 'none'}")
+
+
+def mode_no_module(bench, shared, tmp):
+    missing = os.path.join(tmp, "nowhere", "mcvt-bench-opencv.so")
+    env = dict(os.environ, MCVT_BENCH_MODULE=missing)
+    seq = os.path.join(shared, "data", SEQUENCES["wakeboard7"])
+    for trackers, args in (("kcf", []), ("mcvt-cf", ["--plots", os.path.join(tmp, "plots")])):
+        what = f"--trackers {trackers} {' '.join(args)} without the module"
+        proc = expect_error(bench, args + [seq], missing, what, trackers=trackers, env=env)
+        check("MCVT_BENCH_MODULE" in proc.stderr, f"{what}: the message names the variable")
+        check("[1/1]" not in proc.stderr, f"{what}: it fails before tracking")
+    proc = subprocess.run([bench, "--trackers", "mcvt-cf", seq], capture_output=True, text=True, env=env)
+    check(proc.returncode == 0, f"mcvt-cf alone does not need the module (exit {proc.returncode})")
 
 
 MODES = {
@@ -344,6 +437,8 @@ MODES = {
     "short-gt": mode_short_gt,
     "bad-line": mode_bad_line,
     "bad-frame": mode_bad_frame,
+    "memory": mode_memory,
+    "no-module": mode_no_module,
 }
 
 

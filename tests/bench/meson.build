@@ -1,21 +1,34 @@
-# mcvt-bench's tests. The unit test checks score.c on boxes worked out by
-# hand; the bench tests run build/tools/mcvt-bench on two short real
+# mcvt-bench's tests. The unit tests check score.c on boxes worked out by
+# hand and frames.c against cv::imread; the bench tests run build/tools/mcvt-bench on two short real
 # sequences from ../shared and check its output with check-bench.py (result
 # files, JSON schema and scores recomputed independently, PNGs), score the
 # reference tracker's stored results on all of UAV123@10fps against the
-# published numbers, and feed it broken sequences, expecting a clean error
-# naming the path. None of them asserts anything about speed.
+# published numbers, report the peak memory of MCVT alone (which must load
+# no OpenCV), check the error when mcvt-bench-opencv.so is missing, and feed
+# it broken sequences, expecting a clean error naming the path. None of them
+# asserts anything about speed or memory.
 test_bench_score = executable('test-bench-score',
   bench_score_sources + ['test-score.c', '../test-common.c'],
   include_directories : [bench_inc, include_directories('..')],
   dependencies : [m_dep])
 test('bench-score', test_bench_score, suite : 'unit', env : test_env)
 
+# frames.c against cv::imread: the same bytes on the shared sequences, one
+# buffer per sequence, clean errors for bad files.
+test_bench_frames = executable('test-bench-frames',
+  bench_frames_sources + ['test-frames.cpp', '../test-common.c'],
+  c_args : bench_c_args,
+  include_directories : [bench_inc, include_directories('..')],
+  dependencies : [glib_dep, jpeg_dep, opencv['core'], opencv['imgcodecs'], opencv['imgproc']])
+test('bench-frames', test_bench_frames, suite : 'unit', env : test_env, timeout : 120)
+
 python3 = find_program('python3')
 check_bench = files('check-bench.py')
-foreach mode : ['run', 'reference', 'reference-all', 'not-a-sequence', 'short-gt', 'bad-line', 'bad-frame']
+foreach mode : ['run', 'reference', 'reference-all', 'memory', 'no-module', 'not-a-sequence',
+                'short-gt', 'bad-line', 'bad-frame']
   test('bench-' + mode, python3,
     args : [check_bench, mode, mcvt_bench, shared_dir],
+    depends : mcvt_bench_opencv,
     suite : 'bench',
     env : test_env,
     timeout : 600)

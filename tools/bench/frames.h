@@ -1,5 +1,8 @@
-/* Decoding frames with OpenCV's imgcodecs, behind a C API, and the OpenCV
- * run-time settings the benchmark controls. */
+/* Decoding JPEG frames with libjpeg into packed 8-bit BGR, the layout both
+ * MCVT (MCVT_FORMAT_BGR) and OpenCV's trackers (CV_8UC3) take. The pixels
+ * are those cv::imread (IMREAD_COLOR) gives on the same libjpeg-turbo: the
+ * same output colour space, the default (JDCT_ISLOW) inverse DCT and fancy
+ * upsampling. */
 #ifndef BENCH_FRAMES_H
 #define BENCH_FRAMES_H
 
@@ -12,30 +15,30 @@ extern "C" {
 #endif
 
 /* One decoded frame: packed 8-bit BGR, @stride bytes per row. The pixels
- * belong to the frame and stay valid until the next load or the free. */
+ * belong to the frame and stay valid until the next load or the free. One
+ * frame is meant to be loaded with every frame of a sequence in turn: its
+ * buffer is allocated again only when a frame needs more room. */
 typedef struct {
   int width, height, stride;
   const uint8_t *data;
-  void *priv;  /* the cv::Mat holding the pixels */
+  const char *warning;  /* what libjpeg warned about in this frame without it
+                         * losing data (e.g. extraneous bytes), or NULL */
+  void *priv;           /* the decoder and the pixel buffer */
 } BenchFrame;
 
 /* A frame with no pixels yet, to be filled by bench_frame_load(). */
 BenchFrame *bench_frame_new (void);
 
-/* Decodes the image file @path into @frame as BGR (grey images are
- * expanded). Fails, naming @path, when the file cannot be read or decoded. */
+/* Decodes the JPEG file @path into @frame as BGR (grey JPEGs are expanded).
+ * Fails, naming @path, when the file cannot be read, is not a JPEG (other
+ * formats are named: "only JPEG frames are supported"), holds CMYK, or its
+ * data is damaged (truncated, corrupt entropy-coded data): a frame partly
+ * filled in by the decoder would be scored as if it were real. On failure
+ * @frame holds no pixels. */
 bool bench_frame_load (BenchFrame *frame, const char *path, GError **error);
 
 /* Frees @frame and its pixels; NULL is allowed. */
 void bench_frame_free (BenchFrame *frame);
-
-/* Sets how many threads OpenCV's parallel loops may use (cv::setNumThreads;
- * 1 keeps every tracker on the calling thread) and returns what OpenCV then
- * reports (cv::getNumThreads). */
-int bench_opencv_set_threads (int threads);
-
-/* OpenCV's version string, for the report. */
-const char *bench_opencv_version (void);
 
 #ifdef __cplusplus
 }

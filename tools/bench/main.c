@@ -9,7 +9,7 @@
  * the plots. Everything else lives in the files named in the includes. */
 #include "boxfile.h"
 #include "error.h"
-#include "frames.h"
+#include "opencv.h"
 #include "plot.h"
 #include "progress.h"
 #include "report.h"
@@ -53,9 +53,10 @@ print_help (FILE *out)
       "Runs trackers over OTB-layout sequences, one pass each (OPE) from the first\n"
       "ground-truth box, and scores them: precision at 20 px (P@20) and success AUC.\n"
       "\n"
-      "PATH is a sequence folder (img/ with the frames, groundtruth_rect.txt with an\n"
-      "x,y,w,h line per frame, optionally attributes.txt) or a folder holding sequence\n"
-      "folders at any depth; folders without img/ are walked into, not run.\n"
+      "PATH is a sequence folder (img/ with the frames as JPEG files, .jpg or .jpeg,\n"
+      "groundtruth_rect.txt with an x,y,w,h line per frame, optionally\n"
+      "attributes.txt) or a folder holding sequence folders at any depth; folders\n"
+      "without img/ are walked into, not run.\n"
       "\n"
       "Options:\n"
       "  -t, --trackers LIST  comma-separated trackers to run\n"
@@ -66,8 +67,8 @@ print_help (FILE *out)
       "                       frame, frame 1 being the start box (\"reference=DIR\"\n"
       "                       is written as reference/)\n"
       "  -p, --plots DIR      write DIR/precision.png and DIR/success.png\n"
-      "      --threads N      threads OpenCV may use (default 1: each tracker runs on\n"
-      "                       one thread, as on the target board)\n"
+      "      --threads N      threads OpenCV may use when it is loaded (default 1: each\n"
+      "                       tracker runs on one thread, as on the target board)\n"
       "  -h, --help           print this help and exit\n"
       "\n"
       "Trackers:\n", out);
@@ -91,10 +92,27 @@ print_help (FILE *out)
       "\n"
       "Sequences are named by their folder's base name; where two share one, by as\n"
       "many trailing path components as tell them apart (e.g. DTB70/Gull2).\n"
-      "Progress goes to stderr, the tables to stdout.\n"
+      "Progress goes to stderr, the tables to stdout. Both give the peak memory of\n"
+      "the whole run: the most resident memory it had (VmHWM), OpenCV's included\n"
+      "when it was loaded.\n"
       "\n"
-      "Exit status: 0 on success, 1 when a sequence, frame, file or tracker fails,\n"
-      "2 on a bad command line.\n", out);
+      "Frames are decoded with libjpeg into BGR, the pixels cv::imread gives. A frame\n"
+      "that is not a JPEG, or whose data is damaged (truncated, corrupt), stops the\n"
+      "run; harmless warnings (extraneous bytes) are noted on the tracker's line.\n"
+      "\n"
+      "OpenCV's trackers and --plots live in a module, " BENCH_OPENCV_MODULE_NAME ", loaded\n"
+      "only when the run asks for one of them: a run of MCVT's trackers alone loads\n"
+      "neither OpenCV's trackers nor its image codecs (and the ~140 libraries they\n"
+      "bring), so its peak memory is MCVT's and the harness's. The module is loaded\n"
+      "from $" BENCH_OPENCV_MODULE_ENV " when that is set, else from the folder of this\n"
+      "executable, else from\n"
+      "  ", out);
+  fputs (bench_opencv_installed_path (), out);
+  fputs (
+      "\n"
+      "\n"
+      "Exit status: 0 on success, 1 when a sequence, frame, file, tracker or the\n"
+      "module fails, 2 on a bad command line.\n", out);
 }
 
 static bool
@@ -234,7 +252,8 @@ plot_data (const BenchResults *results, int t, PlotData *data)
 }
 
 static bool
-write_plots (const char *dir, const BenchResults *results, GError **error)
+write_plots (const BenchOpencvModule *opencv, const char *dir,
+    const BenchResults *results, GError **error)
 {
   int n = results->trackers->len;
   PlotData *data = g_new0 (PlotData, n);
@@ -266,8 +285,8 @@ write_plots (const char *dir, const BenchResults *results, GError **error)
   char *precision_png = g_build_filename (dir, "precision.png", NULL);
   char *success_png = g_build_filename (dir, "success.png", NULL);
 
-  bool ok = bench_plot_write (precision_png, &pa, precision, n, error)
-      && bench_plot_write (success_png, &sa, success, n, error);
+  bool ok = opencv->plot_write (precision_png, &pa, precision, n, error)
+      && opencv->plot_write (success_png, &sa, success, n, error);
 
   g_free (precision_png);
   g_free (success_png);
@@ -280,9 +299,21 @@ write_plots (const char *dir, const BenchResults *results, GError **error)
   return ok;
 }
 
+/* The peak resident set size of this program, MB (2^20 bytes): VmHWM in
+ * /proc/self/status. getrusage()'s ru_maxrss only when that cannot be read:
+ * Linux carries ru_maxrss over execve(), so it also counts the process that
+ * forked mcvt-bench (a Python test harness: some 15 MB). */
 static double
 peak_rss_mb (void)
 {
+  char *status;
+  if (g_file_get_contents ("/proc/self/status", &status, NULL, NULL)) {
+    const char *hwm = strstr (status, "\nVmHWM:");
+    long kb = hwm ? strtol (hwm + strlen ("\nVmHWM:"), NULL, 10) : 0;
+    g_free (status);
+    if (kb > 0)
+      return kb / 1024.0;
+  }
   struct rusage usage;
   if (getrusage (RUSAGE_SELF, &usage) != 0)
     return -1;
@@ -290,6 +321,18 @@ peak_rss_mb (void)
 }
 
 /* --------------------------------------------------------------- the run */
+
+/* Whether the run needs mcvt-bench-opencv.so: an OpenCV tracker, or plots. */
+static bool
+needs_opencv (const Options *opt, GPtrArray *trackers)
+{
+  if (opt->plots_dir)
+    return true;
+  for (guint t = 0; t < trackers->len; t++)
+    if (((BenchTrackerSpec *) trackers->pdata[t])->info->kind == BENCH_KIND_OPENCV)
+      return true;
+  return false;
+}
 
 static bool
 find_sequences (const Options *opt, GPtrArray *sequences, GError **error)
@@ -351,6 +394,8 @@ main (int argc, char **argv)
   Options opt;
   GError *error = NULL;
   GPtrArray *trackers = NULL;
+  const BenchOpencvModule *opencv = NULL;
+  int opencv_threads = 0;
   GPtrArray *sequences = g_ptr_array_new_with_free_func ((GDestroyNotify) bench_sequence_free);
   BenchResults *results = NULL;
   int status = parse_options (argc, argv, &opt);
@@ -360,24 +405,34 @@ main (int argc, char **argv)
     goto out;
   status = EXIT_DATA_ERROR;
 
-  int opencv_threads = bench_opencv_set_threads (opt.threads);
   if (!(trackers = bench_tracker_specs_parse (opt.trackers, &error))) {
     status = EXIT_USAGE;
     goto out;
   }
-  if (!check_outputs (&opt, &error) || !find_sequences (&opt, sequences, &error))
+  if (!check_outputs (&opt, &error))
+    goto out;
+  /* Loaded now, if at all, so that a missing module fails the run before
+   * anything is tracked, and OpenCV's threads are set before its first
+   * tracker. */
+  if (needs_opencv (&opt, trackers)) {
+    if (!(opencv = bench_opencv_load (&error)))
+      goto out;
+    opencv_threads = opencv->set_threads (opt.threads);
+  }
+  if (!find_sequences (&opt, sequences, &error))
     goto out;
 
   results = bench_results_new (trackers, sequences);
   if (!run_all (&opt, results, &error))
     goto out;
 
-  BenchReportContext context = { argc, argv, opt.threads, opencv_threads,
+  BenchReportContext context = { argc, argv, opt.threads,
+      opencv ? opencv->version : NULL, opencv_threads,
       peak_rss_mb (), (g_get_monotonic_time () - start) / 1e6 };
   bench_report_print (stdout, results, &context);
   if (opt.json && !bench_report_write_json (opt.json, results, &context, &error))
     goto out;
-  if (opt.plots_dir && !write_plots (opt.plots_dir, results, &error))
+  if (opt.plots_dir && !write_plots (opencv, opt.plots_dir, results, &error))
     goto out;
   status = EXIT_SUCCESS;
 

@@ -1,6 +1,8 @@
 /* OpenCV's trackers behind a C API, so the benchmark runs them through the
  * same harness as MCVT: CSRT, KCF and MIL (cv::Tracker) and MOSSE and
- * MedianFlow (cv::legacy::Tracker). */
+ * MedianFlow (cv::legacy::Tracker). Built into mcvt-bench-opencv.so;
+ * mcvt-bench calls these through the module's table (opencv.h). The frames
+ * are the harness's BGR buffers, wrapped in a cv::Mat header, not copied. */
 #ifndef BENCH_PEERS_H
 #define BENCH_PEERS_H
 

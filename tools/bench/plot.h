@@ -1,5 +1,7 @@
 /* Precision and success plots in the style of the OTB toolkit, drawn with
- * OpenCV's imgproc and written as PNG with imgcodecs, behind a C API. */
+ * OpenCV's imgproc and written as PNG with imgcodecs, behind a C API. Built
+ * into mcvt-bench-opencv.so; mcvt-bench fills the structs below and calls
+ * bench_plot_write() through the module's table (opencv.h). */
 #ifndef BENCH_PLOT_H
 #define BENCH_PLOT_H
 

@@ -6,9 +6,14 @@
  *   "tool": "mcvt-bench",
  *   "command": [argv...],
  *   "threads": N,              --threads
- *   "opencv_threads": N,       cv::getNumThreads() after setting it
- *   "opencv_version": "4.6.0",
- *   "peak_rss_mb": MB,         getrusage ru_maxrss, the whole run
+ *   "opencv_threads": N,       cv::getNumThreads() after setting it; null when
+ *                              mcvt-bench-opencv.so was not loaded (no OpenCV
+ *                              tracker, no plots)
+ *   "opencv_version": "4.6.0", the module's OpenCV, or null when not loaded
+ *   "peak_rss_mb": MB,         peak resident memory of the whole run, 2^20
+ *                              bytes: VmHWM of /proc/self/status (getrusage
+ *                              ru_maxrss without /proc); OpenCV included when
+ *                              it was loaded
  *   "wall_s": S,
  *   "sequences": {SEQ: {"path", "frames", "scored_frames", "attributes": [...] or null}},
  *   "trackers": {
@@ -33,7 +38,6 @@
 #include "report.h"
 
 #include "error.h"
-#include "frames.h"
 #include "json.h"
 
 #include <errno.h>
@@ -110,11 +114,15 @@ print_header (FILE *out, const BenchResults *results, const BenchReportContext *
       scored += bench_box_is_scored (&g_array_index (seq->truth, BenchBox, i));
   }
   guint n_seqs = results->sequences->len, n_trackers = results->trackers->len;
+  char *opencv = ctx->opencv_version
+      ? g_strdup_printf ("OpenCV %s on %d thread%s", ctx->opencv_version, ctx->opencv_threads,
+          ctx->opencv_threads == 1 ? "" : "s")
+      : g_strdup ("OpenCV module not loaded");
   fprintf (out, "mcvt-bench: %u sequence%s, %d frames (%d scored), %u tracker%s; "
-      "OpenCV %s on %d thread%s; peak memory %.1f MB; %.1f s\n\n",
+      "%s; peak memory %.1f MB; %.1f s\n\n",
       n_seqs, n_seqs == 1 ? "" : "s", frames, scored, n_trackers, n_trackers == 1 ? "" : "s",
-      bench_opencv_version (), ctx->opencv_threads,
-      ctx->opencv_threads == 1 ? "" : "s", ctx->peak_rss_mb, ctx->wall_s);
+      opencv, ctx->peak_rss_mb, ctx->wall_s);
+  g_free (opencv);
 }
 
 static void
@@ -490,9 +498,12 @@ json_report (BenchJson *j, const BenchResults *results, const BenchReportContext
   bench_json_key (j, "threads");
   bench_json_int (j, ctx->threads);
   bench_json_key (j, "opencv_threads");
-  bench_json_int (j, ctx->opencv_threads);
+  if (ctx->opencv_version)
+    bench_json_int (j, ctx->opencv_threads);
+  else
+    bench_json_null (j);
   bench_json_key (j, "opencv_version");
-  bench_json_string (j, bench_opencv_version ());
+  bench_json_string (j, ctx->opencv_version);
   bench_json_key (j, "peak_rss_mb");
   bench_json_number (j, ctx->peak_rss_mb);
   bench_json_key (j, "wall_s");

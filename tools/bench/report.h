@@ -13,8 +13,11 @@ typedef struct {
   int argc;
   char **argv;           /* the command line, recorded in the JSON */
   int threads;           /* --threads */
-  int opencv_threads;    /* what OpenCV then reported */
-  double peak_rss_mb;    /* getrusage ru_maxrss of the whole run */
+  const char *opencv_version;  /* of mcvt-bench-opencv.so; NULL when the run
+                                * did not load it (no OpenCV tracker, no plots) */
+  int opencv_threads;    /* what the module's OpenCV then reported; unused when
+                          * not loaded */
+  double peak_rss_mb;    /* peak resident memory of the whole run, MB (VmHWM) */
   double wall_s;         /* wall-clock seconds of the whole run */
 } BenchReportContext;
 

@@ -24,12 +24,16 @@ bench_run_clear (BenchRun *run)
   memset (run, 0, sizeof *run);
 }
 
+/* Decodes @path into @frame, timed; the first harmless decoder warning of
+ * the run becomes its note, unless a tracker failure came first. */
 static bool
 load_frame (BenchFrame *frame, const char *path, BenchRun *run, GError **error)
 {
   double t0 = now_s ();
   bool ok = bench_frame_load (frame, path, error);
   run->decode_s += now_s () - t0;
+  if (ok && frame->warning && !run->note)
+    run->note = g_strdup_printf ("%s: %s", path, frame->warning);
   return ok;
 }
 

@@ -17,7 +17,8 @@ typedef struct {
   bool skipped;        /* stored results: no file for this sequence */
   bool timed;          /* track_s and decode_s were measured (live trackers) */
   int failures;        /* frames where the tracker failed and its previous box was kept */
-  char *note;          /* why the first failure happened, or a remark on stored results */
+  char *note;          /* why the first failure happened, a frame's decoder warning, or a
+                        * remark on stored results */
   double track_s;      /* seconds in the tracker's init and track calls */
   double decode_s;     /* seconds decoding frames */
 } BenchRun;

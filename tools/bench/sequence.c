@@ -12,9 +12,13 @@
 /* A tree deeper than this is almost certainly a link loop. */
 #define MAX_DEPTH 16
 
+/* Image files found in img/; only the JPEG ones can be decoded (frames.h),
+ * the others are found so that a sequence of them is refused by name rather
+ * than taken for a folder without frames. */
 static const char *const frame_extensions[] = {
   ".jpg", ".jpeg", ".png", ".bmp", ".ppm", ".pgm", ".tif", ".tiff",
 };
+static const char *const jpeg_extensions[] = { ".jpg", ".jpeg" };
 
 /* ------------------------------------------------------------- frame list */
 
@@ -48,15 +52,21 @@ bench_frame_number (const char *file_name)
 }
 
 static bool
-is_frame_file (const char *name)
+has_extension (const char *name, const char *const *extensions, size_t n)
 {
   const char *dot = strrchr (name, '.');
   if (!dot || name[0] == '.')
     return false;
-  for (size_t i = 0; i < G_N_ELEMENTS (frame_extensions); i++)
-    if (g_ascii_strcasecmp (dot, frame_extensions[i]) == 0)
+  for (size_t i = 0; i < n; i++)
+    if (g_ascii_strcasecmp (dot, extensions[i]) == 0)
       return true;
   return false;
+}
+
+static bool
+is_frame_file (const char *name)
+{
+  return has_extension (name, frame_extensions, G_N_ELEMENTS (frame_extensions));
 }
 
 static const char *
@@ -99,11 +109,22 @@ list_frames (const char *img_dir, GError **error)
 
   if (frames->len == 0) {
     g_set_error (error, BENCH_ERROR, BENCH_ERROR_NOT_A_SEQUENCE,
-        "%s: no frames (.jpg, .png, ...) in this folder", img_dir);
+        "%s: no frames (.jpg, .jpeg) in this folder", img_dir);
     g_ptr_array_unref (frames);
     return NULL;
   }
   g_ptr_array_sort (frames, compare_frames);
+
+  /* Before anything runs, not at the first frame that is not a JPEG. */
+  for (guint i = 0; i < frames->len; i++) {
+    const char *frame = frames->pdata[i];
+    if (!has_extension (file_name_of (frame), jpeg_extensions, G_N_ELEMENTS (jpeg_extensions))) {
+      g_set_error (error, BENCH_ERROR, BENCH_ERROR_BAD_FILE,
+          "%s: only JPEG frames (.jpg, .jpeg) are supported", frame);
+      g_ptr_array_unref (frames);
+      return NULL;
+    }
+  }
   return frames;
 }
 

@@ -1,7 +1,7 @@
 /* Sequences in OTB layout, and finding them under a folder.
  *
- * A sequence folder holds img/ (the frames, in the order of the number in
- * their file names: 0001.jpg, 000001.jpg, img00001.jpg, ...) and
+ * A sequence folder holds img/ (the frames, JPEG files, in the order of the
+ * number in their file names: 0001.jpg, 000001.jpg, img00001.jpg, ...) and
  * groundtruth_rect.txt (one x,y,w,h box per frame, NaN where the target is
  * absent), and optionally attributes.txt (a line of attribute names, then a
  * line of 0/1 flags, both comma separated). */
@@ -28,7 +28,8 @@ typedef struct {
 
 /* Loads the sequence in folder @path: its frame list, ground truth and
  * attributes. Fails, naming the file, when img/ or groundtruth_rect.txt is
- * missing, img/ holds no frame, the ground truth has fewer boxes than there
+ * missing, img/ holds no frame or an image that is not a .jpg or .jpeg
+ * (.png, .bmp, ...), the ground truth has fewer boxes than there
  * are frames or a line that is not a box, the first box is not a valid start
  * box, or attributes.txt is malformed. Extra ground-truth lines are dropped
  * with a note on stderr. */

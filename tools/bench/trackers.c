@@ -1,9 +1,10 @@
 /* The table of trackers and the harness that runs any of them: MCVT through
- * lib/mcvt.h, OpenCV's through peers.h. */
+ * lib/mcvt.h, OpenCV's through the table of mcvt-bench-opencv.so (opencv.h),
+ * loaded by the first OpenCV tracker created. */
 #include "trackers.h"
 
 #include "error.h"
-#include "peers.h"
+#include "opencv.h"
 
 #include <string.h>
 
@@ -181,6 +182,7 @@ fail:
 struct _BenchTracker {
   const BenchTrackerInfo *info;
   McvtTracker *mcvt;
+  const BenchOpencvModule *opencv;  /* with peer */
   BenchPeer *peer;
 };
 
@@ -210,7 +212,8 @@ bench_tracker_new (const BenchTrackerInfo *info, GError **error)
       return NULL;
     }
   } else if (info->kind == BENCH_KIND_OPENCV) {
-    tracker->peer = bench_peer_new (info->peer, error);
+    tracker->opencv = bench_opencv_load (error);
+    tracker->peer = tracker->opencv ? tracker->opencv->peer_new (info->peer, error) : NULL;
     if (!tracker->peer) {
       g_free (tracker);
       return NULL;
@@ -229,7 +232,7 @@ bench_tracker_init (BenchTracker *tracker, const BenchFrame *frame,
     const BenchBox *box, GError **error)
 {
   if (tracker->peer)
-    return bench_peer_init (tracker->peer, frame, box, error);
+    return tracker->opencv->peer_init (tracker->peer, frame, box, error);
 
   McvtImage image;
   McvtBox start = { box->x, box->y, box->w, box->h };
@@ -247,7 +250,7 @@ bench_tracker_track (BenchTracker *tracker, const BenchFrame *frame,
     BenchBox *box, GError **error)
 {
   if (tracker->peer)
-    return bench_peer_update (tracker->peer, frame, box, error);
+    return tracker->opencv->peer_update (tracker->peer, frame, box, error);
 
   McvtImage image;
   McvtResult result;
@@ -268,6 +271,7 @@ bench_tracker_free (BenchTracker *tracker)
   if (!tracker)
     return;
   mcvt_tracker_free (tracker->mcvt);
-  bench_peer_free (tracker->peer);
+  if (tracker->peer)
+    tracker->opencv->peer_free (tracker->peer);
   g_free (tracker);
 }

@@ -1,5 +1,6 @@
 /* The trackers mcvt-bench knows, as one table: MCVT variants (run through
- * lib/mcvt.h), OpenCV's trackers (run through peers.h), and "reference=DIR"
+ * lib/mcvt.h), OpenCV's trackers (run through peers.h, in the module
+ * mcvt-bench-opencv.so: see opencv.h), and "reference=DIR"
  * (stored result files, scored without running anything). Adding a tracker
  * is adding an entry to the table in trackers.c. */
 #ifndef BENCH_TRACKERS_H
@@ -14,7 +15,7 @@
 
 typedef enum {
   BENCH_KIND_MCVT,    /* lib/mcvt.h with parameters set by the entry */
-  BENCH_KIND_OPENCV,  /* an OpenCV tracker from peers.h */
+  BENCH_KIND_OPENCV,  /* an OpenCV tracker from peers.h, in mcvt-bench-opencv.so */
   BENCH_KIND_STORED,  /* result files DIR/<sequence>.txt; takes "=DIR" */
 } BenchKind;
 
@@ -48,7 +49,8 @@ typedef struct _BenchTracker BenchTracker;
 
 /* Creates the tracker of @info (not STORED). For MCVT this reads the
  * Colour-Names table when the CN cue is on; errors carry the library's
- * message. */
+ * message. For OpenCV this loads mcvt-bench-opencv.so if no one has yet
+ * (main() does it first, to set OpenCV's threads). */
 BenchTracker *bench_tracker_new (const BenchTrackerInfo *info, GError **error);
 
 /* Starts the track on @box in @frame; false with @error when the tracker

@@ -1,0 +1,432 @@
+/* The Siamese verifier on real frames: the true box outscores displaced and
+ * far boxes, a displaced prediction is corrected back onto the target, bad
+ * model files are refused with the path in the message, two evaluations are
+ * identical, and every pixel format scores alike. */
+#include "siamese.h"
+#include "test-common.h"
+#include "test-image-io.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#define CAR14 "data/UAV123_10fps/car14"
+#define DEER "data/OTB100/Deer"
+
+/* A frame of a sequence, decoded to packed RGB. */
+typedef struct {
+  uint8_t *rgb;
+  McvtImage image;
+  McvtBox truth;
+} Frame;
+
+static int
+load_frame (const char *sequence, int index, Frame *f)
+{
+  const char *dir = test_shared_path (sequence);
+  char path[4096];
+  double gt[4];
+  int w, h;
+
+  snprintf (path, sizeof path, "%s", dir);
+  f->rgb = test_load_rgb (test_frame_path (path, index), &w, &h);
+  if (!f->rgb || test_groundtruth (path, index, gt) != 0) {
+    fprintf (stderr, "cannot read frame %d of %s\n", index, path);
+    free (f->rgb);
+    f->rgb = NULL;
+    return -1;
+  }
+  mcvt_image_init_packed (&f->image, MCVT_FORMAT_RGB, w, h, f->rgb, 3 * w);
+  f->truth = (McvtBox) { gt[0], gt[1], gt[2], gt[3] };
+  return 0;
+}
+
+/* Converts packed RGB into @format (full-range BT.601 for YUV, as the
+ * library reads it). Returns a malloc'd buffer and fills @image. */
+static uint8_t *
+convert (const uint8_t *rgb, int w, int h, McvtFormat format, McvtImage *image)
+{
+  size_t n = (size_t) w * h;
+  uint8_t *out;
+
+  if (format == MCVT_FORMAT_I420 || format == MCVT_FORMAT_NV12) {
+    out = malloc (n * 3 / 2);
+    for (size_t i = 0; i < n; i++) {
+      const uint8_t *p = rgb + 3 * i;
+      out[i] = (uint8_t) lrint (0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2]);
+    }
+    for (int y = 0; y < h / 2; y++)
+      for (int x = 0; x < w / 2; x++) {
+        const uint8_t *p = rgb + 3 * ((size_t) 2 * y * w + 2 * x);
+        double u = 128 - 0.168736 * p[0] - 0.331264 * p[1] + 0.5 * p[2];
+        double v = 128 + 0.5 * p[0] - 0.418688 * p[1] - 0.081312 * p[2];
+        size_t c = (size_t) y * (w / 2) + x;
+        if (format == MCVT_FORMAT_I420) {
+          out[n + c] = (uint8_t) lrint (u);
+          out[n + n / 4 + c] = (uint8_t) lrint (v);
+        } else {
+          out[n + 2 * c] = (uint8_t) lrint (u);
+          out[n + 2 * c + 1] = (uint8_t) lrint (v);
+        }
+      }
+    mcvt_image_init_planar (image, format, w, h, out);
+    return out;
+  }
+  int bpp = format == MCVT_FORMAT_RGB || format == MCVT_FORMAT_BGR ? 3 : 4;
+  int swap = format == MCVT_FORMAT_BGR || format == MCVT_FORMAT_BGRX;
+  out = malloc (n * bpp);
+  for (size_t i = 0; i < n; i++) {
+    const uint8_t *p = rgb + 3 * i;
+    uint8_t *q = out + bpp * i;
+    q[0] = swap ? p[2] : p[0];
+    q[1] = p[1];
+    q[2] = swap ? p[0] : p[2];
+    if (bpp == 4)
+      q[3] = 255;
+  }
+  mcvt_image_init_packed (image, format, w, h, out, w * bpp);
+  return out;
+}
+
+static McvtSiamese *
+new_siamese (void)
+{
+  McvtError error = { 0 };
+  McvtSiamese *s = mcvt_siamese_new (NULL, NULL, 1, &error);
+  if (!s)
+    fprintf (stderr, "mcvt_siamese_new: %s\n", error.message);
+  CHECK (s != NULL);
+  return s;
+}
+
+/* The template from frame 1 of @sequence. */
+static int
+set_template (McvtSiamese *s, const char *sequence)
+{
+  McvtError error = { 0 };
+  Frame first;
+  int ok;
+
+  if (load_frame (sequence, 1, &first) != 0)
+    return -1;
+  ok = mcvt_siamese_set_template (s, &first.image, &first.truth, &error) == MCVT_OK;
+  if (!ok)
+    fprintf (stderr, "set_template: %s\n", error.message);
+  CHECK (ok);
+  free (first.rgb);
+  return ok ? 0 : -1;
+}
+
+static double
+evaluate_score (McvtSiamese *s, const McvtImage *image, const McvtBox *box)
+{
+  McvtSiameseVerdict v;
+  McvtError error = { 0 };
+  if (mcvt_siamese_evaluate (s, image, box, &v, &error) != MCVT_OK) {
+    fprintf (stderr, "evaluate: %s\n", error.message);
+    CHECK (0);
+    return NAN;
+  }
+  return v.score;
+}
+
+/* A box of the target's size in the frame corner farthest from it. */
+static McvtBox
+far_box (const McvtBox *t, const McvtImage *image)
+{
+  McvtBox b = *t;
+  b.x = t->x + t->width / 2 < image->width / 2.0 ? image->width - t->width - 10 : 10;
+  b.y = t->y + t->height / 2 < image->height / 2.0 ? image->height - t->height - 10 : 10;
+  return b;
+}
+
+/* 1. The true box scores clearly higher than the same box moved by half
+ * its size (each diagonal) and than a far box. */
+static void
+test_verification (McvtSiamese *s, const char *sequence, int index)
+{
+  static const int dx[4] = { 1, -1, -1, 1 }, dy[4] = { 1, 1, -1, -1 };
+  const double margin = 3.0;  /* logits */
+  Frame f;
+
+  if (set_template (s, sequence) != 0 || load_frame (sequence, index, &f) != 0) {
+    CHECK (0);
+    return;
+  }
+  double truth = evaluate_score (s, &f.image, &f.truth);
+  McvtBox far = far_box (&f.truth, &f.image);
+  double far_score = evaluate_score (s, &f.image, &far);
+  double worst_displaced = -INFINITY;
+  for (int k = 0; k < 4; k++) {
+    McvtBox d = f.truth;
+    d.x += dx[k] * d.width / 2;
+    d.y += dy[k] * d.height / 2;
+    worst_displaced = fmax (worst_displaced, evaluate_score (s, &f.image, &d));
+  }
+  printf ("%s frame %d: score true %.2f, displaced by half (best of 4) %.2f, far %.2f\n",
+      sequence, index, truth, worst_displaced, far_score);
+  CHECK (truth > 0);
+  CHECK (truth > worst_displaced + margin);
+  CHECK (truth > far_score + margin);
+  free (f.rgb);
+}
+
+/* 2. Predictions displaced by half the target size in eight directions
+ * come back within 20 px of the true centre. */
+static void
+test_correction (McvtSiamese *s, const char *sequence, const int *frames, int n_frames)
+{
+  static const int dx[8] = { 1, 0, -1, -1, -1, 0, 1, 1 }, dy[8] = { 1, 1, 1, 0, -1, -1, -1, 0 };
+  double worst = 0, before = INFINITY;
+  McvtError error = { 0 };
+
+  if (set_template (s, sequence) != 0) {
+    CHECK (0);
+    return;
+  }
+  for (int i = 0; i < n_frames; i++) {
+    Frame f;
+    if (load_frame (sequence, frames[i], &f) != 0) {
+      CHECK (0);
+      continue;
+    }
+    double tx = f.truth.x + f.truth.width / 2, ty = f.truth.y + f.truth.height / 2;
+    for (int k = 0; k < 8; k++) {
+      McvtBox p = f.truth;
+      McvtSiameseVerdict v;
+      p.x += dx[k] * p.width / 2;
+      p.y += dy[k] * p.height / 2;
+      before = fmin (before, hypot (p.x + p.width / 2 - tx, p.y + p.height / 2 - ty));
+      if (mcvt_siamese_evaluate (s, &f.image, &p, &v, &error) != MCVT_OK) {
+        fprintf (stderr, "evaluate: %s\n", error.message);
+        CHECK (0);
+        continue;
+      }
+      double err = hypot (v.best_box.x + v.best_box.width / 2 - tx,
+          v.best_box.y + v.best_box.height / 2 - ty);
+      if (err > 20)
+        fprintf (stderr, "%s frame %d direction (%d, %d): corrected %.1f px from the truth\n",
+            sequence, frames[i], dx[k], dy[k], err);
+      CHECK (err <= 20);
+      CHECK (v.best_score >= v.score);
+      CHECK (v.best_box.width == p.width && v.best_box.height == p.height);
+      worst = fmax (worst, err);
+    }
+    free (f.rgb);
+  }
+  printf ("%s: %d predictions %.0f+ px off corrected to at most %.1f px\n",
+      sequence, 8 * n_frames, before, worst);
+}
+
+static void
+expect_load_error (const char *backbone, const char *head, McvtStatus code, const char *named)
+{
+  McvtError error = { 0 };
+  McvtSiamese *s = mcvt_siamese_new (backbone, head, 1, &error);
+
+  CHECK (s == NULL);
+  CHECK (error.code == code);
+  CHECK (strstr (error.message, named) != NULL);
+  printf ("  refused: %s\n", error.message);
+  mcvt_siamese_free (s);
+}
+
+/* 3. Missing and wrong model files. */
+static void
+test_bad_models (void)
+{
+  char backbone[4096], head[4096], table[4096], missing[4096];
+
+  snprintf (backbone, sizeof backbone, "%s", mcvt_default_model_path (mcvt_siamese_default_backbone ()));
+  snprintf (head, sizeof head, "%s", mcvt_default_model_path (mcvt_siamese_default_head ()));
+  snprintf (table, sizeof table, "%s", test_assets_path ("colornames/w2crs.f32"));
+  snprintf (missing, sizeof missing, "%s", test_assets_path ("models/none/missing.onnx"));
+
+  CHECK (strcmp (backbone, test_assets_path ("models/nanotrackv2/nanotrack_backbone_sim.onnx")) == 0);
+  /* two paths of one call stay apart */
+  const char *a = mcvt_default_model_path ("a.onnx"), *b = mcvt_default_model_path ("b.onnx");
+  CHECK (strstr (a, "/models/a.onnx") != NULL && strstr (b, "/models/b.onnx") != NULL);
+
+  printf ("bad model files:\n");
+  expect_load_error (missing, head, MCVT_ERROR_IO, missing);
+  expect_load_error (backbone, missing, MCVT_ERROR_IO, missing);
+  expect_load_error (head, head, MCVT_ERROR_BAD_FILE, head);        /* head as backbone */
+  expect_load_error (backbone, backbone, MCVT_ERROR_BAD_FILE, backbone); /* backbone as head */
+  expect_load_error (table, head, MCVT_ERROR_BAD_FILE, table);      /* not ONNX */
+  expect_load_error (backbone, table, MCVT_ERROR_BAD_FILE, table);
+  if (strstr (head, "_ocv46")) {
+    /* the original head, which OpenCV before 4.7 cannot parse */
+    char original[4096];
+    snprintf (original, sizeof original, "%s",
+        test_assets_path ("models/nanotrackv2/nanotrack_head_sim.onnx"));
+    expect_load_error (backbone, original, MCVT_ERROR_BAD_FILE, original);
+  }
+}
+
+/* Refusals of bad calls. */
+static void
+test_bad_calls (McvtSiamese *fresh, const McvtImage *image, const McvtBox *box)
+{
+  McvtError error = { 0 };
+  McvtSiameseVerdict v;
+  McvtBox empty = { 10, 10, 0, 5 }, outside = { -500, -500, 20, 20 };
+  int size = -1;
+
+  CHECK (mcvt_siamese_evaluate (fresh, image, box, &v, &error) == MCVT_ERROR_NOT_INITIALISED);
+  CHECK (mcvt_siamese_score_map (fresh, &size) == NULL && size == 0);
+  CHECK (mcvt_siamese_cell_position (fresh, 0, 0, NULL, NULL) == -1);
+  CHECK (mcvt_siamese_set_template (fresh, NULL, box, &error) == MCVT_ERROR_INVALID_ARGUMENT);
+  CHECK (mcvt_siamese_set_template (fresh, image, &empty, &error) == MCVT_ERROR_INVALID_ARGUMENT);
+  CHECK (mcvt_siamese_set_template (fresh, image, &outside, &error) == MCVT_ERROR_INVALID_ARGUMENT);
+  CHECK (mcvt_siamese_set_template (NULL, image, box, &error) == MCVT_ERROR_INVALID_ARGUMENT);
+  CHECK (mcvt_siamese_new (NULL, NULL, -1, &error) == NULL);
+  mcvt_siamese_free (NULL);
+}
+
+/* 4. Evaluating twice, and on a second object, gives the same verdict and
+ * map, byte for byte; the map and cell accessors agree with the verdict. */
+static void
+test_determinism (McvtSiamese *s, McvtSiamese *other, const Frame *f)
+{
+  McvtSiameseVerdict v1, v2, v3;
+  McvtError error = { 0 };
+  McvtBox p = f->truth;
+  float map1[32 * 32];
+  int size = 0;
+  double x, y;
+
+  p.x += p.width / 2;
+  memset (&v1, 0xff, sizeof v1);
+  memset (&v2, 0x00, sizeof v2);
+  CHECK (mcvt_siamese_evaluate (s, &f->image, &p, &v1, &error) == MCVT_OK);
+  const float *map = mcvt_siamese_score_map (s, &size);
+  CHECK (map != NULL && size == v1.map_size && size >= 1 && size <= 32);
+  if (!map || size < 1 || size > 32)
+    return;
+  memcpy (map1, map, sizeof (float) * size * size);
+  CHECK (mcvt_siamese_evaluate (s, &f->image, &p, &v2, &error) == MCVT_OK);
+  CHECK (v1.ms > 0 && v2.ms > 0);
+  v1.ms = v2.ms = 0;
+  CHECK (memcmp (&v1, &v2, sizeof v1) == 0);
+  CHECK (memcmp (map1, mcvt_siamese_score_map (s, NULL), sizeof (float) * size * size) == 0);
+  memset (&v3, 0x55, sizeof v3);
+  CHECK (set_template (other, CAR14) == 0);
+  CHECK (mcvt_siamese_evaluate (other, &f->image, &p, &v3, &error) == MCVT_OK);
+  v3.ms = 0;
+  CHECK (memcmp (&v1, &v3, sizeof v1) == 0);
+  CHECK (memcmp (map1, mcvt_siamese_score_map (other, NULL), sizeof (float) * size * size) == 0);
+
+  int c = size / 2;
+  CHECK (size == 16);
+  CHECK (map1[c * size + c] == (float) v1.score);
+  CHECK (map1[v1.best_row * size + v1.best_col] == (float) v1.best_score);
+  CHECK (mcvt_siamese_cell_position (s, c, c, &x, &y) == 1);
+  CHECK_NEAR (x, p.x + p.width / 2, 1e-9);
+  CHECK_NEAR (y, p.y + p.height / 2, 1e-9);
+  CHECK (mcvt_siamese_cell_position (s, v1.best_row, v1.best_col, NULL, NULL) == 1);
+  CHECK (mcvt_siamese_cell_position (s, 0, 0, NULL, NULL) == 0);  /* corner: outside the region */
+  CHECK (mcvt_siamese_cell_position (s, size, 0, NULL, NULL) == -1);
+  int candidates = 0;
+  for (int i = 0; i < size; i++)
+    for (int j = 0; j < size; j++)
+      candidates += mcvt_siamese_cell_position (s, i, j, NULL, NULL) == 1;
+  printf ("score map %dx%d, %d correction candidates\n", size, size, candidates);
+  CHECK (candidates >= 9);
+}
+
+/* 5. Every pixel format gives the score of RGB: packed formats exactly, YUV
+ * (chroma at half resolution) within a small tolerance. */
+static void
+test_formats (McvtSiamese *s, const char *sequence, int index)
+{
+  static const McvtFormat formats[] = { MCVT_FORMAT_BGR, MCVT_FORMAT_RGBX, MCVT_FORMAT_BGRX,
+    MCVT_FORMAT_I420, MCVT_FORMAT_NV12 };
+  static const char *const names[] = { "BGR", "RGBX", "BGRX", "I420", "NV12" };
+  Frame f;
+
+  if (set_template (s, sequence) != 0 || load_frame (sequence, index, &f) != 0) {
+    CHECK (0);
+    return;
+  }
+  McvtBox displaced = f.truth;
+  displaced.x += displaced.width / 2;
+  double rgb_true = evaluate_score (s, &f.image, &f.truth);
+  double rgb_displaced = evaluate_score (s, &f.image, &displaced);
+  printf ("%s frame %d by format (true / displaced): RGB %.3f / %.3f", sequence, index,
+      rgb_true, rgb_displaced);
+  for (size_t i = 0; i < sizeof formats / sizeof formats[0]; i++) {
+    McvtImage image;
+    uint8_t *pixels = convert (f.rgb, f.image.width, f.image.height, formats[i], &image);
+    double t = evaluate_score (s, &image, &f.truth), d = evaluate_score (s, &image, &displaced);
+    int yuv = formats[i] == MCVT_FORMAT_I420 || formats[i] == MCVT_FORMAT_NV12;
+    printf (", %s %.3f / %.3f", names[i], t, d);
+    if (yuv) {
+      CHECK_NEAR (t, rgb_true, 0.5);
+      CHECK_NEAR (d, rgb_displaced, 0.5);
+    } else {
+      CHECK (t == rgb_true && d == rgb_displaced);
+    }
+    free (pixels);
+  }
+  printf ("\n");
+  free (f.rgb);
+}
+
+/* Time per evaluation over 50 car14 frames, one thread (printed only). */
+static void
+time_evaluations (McvtSiamese *s)
+{
+  double network = 0, wall = 0;
+  int n = 0;
+
+  if (set_template (s, CAR14) != 0)
+    return;
+  for (int i = 2; i <= 51; i++) {
+    Frame f;
+    McvtSiameseVerdict v;
+    McvtError error = { 0 };
+    struct timespec t0, t1;
+    if (load_frame (CAR14, i, &f) != 0)
+      continue;
+    clock_gettime (CLOCK_MONOTONIC, &t0);
+    McvtStatus status = mcvt_siamese_evaluate (s, &f.image, &f.truth, &v, &error);
+    clock_gettime (CLOCK_MONOTONIC, &t1);
+    CHECK (status == MCVT_OK);
+    network += v.ms;
+    wall += (t1.tv_sec - t0.tv_sec) * 1e3 + (t1.tv_nsec - t0.tv_nsec) * 1e-6;
+    n++;
+    free (f.rgb);
+  }
+  if (n)
+    printf ("%d evaluations on car14: %.1f ms each (%.1f ms in the network)\n", n, wall / n,
+        network / n);
+}
+
+int
+main (void)
+{
+  static const int car14_frames[] = { 2, 20, 40 }, deer_frames[] = { 5, 10, 30 };
+  McvtSiamese *s = new_siamese (), *fresh = new_siamese ();
+  Frame f;
+
+  test_bad_models ();
+  if (!s || !fresh)
+    return test_finish ();
+  if (load_frame (CAR14, 2, &f) == 0) {
+    test_bad_calls (fresh, &f.image, &f.truth);
+    set_template (s, CAR14);
+    test_determinism (s, fresh, &f);
+    free (f.rgb);
+  }
+  test_verification (s, CAR14, 2);
+  test_verification (s, DEER, 10);
+  test_correction (s, CAR14, car14_frames, 3);
+  test_correction (s, DEER, deer_frames, 3);
+  test_formats (s, CAR14, 2);
+  test_formats (s, DEER, 10);
+  time_evaluations (s);
+  mcvt_siamese_free (fresh);
+  mcvt_siamese_free (s);
+  return test_finish ();
+}
