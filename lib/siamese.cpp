@@ -129,7 +129,7 @@ struct _McvtSiamese {
   std::string backbone_path, head_path;
   std::vector<cv::String> head_outputs_names;
   int score_output = 0, box_output = 1;  /* which head output is which */
-  int channels = 0, map_size = 0;
+  int map_size = 0;
 
   cv::Mat template_blob, search_blob;    /* 1 x 3 x side x side, RGB 0..255 */
   cv::Mat template_features;             /* backbone(template crop), a copy */
@@ -298,7 +298,6 @@ check_networks (McvtSiamese *s, McvtError *error)
         "Siamese backbone %s gives %s on a 127 crop and %s on a 255 crop, expected "
         "[1,C,a,a] and [1,C,b,b] with b > a", s->backbone_path.c_str (),
         shape_string (zf).c_str (), shape_string (xf).c_str ());
-  s->channels = cz;
 
   try {
     QuietOpenCV quiet;
@@ -396,8 +395,8 @@ siamese_evaluate (McvtSiamese *s, const McvtImage *image, const McvtBox *p,
   s->region_half = 0.5 * REGION_SIDE * std::hypot (p->width, p->height);
   s->has_map = true;
 
-  /* the best candidate; the first in row order on a tie, the centre cell
-   * (always in the region) when none beats it */
+  /* the best candidate: the centre cell (always in the region) unless a cell
+   * scores higher, the first in row order among equals */
   int best = c * n + c;
   double dx, dy;
   for (size_t i = 0; i < cells; i++)

@@ -32,6 +32,8 @@ const char *mcvt_siamese_default_head (void);
  * can be passed to one call). */
 const char *mcvt_default_model_path (const char *file);
 
+/* One verifier; use it from one thread at a time (separate objects may run
+ * on separate threads). */
 typedef struct _McvtSiamese McvtSiamese;
 
 /* Loads the backbone and head ONNX files (NULL: the default of each, see
