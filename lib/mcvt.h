@@ -112,6 +112,18 @@ typedef enum {
   MCVT_FUSION_SOFTMAX,
 } McvtFusion;
 
+/* When the Siamese network (stage 2) checks the prediction. */
+typedef enum {
+  /* Correlation filters only: the gate is computed and reported, nothing acts
+   * on it (mcvt-cf). No network is loaded. */
+  MCVT_VERIFY_OFF,
+  /* MCVT: the network verifies the frames the gate doubts and, when the
+   * verification fails, corrects the box. */
+  MCVT_VERIFY_GATED,
+  /* Verification on every frame, the gate bypassed (for measurements). */
+  MCVT_VERIFY_ALWAYS,
+} McvtVerify;
+
 /* --------------------------------------------------------------- parameters */
 
 typedef struct {
@@ -143,6 +155,17 @@ typedef struct {
   /* Colour-Names table (w2crs.f32: 32768 x 10 float32). NULL: the default
    * path, see mcvt_default_colornames_path(). Only read when the CN cue is on. */
   const char *colornames_path;
+
+  /* Stage 2: Siamese verification and correction (NanoTrack's backbone and
+   * head, ONNX, through OpenCV DNN). Scores are head logits, foreground minus
+   * background, of the first frame's target against the frame. */
+  McvtVerify verify;           /* MCVT_VERIFY_OFF for now (see params.c) */
+  const char *backbone_path;   /* NULL: NanoTrack v2 in the assets folder */
+  const char *head_path;       /* NULL: its head, in the form this OpenCV loads */
+  double tau1;                 /* the prediction is kept when its score >= tau1 */
+  double tau2;                 /* the best correction replaces it when its score >= tau2 */
+  int sticky_doubt;            /* once the gate fails, verify every frame until a verification passes (the reference's rule) */
+  int dnn_threads;             /* OpenCV threads (process-wide); 0 leaves them as they are */
 } McvtParams;
 
 /* Fills @params with the reference values of the spec. */
@@ -164,6 +187,15 @@ typedef struct {
   double islr[MCVT_N_CUES];      /* ISLR of each un-normalised response, dB */
   double fused_peak;             /* maximum of the fused (softmax product) map */
   McvtGateVerdict gate;          /* stage-1 verdict on this frame */
+
+  /* stage 2 */
+  McvtBox predicted;             /* the fused prediction, before any correction */
+  int verified;                  /* the network scored the prediction this frame */
+  int corrected;                 /* verification failed and a correction replaced the prediction */
+  double verify_score;           /* the prediction's score (NAN when not verified) */
+  double correct_score;          /* the best correction's score (NAN when verification passed or did not run) */
+  McvtBox correction;            /* that best correction (the corrected box when corrected) */
+  double dnn_ms;                 /* time spent in the network this frame */
 } McvtResult;
 
 /* ----------------------------------------------------------------- tracker */

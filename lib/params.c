@@ -39,6 +39,19 @@ mcvt_params_init (McvtParams *p)
   p->gate_g3 = -2.5;
 
   p->colornames_path = NULL;
+
+  /* Off until the gate and tau2 are calibrated for this network: with the
+   * reference gate thresholds on the 2-D ISLR most frames are verified, and
+   * corrections at tau2 = 4.6 jump to look-alikes (docs/siamese.md). */
+  p->verify = MCVT_VERIFY_OFF;
+  p->backbone_path = NULL;
+  p->head_path = NULL;
+  /* NanoTrack v2 head logits (probability 0.97 and 0.99): where true and
+   * displaced boxes separate on car14 and Deer (docs/siamese.md). */
+  p->tau1 = 3.5;
+  p->tau2 = 4.6;
+  p->sticky_doubt = 1;
+  p->dnn_threads = 1;
 }
 
 const char *

@@ -1,7 +1,8 @@
 /* The MCVT tracker object: per frame, the three cue filters respond on one
  * search patch, their softmax-normalised responses are fused by product, the
- * ISLR gate judges the responses, the scale filter picks the size, and every
- * filter learns at the final position (spec steps 1-5, 8, 9). */
+ * ISLR gate judges the responses, the Siamese network verifies a doubtful
+ * prediction and corrects it when verification fails, the scale filter picks
+ * the size, and every filter learns at the final position (spec steps 1-9). */
 #include "mcvt.h"
 #include "colornames.h"
 #include "error.h"
@@ -14,6 +15,7 @@
 #include "patch.h"
 #include "response.h"
 #include "scale-filter.h"
+#include "siamese.h"
 #include "translation-filter.h"
 
 #include <math.h>
@@ -28,8 +30,11 @@
 struct _McvtTracker {
   McvtParams params;
   char colornames_path[4096];
+  char backbone_path[4096], head_path[4096];
   McvtColorNames *colornames;
+  McvtSiamese *siamese;            /* NULL when verification is off */
   int initialised;
+  int doubtful;                    /* the gate failed and no verification has passed since */
 
   /* where the target is: centre and size in frame pixels */
   double cx, cy;
@@ -90,12 +95,34 @@ check_params (const McvtParams *p, McvtError *error)
         "parameter out of range (cell_size %d, padding %g, lambda %g, learning_rate %g, "
         "max_patch_area %g, scale_step %g)", p->cell_size, p->padding, p->lambda,
         p->learning_rate, p->max_patch_area, p->scale_step);
+  if ((unsigned) p->verify > MCVT_VERIFY_ALWAYS || (unsigned) p->fusion > MCVT_FUSION_SOFTMAX
+      || (unsigned) p->islr_form > MCVT_ISLR_ROW_COLUMN || p->dnn_threads < 0)
+    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
+        "parameter out of range (verify %d, fusion %d, islr_form %d, dnn_threads %d)",
+        (int) p->verify, (int) p->fusion, (int) p->islr_form, p->dnn_threads);
   if (p->hog_compressed_dims < 1 || p->hog_compressed_dims > MCVT_FHOG_CHANNELS
       || p->cn_compressed_dims < 1 || p->cn_compressed_dims > MCVT_CN_CHANNELS)
     return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
         "compressed dimensions: hog %d must be 1..%d, cn %d must be 1..%d",
         p->hog_compressed_dims, MCVT_FHOG_CHANNELS, p->cn_compressed_dims, MCVT_CN_CHANNELS);
   return MCVT_OK;
+}
+
+/* Loads the verifier's networks; the paths (defaults resolved) are kept in
+ * the tracker and its params. */
+static int
+load_siamese (McvtTracker *t, const McvtParams *params, McvtError *error)
+{
+  snprintf (t->backbone_path, sizeof t->backbone_path, "%s", params->backbone_path
+      ? params->backbone_path : mcvt_default_model_path (mcvt_siamese_default_backbone ()));
+  snprintf (t->head_path, sizeof t->head_path, "%s", params->head_path
+      ? params->head_path : mcvt_default_model_path (mcvt_siamese_default_head ()));
+  t->siamese = mcvt_siamese_new (t->backbone_path, t->head_path, params->dnn_threads, error);
+  if (!t->siamese)
+    return 0;
+  t->params.backbone_path = t->backbone_path;
+  t->params.head_path = t->head_path;
+  return 1;
 }
 
 McvtTracker *
@@ -132,6 +159,11 @@ mcvt_tracker_new (const McvtParams *params, McvtError *error)
   }
   /* The copy must not point into the caller's memory. */
   t->params.colornames_path = t->colornames ? t->colornames_path : NULL;
+  t->params.backbone_path = t->params.head_path = NULL;
+  if (params->verify != MCVT_VERIFY_OFF && !load_siamese (t, params, error)) {
+    mcvt_tracker_free (t);
+    return NULL;
+  }
   return t;
 }
 
@@ -166,6 +198,7 @@ mcvt_tracker_free (McvtTracker *t)
     return;
   free_buffers (t);
   mcvt_colornames_free (t->colornames);
+  mcvt_siamese_free (t->siamese);
   free (t);
 }
 
@@ -424,6 +457,45 @@ fill_box (const McvtTracker *t, McvtResult *result)
   result->cues = t->params.cues;
 }
 
+/* Stage 2 (spec steps 6 and 7): when the gate doubts the frame (or, with a
+ * sticky doubt, has doubted one since the last passed verification), the
+ * network scores the prediction against the first frame's target; a score
+ * below tau1 calls for the correction, which moves the target to the best
+ * candidate of the region when that one scores at least tau2. */
+static McvtStatus
+verify_and_correct (McvtTracker *t, const McvtImage *im, McvtResult *result,
+    McvtError *error)
+{
+  const McvtParams *p = &t->params;
+  McvtSiameseVerdict verdict;
+  McvtStatus status;
+
+  if (result->gate == MCVT_GATE_FAIL)
+    t->doubtful = 1;
+  if (!t->siamese || (p->verify == MCVT_VERIFY_GATED
+          && !(result->gate == MCVT_GATE_FAIL || (p->sticky_doubt && t->doubtful))))
+    return MCVT_OK;
+
+  status = mcvt_siamese_evaluate (t->siamese, im, &result->predicted, &verdict, error);
+  if (status != MCVT_OK)
+    return status;
+  result->verified = 1;
+  result->verify_score = verdict.score;
+  result->dnn_ms = verdict.ms;
+  if (verdict.score >= p->tau1) {
+    t->doubtful = 0;
+    return MCVT_OK;
+  }
+  result->correct_score = verdict.best_score;
+  result->correction = verdict.best_box;
+  if (verdict.best_score >= p->tau2) {
+    t->cx = clamp (verdict.best_box.x + verdict.best_box.width / 2, 0, im->width);
+    t->cy = clamp (verdict.best_box.y + verdict.best_box.height / 2, 0, im->height);
+    result->corrected = 1;
+  }
+  return MCVT_OK;
+}
+
 McvtStatus
 mcvt_tracker_init (McvtTracker *t, const McvtImage *im, const McvtBox *box,
     McvtError *error)
@@ -441,9 +513,14 @@ mcvt_tracker_init (McvtTracker *t, const McvtImage *im, const McvtBox *box,
     free_buffers (t);
     return status;
   }
+  if (t->siamese && (status = mcvt_siamese_set_template (t->siamese, im, box, error)) != MCVT_OK) {
+    free_buffers (t);
+    return status;
+  }
   init_window_and_label (t);
   train (t, im, 1.0);
   t->initialised = 1;
+  t->doubtful = 0;
   return MCVT_OK;
 }
 
@@ -466,6 +543,7 @@ mcvt_tracker_track (McvtTracker *t, const McvtImage *im, McvtResult *result,
   memset (result, 0, sizeof *result);
   for (int c = 0; c < MCVT_N_CUES; c++)
     result->peak[c] = result->islr[c] = NAN;
+  result->verify_score = result->correct_score = NAN;
 
   extract_features (t, im, 0);
   respond (t, result);
@@ -473,6 +551,10 @@ mcvt_tracker_track (McvtTracker *t, const McvtImage *im, McvtResult *result,
   for (int k = 0; k < t->n_cues; k++)
     islr[k] = result->islr[t->cues[k]];
   result->gate = mcvt_gate (islr, t->n_cues, p->gate_g1, p->gate_g2, p->gate_g3);
+  fill_box (t, result);
+  result->predicted = result->box;
+  if ((status = verify_and_correct (t, im, result, error)) != MCVT_OK)
+    return status;
 
   t->scale = clamp (t->scale * mcvt_scale_filter_detect (&t->scale_filter, im,
           t->cx, t->cy, t->base_width * t->scale, t->base_height * t->scale),

@@ -19,6 +19,8 @@ iou (const McvtBox *a, const double b[4])
   return inter / (a->width * a->height + b[2] * b[3] - inter);
 }
 
+static McvtVerify verify_mode = MCVT_VERIFY_OFF;  /* the correlation filters unless a test says */
+
 static McvtTracker *
 new_tracker (unsigned cues)
 {
@@ -28,6 +30,7 @@ new_tracker (unsigned cues)
 
   mcvt_params_init (&params);
   params.cues = cues;
+  params.verify = verify_mode;
   t = mcvt_tracker_new (&params, &error);
   if (!t)
     fprintf (stderr, "mcvt_tracker_new: %s\n", error.message);
@@ -111,6 +114,8 @@ run (const char *sequence, int frames, McvtFormat format, unsigned cues, McvtBox
       boxes[i - 1] = result.box;
       CHECK (result.gate == MCVT_GATE_PASS || result.gate == MCVT_GATE_FAIL);
       CHECK (isfinite (result.islr[MCVT_CUE_HOG]) || !(cues & MCVT_CUE_BIT (MCVT_CUE_HOG)));
+      if (status == MCVT_OK && verify_mode == MCVT_VERIFY_ALWAYS)
+        CHECK (result.verified && isfinite (result.verify_score));
     }
     free (pixels);
     free (rgb);
@@ -266,6 +271,45 @@ test_colornames_table_errors (void)
   mcvt_tracker_free (t);
 }
 
+/* The full tracker, verifying every frame: the same boxes run after run,
+ * and the network really ran. */
+static void
+test_verifier_deterministic (void)
+{
+  char sequence[4096];
+  McvtBox boxes[15], again[15];
+
+  snprintf (sequence, sizeof sequence, "%s", test_shared_path ("data/UAV123_10fps/car14"));
+  verify_mode = MCVT_VERIFY_ALWAYS;
+  CHECK (run (sequence, 15, MCVT_FORMAT_RGB, MCVT_CUES_ALL, boxes) == 15);
+  CHECK (run (sequence, 15, MCVT_FORMAT_RGB, MCVT_CUES_ALL, again) == 15);
+  CHECK (memcmp (boxes, again, sizeof boxes) == 0);
+  verify_mode = MCVT_VERIFY_OFF;
+}
+
+static void
+test_missing_model (void)
+{
+  McvtParams params;
+  McvtError error = { 0 };
+
+  mcvt_params_init (&params);
+  params.verify = MCVT_VERIFY_GATED;
+  params.backbone_path = "/nonexistent/models/backbone.onnx";
+  CHECK (mcvt_tracker_new (&params, &error) == NULL);
+  CHECK (strstr (error.message, params.backbone_path) != NULL);
+  params.backbone_path = NULL;
+  params.head_path = test_assets_path ("colornames/w2crs.f32");  /* not a network */
+  CHECK (mcvt_tracker_new (&params, &error) == NULL);
+  CHECK (error.code == MCVT_ERROR_BAD_FILE);
+  CHECK (strstr (error.message, "w2crs.f32") != NULL);
+  /* Off: no network is loaded, so a bad path does not matter. */
+  params.verify = MCVT_VERIFY_OFF;
+  McvtTracker *t = mcvt_tracker_new (&params, &error);
+  CHECK (t != NULL);
+  mcvt_tracker_free (t);
+}
+
 int
 main (void)
 {
@@ -274,5 +318,7 @@ main (void)
   test_single_cues ();
   test_bad_input ();
   test_colornames_table_errors ();
+  test_verifier_deterministic ();
+  test_missing_model ();
   return test_finish ();
 }

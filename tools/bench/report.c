@@ -21,9 +21,11 @@
  *       "label", "kind" ("mcvt", "opencv", "stored"), "dir" (stored) or null,
  *       "overall": {"p20", "auc", "p20_seq_mean", "auc_seq_mean", "fps",
  *                   "frames", "scored_frames", "sequences", "failures",
- *                   "decode_ms", "track_ms"},
+ *                   "decode_ms", "track_ms",
+ *                   "gated", "verified", "corrected", "network_ms"},
  *       "sequences": {SEQ: {"p20", "auc", "fps", "frames", "scored_frames",
- *                           "failures", "decode_ms", "track_ms"}},
+ *                           "failures", "decode_ms", "track_ms",
+ *                           "gated", "verified", "corrected", "network_ms"}},
  *       "skipped": [SEQ...],   stored results without a file for SEQ
  *       "attributes": {ATTR: {"p20", "auc", "frames", "scored_frames", "sequences"}},
  *       "curves": {"precision": [51 values, 0..50 px],
@@ -330,6 +332,20 @@ json_scores (BenchJson *j, const BenchCurves *curves)
   bench_json_number (j, bench_curves_auc (curves));
 }
 
+/* MCVT's stages: frames gated, verified, corrected, and the network's time. */
+static void
+json_stages (BenchJson *j, const BenchStages *stages)
+{
+  bench_json_key (j, "gated");
+  bench_json_int (j, stages->gated);
+  bench_json_key (j, "verified");
+  bench_json_int (j, stages->verified);
+  bench_json_key (j, "corrected");
+  bench_json_int (j, stages->corrected);
+  bench_json_key (j, "network_ms");
+  bench_json_number (j, stages->network_s * 1000.0);
+}
+
 static void
 json_overall (BenchJson *j, const BenchTotals *tot)
 {
@@ -352,6 +368,7 @@ json_overall (BenchJson *j, const BenchTotals *tot)
   bench_json_int (j, tot->failures);
   json_ms (j, "decode_ms", tot->timed, tot->decode_s);
   json_ms (j, "track_ms", tot->timed, tot->track_s);
+  json_stages (j, &tot->stages);
   bench_json_end_object (j);
 }
 
@@ -377,6 +394,7 @@ json_tracker_sequences (BenchJson *j, const BenchResults *results, int t)
     bench_json_int (j, cell->run.failures);
     json_ms (j, "decode_ms", cell->run.timed, cell->run.decode_s);
     json_ms (j, "track_ms", cell->run.timed, cell->run.track_s);
+    json_stages (j, &cell->run.stages);
     bench_json_end_object (j);
   }
   bench_json_end_object (j);

@@ -96,6 +96,10 @@ bench_results_totals (const BenchResults *results, int tracker, BenchTotals *tot
     totals->failures += cell->run.failures;
     totals->track_s += cell->run.track_s;
     totals->decode_s += cell->run.decode_s;
+    totals->stages.gated += cell->run.stages.gated;
+    totals->stages.verified += cell->run.stages.verified;
+    totals->stages.corrected += cell->run.stages.corrected;
+    totals->stages.network_s += cell->run.stages.network_s;
     totals->timed = totals->timed && cell->run.timed;
   }
   totals->timed = totals->timed && totals->sequences > 0;

@@ -27,6 +27,7 @@ typedef struct {
   bool timed;             /* fps, track and decode times are known */
   double fps;             /* frames / seconds in the tracker's calls; NaN if unknown */
   double track_s, decode_s;
+  BenchStages stages;
 } BenchTotals;
 
 typedef struct {

@@ -73,7 +73,7 @@ run_live (const BenchTrackerSpec *spec, const BenchSequence *seq,
     if (!load_frame (frame, seq->frames->pdata[i], run, error))
       goto out;
     t0 = now_s ();
-    bool tracked = bench_tracker_track (tracker, frame, &box, &frame_error);
+    bool tracked = bench_tracker_track (tracker, frame, &box, &run->stages, &frame_error);
     run->track_s += now_s () - t0;
 
     /* The box was left as it was: the previous frame's box stands. */

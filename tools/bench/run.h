@@ -21,6 +21,7 @@ typedef struct {
                         * remark on stored results */
   double track_s;      /* seconds in the tracker's init and track calls */
   double decode_s;     /* seconds decoding frames */
+  BenchStages stages;  /* MCVT's gate, verifications, corrections */
 } BenchRun;
 
 /* Runs @spec on @sequence into @run (which it fills from zero). A live

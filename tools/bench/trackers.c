@@ -10,28 +10,46 @@
 
 /* ------------------------------------------------------------------ table */
 
+/* The full tracker: the library's defaults. */
+static void
+mcvt_full (McvtParams *params)
+{
+  params->verify = MCVT_VERIFY_GATED;
+}
+
+static void
+mcvt_always (McvtParams *params)
+{
+  params->verify = MCVT_VERIFY_ALWAYS;
+}
+
+/* The correlation filters alone: the gate is computed, nothing acts on it. */
 static void
 cues_all (McvtParams *params)
 {
   params->cues = MCVT_CUES_ALL;
+  params->verify = MCVT_VERIFY_OFF;
 }
 
 static void
 cue_hog (McvtParams *params)
 {
   params->cues = MCVT_CUE_BIT (MCVT_CUE_HOG);
+  params->verify = MCVT_VERIFY_OFF;
 }
 
 static void
 cue_gray (McvtParams *params)
 {
   params->cues = MCVT_CUE_BIT (MCVT_CUE_GRAY);
+  params->verify = MCVT_VERIFY_OFF;
 }
 
 static void
 cue_cn (McvtParams *params)
 {
   params->cues = MCVT_CUE_BIT (MCVT_CUE_CN);
+  params->verify = MCVT_VERIFY_OFF;
 }
 
 /* OpenCV's KCF and MOSSE keep their box and model when they report a loss,
@@ -39,6 +57,8 @@ cue_cn (McvtParams *params)
  * say as much about that check as about the filters. kcf-ungated turns the
  * check off. */
 static const BenchTrackerInfo table[] = {
+  { "mcvt", BENCH_KIND_MCVT, "MCVT: fused filters, ISLR gate, Siamese verification and correction", mcvt_full, NULL },
+  { "mcvt-always", BENCH_KIND_MCVT, "MCVT with verification on every frame (gate bypassed)", mcvt_always, NULL },
   { "mcvt-cf", BENCH_KIND_MCVT, "MCVT's correlation filters on fHOG, gray and CN, fused", cues_all, NULL },
   { "mcvt-hog", BENCH_KIND_MCVT, "MCVT's correlation filter on the fHOG cue alone", cue_hog, NULL },
   { "mcvt-gray", BENCH_KIND_MCVT, "MCVT's correlation filter on the grayscale cue alone", cue_gray, NULL },
@@ -247,7 +267,7 @@ bench_tracker_init (BenchTracker *tracker, const BenchFrame *frame,
 
 bool
 bench_tracker_track (BenchTracker *tracker, const BenchFrame *frame,
-    BenchBox *box, GError **error)
+    BenchBox *box, BenchStages *stages, GError **error)
 {
   if (tracker->peer)
     return tracker->opencv->peer_update (tracker->peer, frame, box, error);
@@ -262,6 +282,10 @@ bench_tracker_track (BenchTracker *tracker, const BenchFrame *frame,
     return false;
   }
   *box = (BenchBox) { result.box.x, result.box.y, result.box.width, result.box.height };
+  stages->gated += result.gate == MCVT_GATE_FAIL;
+  stages->verified += result.verified;
+  stages->corrected += result.corrected;
+  stages->network_s += result.dnn_ms / 1000.0;
   return true;
 }
 

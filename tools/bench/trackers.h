@@ -58,11 +58,19 @@ BenchTracker *bench_tracker_new (const BenchTrackerInfo *info, GError **error);
 bool bench_tracker_init (BenchTracker *tracker, const BenchFrame *frame,
     const BenchBox *box, GError **error);
 
-/* Tracks into @frame and writes the new box to @box. Returns false when the
- * tracker failed on this frame (@box is then left as it was); @error, if
- * set, says why. */
+/* What MCVT's two evaluation stages did over a run (zero for other trackers). */
+typedef struct {
+  int gated;            /* frames whose ISLR gate failed */
+  int verified;         /* frames the Siamese network verified */
+  int corrected;        /* frames it corrected */
+  double network_s;     /* seconds in the network */
+} BenchStages;
+
+/* Tracks into @frame and writes the new box to @box; adds what MCVT's
+ * stages did to @stages. Returns false when the tracker failed on this frame
+ * (@box is then left as it was); @error, if set, says why. */
 bool bench_tracker_track (BenchTracker *tracker, const BenchFrame *frame,
-    BenchBox *box, GError **error);
+    BenchBox *box, BenchStages *stages, GError **error);
 
 /* Frees @tracker (NULL is allowed). */
 void bench_tracker_free (BenchTracker *tracker);
