@@ -1,6 +1,7 @@
 /* McvtImage: a borrowed view of one frame in the formats cameras and
  * decoders produce. */
-#include "mcvt.h"
+#include "image.h"
+#include "error.h"
 
 #include <stddef.h>
 
@@ -57,5 +58,28 @@ mcvt_image_init_planar (McvtImage *image, McvtFormat format, int width,
     image->plane[2] = NULL;
     image->stride[2] = 0;
   }
+  return MCVT_OK;
+}
+
+McvtStatus
+mcvt_image_check (const McvtImage *im, McvtError *error)
+{
+  int planar;
+
+  if (!im)
+    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "no image given");
+  if ((unsigned) im->format > MCVT_FORMAT_NV12)
+    return mcvt_set_error (error, MCVT_ERROR_UNSUPPORTED_FORMAT,
+        "unsupported pixel format %d", (int) im->format);
+  if (im->width < 1 || im->height < 1)
+    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
+        "image %dx%d is empty", im->width, im->height);
+  planar = im->format == MCVT_FORMAT_I420 || im->format == MCVT_FORMAT_NV12;
+  if (!im->plane[0] || (planar && !im->plane[1])
+      || (im->format == MCVT_FORMAT_I420 && !im->plane[2]))
+    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "image plane missing");
+  if (im->stride[0] < im->width)
+    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
+        "image stride %d is shorter than its width %d", im->stride[0], im->width);
   return MCVT_OK;
 }

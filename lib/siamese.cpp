@@ -7,6 +7,7 @@
 
 extern "C" {
 #include "error.h"
+#include "image.h"
 #include "patch.h"
 }
 
@@ -159,27 +160,6 @@ cell_offset (const McvtSiamese *s, int row, int col, double *dx, double *dy)
   *dx = (double) (col - c) * STRIDE * s->crop_step;
   *dy = (double) (row - c) * STRIDE * s->crop_step;
   return std::fabs (*dx) <= s->region_half && std::fabs (*dy) <= s->region_half;
-}
-
-McvtStatus
-check_image (const McvtImage *im, McvtError *error)
-{
-  if (!im)
-    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "no image given");
-  if ((unsigned) im->format > MCVT_FORMAT_NV12)
-    return mcvt_set_error (error, MCVT_ERROR_UNSUPPORTED_FORMAT,
-        "unsupported pixel format %d", (int) im->format);
-  if (im->width < 1 || im->height < 1)
-    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
-        "image %dx%d is empty", im->width, im->height);
-  bool planar = im->format == MCVT_FORMAT_I420 || im->format == MCVT_FORMAT_NV12;
-  if (!im->plane[0] || (planar && !im->plane[1])
-      || (im->format == MCVT_FORMAT_I420 && !im->plane[2]))
-    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "image plane missing");
-  if (im->stride[0] < im->width)
-    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
-        "image stride %d is shorter than its width %d", im->stride[0], im->width);
-  return MCVT_OK;
 }
 
 McvtStatus
@@ -486,7 +466,7 @@ mcvt_siamese_set_template (McvtSiamese *s, const McvtImage *image,
 
   if (!s)
     return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "no Siamese network given");
-  if ((status = check_image (image, error)) != MCVT_OK
+  if ((status = mcvt_image_check (image, error)) != MCVT_OK
       || (status = check_box (box, error)) != MCVT_OK)
     return status;
   if (box->x + box->width <= 0 || box->y + box->height <= 0 || box->x >= image->width
@@ -518,7 +498,7 @@ mcvt_siamese_evaluate (McvtSiamese *s, const McvtImage *image,
   if (!s->has_template)
     return mcvt_set_error (error, MCVT_ERROR_NOT_INITIALISED,
         "mcvt_siamese_evaluate() before mcvt_siamese_set_template()");
-  if ((status = check_image (image, error)) != MCVT_OK
+  if ((status = mcvt_image_check (image, error)) != MCVT_OK
       || (status = check_box (predicted, error)) != MCVT_OK)
     return status;
   try {

@@ -11,6 +11,7 @@
 #include "fusion.h"
 #include "gate.h"
 #include "gray.h"
+#include "image.h"
 #include "islr.h"
 #include "patch.h"
 #include "response.h"
@@ -213,24 +214,14 @@ mcvt_tracker_get_params (const McvtTracker *t)
 static McvtStatus
 check_image (const McvtImage *im, McvtError *error)
 {
-  int planar;
+  McvtStatus status = mcvt_image_check (im, error);
 
-  if (!im)
-    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "no image given");
-  if ((unsigned) im->format > MCVT_FORMAT_NV12)
-    return mcvt_set_error (error, MCVT_ERROR_UNSUPPORTED_FORMAT,
-        "unsupported pixel format %d", (int) im->format);
+  if (status != MCVT_OK)
+    return status;
   if (im->width < MIN_IMAGE_SIDE || im->height < MIN_IMAGE_SIDE)
     return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
         "image %dx%d is too small: the tracker needs at least %dx%d pixels",
         im->width, im->height, MIN_IMAGE_SIDE, MIN_IMAGE_SIDE);
-  planar = im->format == MCVT_FORMAT_I420 || im->format == MCVT_FORMAT_NV12;
-  if (!im->plane[0] || (planar && !im->plane[1])
-      || (im->format == MCVT_FORMAT_I420 && !im->plane[2]))
-    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "image plane missing");
-  if (im->stride[0] < im->width)
-    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
-        "image stride %d is shorter than its width %d", im->stride[0], im->width);
   return MCVT_OK;
 }
 

@@ -4,6 +4,8 @@
 
 #include <stdint.h>
 
+#include "mcvt.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -19,6 +21,12 @@ const char *test_frame_path (const char *sequence, int index);
 /* Reads line @index (1-based) of @sequence/groundtruth_rect.txt into box
  * (x, y, w, h); returns 0 on success. */
 int test_groundtruth (const char *sequence, int index, double box[4]);
+
+/* Converts packed RGB into @format (the test's own full-range BT.601 for
+ * YUV, the conversion the library inverts) and fills @image over it.
+ * Returns the malloc'd pixels, to free() after the image's last use. */
+uint8_t *test_convert_rgb (const uint8_t *rgb, int w, int h, McvtFormat format,
+    McvtImage *image);
 
 #ifdef __cplusplus
 }

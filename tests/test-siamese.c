@@ -42,52 +42,6 @@ load_frame (const char *sequence, int index, Frame *f)
   return 0;
 }
 
-/* Converts packed RGB into @format (full-range BT.601 for YUV, as the
- * library reads it). Returns a malloc'd buffer and fills @image. */
-static uint8_t *
-convert (const uint8_t *rgb, int w, int h, McvtFormat format, McvtImage *image)
-{
-  size_t n = (size_t) w * h;
-  uint8_t *out;
-
-  if (format == MCVT_FORMAT_I420 || format == MCVT_FORMAT_NV12) {
-    out = malloc (n * 3 / 2);
-    for (size_t i = 0; i < n; i++) {
-      const uint8_t *p = rgb + 3 * i;
-      out[i] = (uint8_t) lrint (0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2]);
-    }
-    for (int y = 0; y < h / 2; y++)
-      for (int x = 0; x < w / 2; x++) {
-        const uint8_t *p = rgb + 3 * ((size_t) 2 * y * w + 2 * x);
-        double u = 128 - 0.168736 * p[0] - 0.331264 * p[1] + 0.5 * p[2];
-        double v = 128 + 0.5 * p[0] - 0.418688 * p[1] - 0.081312 * p[2];
-        size_t c = (size_t) y * (w / 2) + x;
-        if (format == MCVT_FORMAT_I420) {
-          out[n + c] = (uint8_t) lrint (u);
-          out[n + n / 4 + c] = (uint8_t) lrint (v);
-        } else {
-          out[n + 2 * c] = (uint8_t) lrint (u);
-          out[n + 2 * c + 1] = (uint8_t) lrint (v);
-        }
-      }
-    mcvt_image_init_planar (image, format, w, h, out);
-    return out;
-  }
-  int bpp = format == MCVT_FORMAT_RGB || format == MCVT_FORMAT_BGR ? 3 : 4;
-  int swap = format == MCVT_FORMAT_BGR || format == MCVT_FORMAT_BGRX;
-  out = malloc (n * bpp);
-  for (size_t i = 0; i < n; i++) {
-    const uint8_t *p = rgb + 3 * i;
-    uint8_t *q = out + bpp * i;
-    q[0] = swap ? p[2] : p[0];
-    q[1] = p[1];
-    q[2] = swap ? p[0] : p[2];
-    if (bpp == 4)
-      q[3] = 255;
-  }
-  mcvt_image_init_packed (image, format, w, h, out, w * bpp);
-  return out;
-}
 
 static McvtSiamese *
 new_siamese (void)
@@ -357,7 +311,7 @@ test_formats (McvtSiamese *s, const char *sequence, int index)
       rgb_true, rgb_displaced);
   for (size_t i = 0; i < sizeof formats / sizeof formats[0]; i++) {
     McvtImage image;
-    uint8_t *pixels = convert (f.rgb, f.image.width, f.image.height, formats[i], &image);
+    uint8_t *pixels = test_convert_rgb (f.rgb, f.image.width, f.image.height, formats[i], &image);
     double t = evaluate_score (s, &image, &f.truth), d = evaluate_score (s, &image, &displaced);
     int yuv = formats[i] == MCVT_FORMAT_I420 || formats[i] == MCVT_FORMAT_NV12;
     printf (", %s %.3f / %.3f", names[i], t, d);

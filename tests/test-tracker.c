@@ -37,53 +37,6 @@ new_tracker (unsigned cues)
   return t;
 }
 
-/* Converts packed RGB into @format (the test's own full-range BT.601 for
- * YUV). Returns a malloc'd buffer and fills @image. */
-static uint8_t *
-convert (const uint8_t *rgb, int w, int h, McvtFormat format, McvtImage *image)
-{
-  size_t n = (size_t) w * h;
-  uint8_t *out;
-
-  if (format == MCVT_FORMAT_I420 || format == MCVT_FORMAT_NV12) {
-    out = malloc (n * 3 / 2);
-    for (size_t i = 0; i < n; i++) {
-      const uint8_t *p = rgb + 3 * i;
-      out[i] = (uint8_t) lrint (0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2]);
-    }
-    for (int y = 0; y < h / 2; y++)
-      for (int x = 0; x < w / 2; x++) {
-        const uint8_t *p = rgb + 3 * ((size_t) 2 * y * w + 2 * x);
-        double u = 128 - 0.168736 * p[0] - 0.331264 * p[1] + 0.5 * p[2];
-        double v = 128 + 0.5 * p[0] - 0.418688 * p[1] - 0.081312 * p[2];
-        size_t c = (size_t) y * (w / 2) + x;
-        if (format == MCVT_FORMAT_I420) {
-          out[n + c] = (uint8_t) lrint (u);
-          out[n + n / 4 + c] = (uint8_t) lrint (v);
-        } else {
-          out[n + 2 * c] = (uint8_t) lrint (u);
-          out[n + 2 * c + 1] = (uint8_t) lrint (v);
-        }
-      }
-    mcvt_image_init_planar (image, format, w, h, out);
-    return out;
-  }
-  int bpp = format == MCVT_FORMAT_RGB || format == MCVT_FORMAT_BGR ? 3 : 4;
-  int swap = format == MCVT_FORMAT_BGR || format == MCVT_FORMAT_BGRX;
-  out = malloc (n * bpp);
-  for (size_t i = 0; i < n; i++) {
-    const uint8_t *p = rgb + 3 * i;
-    uint8_t *q = out + bpp * i;
-    q[0] = swap ? p[2] : p[0];
-    q[1] = p[1];
-    q[2] = swap ? p[0] : p[2];
-    if (bpp == 4)
-      q[3] = 255;
-  }
-  mcvt_image_init_packed (image, format, w, h, out, w * bpp);
-  return out;
-}
-
 /* Runs @frames frames of @sequence in @format, the boxes into @boxes
  * (frames entries). Returns the number of frames tracked. */
 static int
@@ -102,7 +55,7 @@ run (const char *sequence, int frames, McvtFormat format, unsigned cues, McvtBox
     McvtImage image;
     if (!rgb)
       break;
-    uint8_t *pixels = convert (rgb, w, h, format, &image);
+    uint8_t *pixels = test_convert_rgb (rgb, w, h, format, &image);
     McvtStatus status;
     if (i == 1) {
       McvtBox box = { gt[0], gt[1], gt[2], gt[3] };

@@ -1,0 +1,20 @@
+/* Internal checks on McvtImage shared by the tracker and the verifier. */
+#ifndef MCVT_IMAGE_H
+#define MCVT_IMAGE_H
+
+#include "mcvt.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* MCVT_OK when @image names a known format, a non-empty size, the planes its
+ * format needs and a first-plane stride covering its width; otherwise an
+ * error saying which. */
+McvtStatus mcvt_image_check (const McvtImage *image, McvtError *error);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
