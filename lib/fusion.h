@@ -12,7 +12,7 @@
  * (the maximum is subtracted first). @out may equal @map. */
 void mcvt_softmax (const float *map, size_t n, float *out);
 
-/* out = softmax(m_0) (.) softmax(m_1) (.) ... over @n_maps maps of @n
+/* out = softmax(m_0) (.) softmax(m_1) (.) ... over @n_maps (1 to MCVT_N_CUES) maps of @n
  * values, where m_k = maps[k] (MCVT_FUSION_SOFTMAX) or maps[k] rescaled so
  * that its mean is 0 and its peak 1 (MCVT_FUSION_RANGE_SOFTMAX; a flat map
  * is left as it is). The maps are not modified. Computed as

@@ -129,11 +129,5 @@ bench_boxfile_write (const char *path, const BenchBox *boxes, int n,
     put_number (f, boxes[i].w, ",");
     put_number (f, boxes[i].h, "\n");
   }
-  bool ok = !ferror (f);
-  if (fclose (f) != 0)
-    ok = false;
-  if (!ok)
-    g_set_error (error, BENCH_ERROR, BENCH_ERROR_IO, "%s: write failed: %s",
-        path, g_strerror (errno));
-  return ok;
+  return bench_close_written (f, path, error);
 }

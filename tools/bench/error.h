@@ -4,6 +4,7 @@
 #define BENCH_ERROR_H
 
 #include <glib.h>
+#include <stdio.h>
 
 G_BEGIN_DECLS
 
@@ -18,6 +19,10 @@ typedef enum {
 } BenchErrorCode;
 
 GQuark bench_error_quark (void);
+
+/* Closes @f, which was written to @path; false with @error when a write or
+ * the close failed (data may be missing on disk). */
+gboolean bench_close_written (FILE *f, const char *path, GError **error);
 
 G_END_DECLS
 

@@ -548,11 +548,5 @@ bench_report_write_json (const char *path, const BenchResults *results,
   BenchJson json;
   bench_json_init (&json, f);
   json_report (&json, results, context);
-  bool ok = !ferror (f);
-  if (fclose (f) != 0)
-    ok = false;
-  if (!ok)
-    g_set_error (error, BENCH_ERROR, BENCH_ERROR_IO, "%s: write failed: %s",
-        path, g_strerror (errno));
-  return ok;
+  return bench_close_written (f, path, error);
 }
