@@ -164,11 +164,15 @@ typedef struct {
   const char *head_path;       /* NULL: its head, in the form this OpenCV loads */
   double tau1;                 /* the prediction is kept when its score >= tau1 */
   double tau2;                 /* the best correction replaces it when its score >= tau2 */
+  double correct_margin;       /* ... and beats the prediction's score by at least this much */
+  double correct_peak_ratio;   /* ... and the filters' peak_ratio (McvtResult) is below this */
   int sticky_doubt;            /* once the gate fails, verify every frame until a verification passes (the reference's rule) */
   int dnn_threads;             /* OpenCV threads (process-wide); 0 leaves them as they are */
 } McvtParams;
 
-/* Fills @params with the reference values of the spec. */
+/* Fills @params with the reference values of the spec, and for what is
+ * specific to this implementation (the gate on the 2-D ISLR, the network's
+ * thresholds) the values calibrated in docs/siamese.md. */
 void mcvt_params_init (McvtParams *params);
 
 /* The Colour-Names table used when params->colornames_path is NULL: the
@@ -186,6 +190,7 @@ typedef struct {
   double peak[MCVT_N_CUES];      /* maximum of each un-normalised response */
   double islr[MCVT_N_CUES];      /* ISLR of each un-normalised response, dB */
   double fused_peak;             /* maximum of the fused (softmax product) map */
+  double peak_ratio;             /* the cues' peaks relative to their recent average (mean over cues) */
   McvtGateVerdict gate;          /* stage-1 verdict on this frame */
 
   /* stage 2 */

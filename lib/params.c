@@ -2,6 +2,8 @@
  * reference gate thresholds), and where the Colour-Names table is found. */
 #include "mcvt.h"
 
+#include <math.h>
+
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -34,22 +36,31 @@ mcvt_params_init (McvtParams *p)
 
   p->fusion = MCVT_FUSION_RANGE_SOFTMAX;
   p->islr_form = MCVT_ISLR_2D;
-  p->gate_g1 = 0.8;
-  p->gate_g2 = 0.5;
-  p->gate_g3 = -2.5;
+  /* The reference's 0.8 / 0.5 / -2.5 dB were made for its row-column ISLR;
+   * on the 2-D form they fail 88 % of the frames. These fail 7 % on the 12
+   * sequences of ../shared/data, the onset of half of the tracking failures
+   * among them (docs/siamese.md, "Calibration"). */
+  p->gate_g1 = -7.0;
+  p->gate_g2 = -10.0;
+  p->gate_g3 = -10.0;
 
   p->colornames_path = NULL;
 
-  /* Off until the gate and tau2 are calibrated for this network: with the
-   * reference gate thresholds on the 2-D ISLR most frames are verified, and
-   * corrections at tau2 = 4.6 jump to look-alikes (docs/siamese.md). */
+  /* Off by default: the calibrated full tracker is only level with the
+   * correlation filters on ../shared/data (docs/siamese.md), and verification
+   * needs the network files. mcvt-bench's "mcvt" turns it on. */
   p->verify = MCVT_VERIFY_OFF;
   p->backbone_path = NULL;
   p->head_path = NULL;
-  /* NanoTrack v2 head logits (probability 0.97 and 0.99): where true and
-   * displaced boxes separate on car14 and Deer (docs/siamese.md). */
-  p->tau1 = 3.5;
-  p->tau2 = 4.6;
+  /* NanoTrack v2 head logits, calibrated on the 12 sequences of
+   * ../shared/data (docs/siamese.md): a correction needs the prediction below
+   * tau1, a candidate at tau2 and 2 above the prediction, and the filters'
+   * peaks below 0.95 of their recent mean; without that last condition the
+   * network moves the box to look-alikes (Gull2: 1.00 -> 0.20 P@20). */
+  p->tau1 = 2.0;
+  p->tau2 = 4.0;
+  p->correct_margin = 2.0;
+  p->correct_peak_ratio = 0.95;
   p->sticky_doubt = 1;
   p->dnn_threads = 1;
 }

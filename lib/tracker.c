@@ -26,6 +26,7 @@
 
 #define TWO_PI 6.28318530717958647692
 #define MIN_IMAGE_SIDE 8   /* two cells: less leaves fHOG nothing to normalise */
+#define PEAK_HISTORY 10   /* frames whose peaks make the reference of peak_ratio */
 #define MIN_CELLS 8        /* smallest search grid side, so tiny targets keep context */
 
 struct _McvtTracker {
@@ -36,6 +37,8 @@ struct _McvtTracker {
   McvtSiamese *siamese;            /* NULL when verification is off */
   int initialised;
   int doubtful;                    /* the gate failed and no verification has passed since */
+  double peak_history[MCVT_N_CUES][PEAK_HISTORY]; /* each cue's last response peaks ... */
+  int n_peaks;                     /* ... how many were recorded since init */
 
   /* where the target is: centre and size in frame pixels */
   double cx, cy;
@@ -415,6 +418,26 @@ respond (McvtTracker *t, McvtResult *result)
   }
 }
 
+/* Each cue's peak against the mean of its last PEAK_HISTORY peaks: a drop
+ * says the filters match the patch worse than they used to. 1 until three
+ * frames were seen. */
+static void
+rate_peaks (McvtTracker *t, McvtResult *result)
+{
+  int n = t->n_peaks < PEAK_HISTORY ? t->n_peaks : PEAK_HISTORY;
+  double sum = 0;
+
+  for (int k = 0; k < t->n_cues; k++) {
+    double peak = result->peak[t->cues[k]], mean = 0;
+    for (int i = 0; i < n; i++)
+      mean += t->peak_history[k][i];
+    sum += n >= 3 ? peak / (mean / n) : 1.0;
+    t->peak_history[k][t->n_peaks % PEAK_HISTORY] = peak;
+  }
+  t->n_peaks++;
+  result->peak_ratio = sum / t->n_cues;
+}
+
 static double
 clamp (double v, double lo, double hi)
 {
@@ -452,7 +475,10 @@ fill_box (const McvtTracker *t, McvtResult *result)
  * sticky doubt, has doubted one since the last passed verification), the
  * network scores the prediction against the first frame's target; a score
  * below tau1 calls for the correction, which moves the target to the best
- * candidate of the region when that one scores at least tau2. */
+ * candidate of the region when that one scores at least tau2, beats the
+ * prediction by correct_margin, and the filters' peaks have dropped
+ * (peak_ratio below correct_peak_ratio): on its own the network moves the
+ * box to look-alikes (docs/siamese.md). */
 static McvtStatus
 verify_and_correct (McvtTracker *t, const McvtImage *im, McvtResult *result,
     McvtError *error)
@@ -479,7 +505,9 @@ verify_and_correct (McvtTracker *t, const McvtImage *im, McvtResult *result,
   }
   result->correct_score = verdict.best_score;
   result->correction = verdict.best_box;
-  if (verdict.best_score >= p->tau2) {
+  if (result->peak_ratio >= p->correct_peak_ratio)
+    return MCVT_OK;
+  if (verdict.best_score >= p->tau2 && verdict.best_score - verdict.score >= p->correct_margin) {
     t->cx = clamp (verdict.best_box.x + verdict.best_box.width / 2, 0, im->width);
     t->cy = clamp (verdict.best_box.y + verdict.best_box.height / 2, 0, im->height);
     result->corrected = 1;
@@ -512,6 +540,7 @@ mcvt_tracker_init (McvtTracker *t, const McvtImage *im, const McvtBox *box,
   train (t, im, 1.0);
   t->initialised = 1;
   t->doubtful = 0;
+  t->n_peaks = 0;
   return MCVT_OK;
 }
 
@@ -538,6 +567,7 @@ mcvt_tracker_track (McvtTracker *t, const McvtImage *im, McvtResult *result,
 
   extract_features (t, im, 0);
   respond (t, result);
+  rate_peaks (t, result);
   fuse_and_move (t, im, result);
   for (int k = 0; k < t->n_cues; k++)
     islr[k] = result->islr[t->cues[k]];

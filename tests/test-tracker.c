@@ -240,6 +240,53 @@ test_verifier_deterministic (void)
   verify_mode = MCVT_VERIFY_OFF;
 }
 
+/* peak_ratio, which guards the corrections: near 1 while the filters follow
+ * car14, well below once the frame under them is another scene (the frame
+ * turned upside down: same size and colours, the target elsewhere). */
+static void
+test_peak_ratio (void)
+{
+  char sequence[4096];
+  McvtTracker *t = new_tracker (MCVT_CUES_ALL);
+  McvtError error = { 0 };
+  McvtResult result;
+  double gt[4];
+
+  snprintf (sequence, sizeof sequence, "%s", test_shared_path ("data/UAV123_10fps/car14"));
+  CHECK (t && test_groundtruth (sequence, 1, gt) == 0);
+  for (int i = 1; t && i <= 13; i++) {
+    int w, h;
+    uint8_t *rgb = test_load_rgb (test_frame_path (sequence, i), &w, &h);
+    McvtImage image;
+    if (!rgb)
+      break;
+    if (i == 13)  /* rows in reverse order */
+      for (int r = 0; r < h / 2; r++)
+        for (int c = 0; c < 3 * w; c++) {
+          uint8_t v = rgb[(size_t) r * 3 * w + c];
+          rgb[(size_t) r * 3 * w + c] = rgb[(size_t) (h - 1 - r) * 3 * w + c];
+          rgb[(size_t) (h - 1 - r) * 3 * w + c] = v;
+        }
+    mcvt_image_init_packed (&image, MCVT_FORMAT_RGB, w, h, rgb, 3 * w);
+    if (i == 1) {
+      McvtBox box = { gt[0], gt[1], gt[2], gt[3] };
+      CHECK (mcvt_tracker_init (t, &image, &box, &error) == MCVT_OK);
+    } else {
+      CHECK (mcvt_tracker_track (t, &image, &result, &error) == MCVT_OK);
+      if (i <= 4)
+        CHECK (result.peak_ratio == 1.0);  /* too few frames to compare with */
+      else if (i < 13)
+        CHECK (result.peak_ratio > 0.9 && result.peak_ratio < 1.1);
+      else {
+        printf ("car14 peak_ratio: %.3f on a frame turned upside down\n", result.peak_ratio);
+        CHECK (result.peak_ratio < 0.7);
+      }
+    }
+    free (rgb);
+  }
+  mcvt_tracker_free (t);
+}
+
 static void
 test_missing_model (void)
 {
@@ -272,6 +319,7 @@ main (void)
   test_bad_input ();
   test_colornames_table_errors ();
   test_verifier_deterministic ();
+  test_peak_ratio ();
   test_missing_model ();
   return test_finish ();
 }
