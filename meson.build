@@ -46,5 +46,6 @@ if shared_dir == ''
 endif
 
 subdir('lib')
+subdir('plugins')
 subdir('tools')
 subdir('tests')

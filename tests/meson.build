@@ -21,3 +21,4 @@ foreach name, sources : unit_tests
   test(name, exe, suite : 'unit', env : test_env, timeout : 300)
 endforeach
 subdir('bench')
+subdir('plugins')

@@ -1,0 +1,114 @@
+/* GstMcvtMeta: the per-frame state of one MCVT track on a video buffer.
+ *
+ * mcvttrack attaches one to every frame it tracks (and a plain
+ * GstVideoRegionOfInterestMeta with the same box, for elements that know
+ * nothing of MCVT). Boxes are in the pixels of the buffer they are attached
+ * to: the meta follows videoscale (boxes scaled) and is copied by elements
+ * that copy metadata. Fields are plain values, so readers need no libmcvt. */
+#ifndef GST_MCVT_META_H
+#define GST_MCVT_META_H
+
+#include <gst/gst.h>
+#include <gst/video/video.h>
+
+G_BEGIN_DECLS
+
+/* The roi_type of the GstVideoRegionOfInterestMeta mcvttrack attaches. */
+#define GST_MCVT_ROI_TYPE "mcvt"
+
+/* Where a track stands on a frame. */
+typedef enum {
+  GST_MCVT_STATE_NOT_INITIALISED, /* no track: no init box yet, or it was rejected */
+  GST_MCVT_STATE_TRACKING,        /* the ISLR gate passed (or the track started on this frame) */
+  GST_MCVT_STATE_DOUBTFUL,        /* the gate failed and nothing confirmed the prediction */
+  GST_MCVT_STATE_VERIFIED,        /* the gate failed, the Siamese verifier confirmed the prediction */
+  GST_MCVT_STATE_CORRECTED,       /* the verifier rejected the prediction and a correction replaced it */
+  GST_MCVT_STATE_LOST,            /* doubtful on lost-after frames in a row */
+} GstMcvtState;
+
+GType gst_mcvt_state_get_type (void);
+#define GST_TYPE_MCVT_STATE (gst_mcvt_state_get_type ())
+
+/* The short name of @state ("tracking", "not-initialised", ...): the enum's nick. */
+const gchar *gst_mcvt_state_get_name (GstMcvtState state);
+
+/* The library's cues as flags (the same bits as MCVT_CUE_BIT). */
+typedef enum {
+  GST_MCVT_CUE_HOG = 1 << 0,
+  GST_MCVT_CUE_GRAY = 1 << 1,
+  GST_MCVT_CUE_CN = 1 << 2,
+} GstMcvtCues;
+
+#define GST_MCVT_CUES_ALL (GST_MCVT_CUE_HOG | GST_MCVT_CUE_GRAY | GST_MCVT_CUE_CN)
+#define GST_MCVT_N_CUES 3
+
+GType gst_mcvt_cues_get_type (void);
+#define GST_TYPE_MCVT_CUES (gst_mcvt_cues_get_type ())
+
+/* A box in pixels: top-left corner and size. */
+typedef struct {
+  gdouble x, y, width, height;
+} GstMcvtBox;
+
+typedef struct _GstMcvtMeta GstMcvtMeta;
+
+struct _GstMcvtMeta {
+  GstMeta meta;
+
+  guint track_id;
+  guint64 frame;          /* buffers the tracker saw before this one since start or flush */
+  GstMcvtState state;
+  gdouble confidence;     /* 0..1: logistic of the ISLR gate margin in dB, 0.5 on the threshold */
+  gboolean initialised;   /* the track was (re)initialised on this frame (box = the init box) */
+
+  GstMcvtBox box;         /* the output */
+  GstMcvtBox predicted;   /* the correlation filters' prediction, before any correction */
+
+  gboolean gate_passed;   /* the ISLR gate's verdict */
+  GstMcvtCues cues;       /* which entries of islr[] and peak[] are valid */
+  gdouble islr[GST_MCVT_N_CUES];  /* dB, indexed hog, gray, cn; NaN when not valid */
+  gdouble peak[GST_MCVT_N_CUES];
+
+  gboolean verified;      /* the Siamese verifier scored the prediction */
+  gboolean corrected;     /* and a correction replaced it */
+  gdouble verify_score;   /* NaN when not verified */
+  gdouble correct_score;  /* NaN when no correction was searched */
+  GstMcvtBox correction;  /* the best correction candidate (the output when corrected) */
+};
+
+GType gst_mcvt_meta_api_get_type (void);
+#define GST_MCVT_META_API_TYPE (gst_mcvt_meta_api_get_type ())
+
+const GstMetaInfo *gst_mcvt_meta_get_info (void);
+#define GST_MCVT_META_INFO (gst_mcvt_meta_get_info ())
+
+/* Adds an empty GstMcvtMeta (state not-initialised, NaN numbers, zero boxes)
+ * to the writable @buffer and returns it for the caller to fill. */
+GstMcvtMeta *gst_buffer_add_mcvt_meta (GstBuffer *buffer);
+
+/* Adds a GstMcvtMeta with the fields of @src to the writable @buffer. */
+GstMcvtMeta *gst_buffer_add_mcvt_meta_from (GstBuffer *buffer, const GstMcvtMeta *src);
+
+/* Sets @meta's fields (all but the GstMeta header) to the empty state of
+ * gst_buffer_add_mcvt_meta(): for a meta filled before it is attached. */
+void gst_mcvt_meta_clear (GstMcvtMeta *meta);
+
+/* The first GstMcvtMeta on @buffer, or NULL. */
+#define gst_buffer_get_mcvt_meta(b) \
+  ((GstMcvtMeta *) gst_buffer_get_meta ((b), GST_MCVT_META_API_TYPE))
+
+/* Adds the GstVideoRegionOfInterestMeta that mirrors @meta to @buffer:
+ * roi_type GST_MCVT_ROI_TYPE, id = the track id, the box rounded to whole
+ * pixels and clipped to @width x @height. Returns NULL when nothing of the
+ * box is inside the frame. */
+GstVideoRegionOfInterestMeta *gst_mcvt_meta_add_roi (GstBuffer *buffer,
+    const GstMcvtMeta *meta, gint width, gint height);
+
+/* Whether @roi is the mirror of a GstMcvtMeta on @buffer (roi_type
+ * GST_MCVT_ROI_TYPE and the id of one of them). */
+gboolean gst_mcvt_meta_roi_is_mirror (GstBuffer *buffer,
+    const GstVideoRegionOfInterestMeta *roi);
+
+G_END_DECLS
+
+#endif

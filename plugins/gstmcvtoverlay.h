@@ -1,0 +1,25 @@
+/* mcvtoverlay: draws the tracks a buffer's metas describe into the frame. */
+#ifndef GST_MCVT_OVERLAY_H
+#define GST_MCVT_OVERLAY_H
+
+#include <gst/video/gstvideofilter.h>
+
+G_BEGIN_DECLS
+
+#define GST_TYPE_MCVT_OVERLAY (gst_mcvt_overlay_get_type ())
+G_DECLARE_FINAL_TYPE (GstMcvtOverlay, gst_mcvt_overlay, GST, MCVT_OVERLAY, GstVideoFilter)
+
+struct _GstMcvtOverlay {
+  GstVideoFilter parent;
+
+  /* Properties: under the object lock. */
+  guint line_width;
+  gboolean show_text;
+  guint roi_color;
+};
+
+GST_ELEMENT_REGISTER_DECLARE (mcvtoverlay);
+
+G_END_DECLS
+
+#endif

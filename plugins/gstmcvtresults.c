@@ -1,0 +1,289 @@
+/**
+ * SECTION:element-mcvtresults
+ * @title: mcvtresults
+ *
+ * Writes the box of every frame that passes to an OTB results file: one
+ * "x,y,w,h" line per frame, numbers as mcvt-bench writes them ("%.10g" in the
+ * C locale), "NaN,NaN,NaN,NaN" for a frame without a box. The box is that of
+ * the buffer's #GstMcvtMeta, else of its first region-of-interest meta (so
+ * the boxes of other trackers, e.g. cvtracker, are written too). Optionally
+ * writes a JSON-lines file beside it with the state of each frame.
+ *
+ * Each line is flushed to the file as its frame passes, so the lines of the
+ * frames already through are on disk whatever happens next; the files are
+ * closed at EOS. Buffers pass unchanged.
+ *
+ * ## Example launch line
+ * |[
+ * gst-launch-1.0 videotestsrc num-buffers=60 pattern=ball ! video/x-raw,width=320,height=240,framerate=120/1 ! mcvttrack init-box=135,95,50,50 ! mcvtresults location=ball.txt json-location=ball.jsonl ! fakesink
+ * ]|
+ * Writes 60 lines to ball.txt and 60 JSON objects to ball.jsonl.
+ */
+#include "gstmcvtresults.h"
+
+#include <errno.h>
+#include <string.h>
+
+#include <glib/gstdio.h>
+
+#include "mcvtresultsline.h"
+
+GST_DEBUG_CATEGORY_STATIC (gst_mcvt_results_debug);
+#define GST_CAT_DEFAULT gst_mcvt_results_debug
+
+#define DEFAULT_PROP_LOCATION NULL
+#define DEFAULT_PROP_JSON_LOCATION NULL
+
+enum {
+  PROP_0,
+  PROP_LOCATION,
+  PROP_JSON_LOCATION,
+};
+
+/* Any video: only the metas are read. */
+#define CAPS "video/x-raw(ANY)"
+
+static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE ("sink",
+    GST_PAD_SINK, GST_PAD_ALWAYS, GST_STATIC_CAPS (CAPS));
+static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE ("src",
+    GST_PAD_SRC, GST_PAD_ALWAYS, GST_STATIC_CAPS (CAPS));
+
+G_DEFINE_TYPE (GstMcvtResults, gst_mcvt_results, GST_TYPE_BASE_TRANSFORM);
+GST_ELEMENT_REGISTER_DEFINE (mcvtresults, "mcvtresults", GST_RANK_NONE,
+    GST_TYPE_MCVT_RESULTS);
+
+/* ---------------------------------------------------------------- files */
+
+static gboolean
+open_file (GstMcvtResults *self, GstMcvtResultsFile *f, const gchar *path)
+{
+  f->path = g_strdup (path);
+  if (!path)
+    return TRUE;
+  f->file = g_fopen (path, "w");
+  if (!f->file) {
+    GST_ELEMENT_ERROR (self, RESOURCE, OPEN_WRITE, ("Cannot open %s for writing: %s",
+            path, g_strerror (errno)), (NULL));
+    return FALSE;
+  }
+  return TRUE;
+}
+
+/* Writes @s as one line and pushes it to the kernel: a crash or an
+ * interrupt later loses nothing already written. */
+static gboolean
+write_line (GstMcvtResults *self, GstMcvtResultsFile *f, const GString *s)
+{
+  if (!f->file)
+    return TRUE;
+  if (fwrite (s->str, 1, s->len, f->file) != s->len || fflush (f->file) != 0) {
+    GST_ELEMENT_ERROR (self, RESOURCE, WRITE, ("Cannot write %s: %s", f->path,
+            g_strerror (errno)), (NULL));
+    return FALSE;
+  }
+  return TRUE;
+}
+
+static gboolean
+close_file (GstMcvtResults *self, GstMcvtResultsFile *f)
+{
+  gboolean ok = TRUE;
+
+  if (f->file && fclose (f->file) != 0) {
+    GST_ELEMENT_ERROR (self, RESOURCE, CLOSE, ("Cannot close %s: %s", f->path,
+            g_strerror (errno)), (NULL));
+    ok = FALSE;
+  }
+  f->file = NULL;
+  g_clear_pointer (&f->path, g_free);
+  return ok;
+}
+
+/* ---------------------------------------------------------------- frame */
+
+static GstFlowReturn
+gst_mcvt_results_transform_ip (GstBaseTransform *trans, GstBuffer *buf)
+{
+  GstMcvtResults *self = GST_MCVT_RESULTS (trans);
+
+  if (!self->otb.file && !self->json.file) {
+    GST_WARNING_OBJECT (self, "buffer after EOS: not written");
+    return GST_FLOW_OK;
+  }
+  g_string_truncate (self->line, 0);
+  mcvt_results_append_otb (self->line, buf);
+  if (!write_line (self, &self->otb, self->line))
+    return GST_FLOW_ERROR;
+  g_string_truncate (self->line, 0);
+  mcvt_results_append_json (self->line, buf, self->frame);
+  if (!write_line (self, &self->json, self->line))
+    return GST_FLOW_ERROR;
+  self->frame++;
+  return GST_FLOW_OK;
+}
+
+/* ------------------------------------------------------ events, states */
+
+static gboolean
+gst_mcvt_results_sink_event (GstBaseTransform *trans, GstEvent *event)
+{
+  GstMcvtResults *self = GST_MCVT_RESULTS (trans);
+
+  /* Closed before EOS goes on, so the files are complete when the
+   * application sees EOS on the bus. */
+  if (GST_EVENT_TYPE (event) == GST_EVENT_EOS) {
+    gboolean ok = close_file (self, &self->otb);
+    if (!close_file (self, &self->json) || !ok) {
+      gst_event_unref (event);
+      return FALSE;
+    }
+  }
+  return GST_BASE_TRANSFORM_CLASS (gst_mcvt_results_parent_class)->sink_event (trans, event);
+}
+
+static gboolean
+gst_mcvt_results_start (GstBaseTransform *trans)
+{
+  GstMcvtResults *self = GST_MCVT_RESULTS (trans);
+  gchar *location, *json_location;
+  gboolean ok;
+
+  GST_OBJECT_LOCK (self);
+  location = g_strdup (self->location);
+  json_location = g_strdup (self->json_location);
+  GST_OBJECT_UNLOCK (self);
+
+  if (!location && !json_location) {
+    GST_ELEMENT_ERROR (self, RESOURCE, NOT_FOUND, ("No file to write to"),
+        ("set location and/or json-location"));
+    return FALSE;
+  }
+  ok = open_file (self, &self->otb, location) && open_file (self, &self->json, json_location);
+  if (!ok) {
+    close_file (self, &self->otb);
+    close_file (self, &self->json);
+  }
+  self->frame = 0;
+  g_free (location);
+  g_free (json_location);
+  return ok;
+}
+
+static gboolean
+gst_mcvt_results_stop (GstBaseTransform *trans)
+{
+  GstMcvtResults *self = GST_MCVT_RESULTS (trans);
+  gboolean ok = close_file (self, &self->otb);
+
+  return close_file (self, &self->json) && ok;
+}
+
+/* ---------------------------------------------------------- properties */
+
+static void
+gst_mcvt_results_set_property (GObject *object, guint prop_id, const GValue *value,
+    GParamSpec *pspec)
+{
+  GstMcvtResults *self = GST_MCVT_RESULTS (object);
+
+  GST_OBJECT_LOCK (self);
+  switch (prop_id) {
+    case PROP_LOCATION:
+      g_free (self->location);
+      self->location = g_value_dup_string (value);
+      break;
+    case PROP_JSON_LOCATION:
+      g_free (self->json_location);
+      self->json_location = g_value_dup_string (value);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+      break;
+  }
+  GST_OBJECT_UNLOCK (self);
+}
+
+static void
+gst_mcvt_results_get_property (GObject *object, guint prop_id, GValue *value,
+    GParamSpec *pspec)
+{
+  GstMcvtResults *self = GST_MCVT_RESULTS (object);
+
+  GST_OBJECT_LOCK (self);
+  switch (prop_id) {
+    case PROP_LOCATION:
+      g_value_set_string (value, self->location);
+      break;
+    case PROP_JSON_LOCATION:
+      g_value_set_string (value, self->json_location);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+      break;
+  }
+  GST_OBJECT_UNLOCK (self);
+}
+
+static void
+gst_mcvt_results_finalize (GObject *object)
+{
+  GstMcvtResults *self = GST_MCVT_RESULTS (object);
+
+  g_free (self->location);
+  g_free (self->json_location);
+  g_string_free (self->line, TRUE);
+  G_OBJECT_CLASS (gst_mcvt_results_parent_class)->finalize (object);
+}
+
+static void
+gst_mcvt_results_class_init (GstMcvtResultsClass *klass)
+{
+  GObjectClass *gobject_class = G_OBJECT_CLASS (klass);
+  GstElementClass *element_class = GST_ELEMENT_CLASS (klass);
+  GstBaseTransformClass *trans_class = GST_BASE_TRANSFORM_CLASS (klass);
+  const GParamFlags rw = G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY;
+
+  gobject_class->set_property = gst_mcvt_results_set_property;
+  gobject_class->get_property = gst_mcvt_results_get_property;
+  gobject_class->finalize = gst_mcvt_results_finalize;
+
+  g_object_class_install_property (gobject_class, PROP_LOCATION,
+      g_param_spec_string ("location", "Results file",
+          "OTB results file to write (truncated when the element starts): one x,y,w,h "
+          "line per frame, NaN,NaN,NaN,NaN without a box; NULL: none",
+          DEFAULT_PROP_LOCATION, rw));
+  g_object_class_install_property (gobject_class, PROP_JSON_LOCATION,
+      g_param_spec_string ("json-location", "JSON-lines file",
+          "File to write one JSON object per frame to (frame, pts, state, box, gate, "
+          "ISLRs, scores); NULL: none",
+          DEFAULT_PROP_JSON_LOCATION, rw));
+
+  gst_element_class_set_static_metadata (element_class, "MCVT results writer",
+      "Filter/Analyzer/Video",
+      "Writes the box of each frame (GstMcvtMeta, else region-of-interest meta) to an "
+      "OTB results file and the track state to a JSON-lines file; buffers pass unchanged. "
+      "Example: gst-launch-1.0 videotestsrc num-buffers=60 pattern=ball ! "
+      "video/x-raw,width=320,height=240,framerate=120/1 ! mcvttrack "
+      "init-box=135,95,50,50 ! mcvtresults location=ball.txt "
+      "json-location=ball.jsonl ! fakesink",
+      "The mcvt project");
+  gst_element_class_add_static_pad_template (element_class, &sink_template);
+  gst_element_class_add_static_pad_template (element_class, &src_template);
+
+  trans_class->transform_ip = GST_DEBUG_FUNCPTR (gst_mcvt_results_transform_ip);
+  trans_class->sink_event = GST_DEBUG_FUNCPTR (gst_mcvt_results_sink_event);
+  trans_class->start = GST_DEBUG_FUNCPTR (gst_mcvt_results_start);
+  trans_class->stop = GST_DEBUG_FUNCPTR (gst_mcvt_results_stop);
+
+  GST_DEBUG_CATEGORY_INIT (gst_mcvt_results_debug, "mcvtresults", 0,
+      "MCVT results writer");
+}
+
+static void
+gst_mcvt_results_init (GstMcvtResults *self)
+{
+  /* Never touches the data: passthrough, transform_ip reads metas only. */
+  gst_base_transform_set_passthrough (GST_BASE_TRANSFORM (self), TRUE);
+  gst_base_transform_set_in_place (GST_BASE_TRANSFORM (self), TRUE);
+  self->line = g_string_new (NULL);
+}

@@ -1,0 +1,576 @@
+/**
+ * SECTION:element-mcvttrack
+ * @title: mcvttrack
+ *
+ * Follows one target through the video with libmcvt: correlation filters on
+ * fHOG, grayscale and Color-Names cues, fused, and judged per frame by the
+ * ISLR gate (the Siamese verifier stays off for now). The frame is read in
+ * place, in its own format, and never changed: every frame of a track
+ * leaves with a #GstMcvtMeta (the whole per-frame state) and a
+ * #GstVideoRegionOfInterestMeta of roi_type "mcvt" whose id is the track id.
+ *
+ * The track starts, or starts again, on the next frame after any of: the
+ * init-box property is set; a region-of-interest meta of roi_type
+ * init-roi-type arrives on a buffer; the "init" action signal; a serialized
+ * custom downstream event "mcvt-init" with double fields x, y, w, h (and
+ * optionally a uint track-id naming the track it is for). A flush or a
+ * state change to READY drops the track; init-box, when set, then starts it
+ * again on the next frame.
+ *
+ * An element message "mcvt-state" (state, track-id, frame, pts, confidence,
+ * box) is posted when the state changes, not on every frame.
+ *
+ * ## Example launch line
+ * |[
+ * gst-launch-1.0 videotestsrc num-buffers=60 pattern=ball ! video/x-raw,width=320,height=240,framerate=120/1 ! mcvttrack init-box=135,95,50,50 track-id=1 ! fakesink
+ * ]|
+ * Follows the test pattern's ball from the box it starts in (120 frames/s keep
+ * its steps small).
+ */
+#include "gstmcvttrack.h"
+
+#include <math.h>
+
+#include "mcvtbox.h"
+#include "mcvtimage.h"
+#include "mcvtstate.h"
+
+GST_DEBUG_CATEGORY_STATIC (gst_mcvt_track_debug);
+#define GST_CAT_DEFAULT gst_mcvt_track_debug
+
+#define DEFAULT_PROP_INIT_BOX NULL
+#define DEFAULT_PROP_TRACK_ID 0
+#define DEFAULT_PROP_CUES GST_MCVT_CUES_ALL
+#define DEFAULT_PROP_COLORNAMES_LOCATION NULL
+#define DEFAULT_PROP_INIT_ROI_TYPE NULL
+#define DEFAULT_PROP_LOST_AFTER 10
+
+enum {
+  PROP_0,
+  PROP_INIT_BOX,
+  PROP_TRACK_ID,
+  PROP_CUES,
+  PROP_COLORNAMES_LOCATION,
+  PROP_INIT_ROI_TYPE,
+  PROP_LOST_AFTER,
+};
+
+enum {
+  SIGNAL_INIT,
+  LAST_SIGNAL,
+};
+
+static guint gst_mcvt_track_signals[LAST_SIGNAL];
+
+#define CAPS GST_VIDEO_CAPS_MAKE (MCVT_VIDEO_FORMATS)
+
+static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE ("sink",
+    GST_PAD_SINK, GST_PAD_ALWAYS, GST_STATIC_CAPS (CAPS));
+static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE ("src",
+    GST_PAD_SRC, GST_PAD_ALWAYS, GST_STATIC_CAPS (CAPS));
+
+G_DEFINE_TYPE (GstMcvtTrack, gst_mcvt_track, GST_TYPE_VIDEO_FILTER);
+GST_ELEMENT_REGISTER_DEFINE (mcvttrack, "mcvttrack", GST_RANK_NONE, GST_TYPE_MCVT_TRACK);
+
+/* ------------------------------------------------------- pending init */
+
+/* Call with the object lock held. */
+static void
+request_init_box (GstMcvtTrack *self, const GstMcvtBox *box, const gchar *text)
+{
+  g_free (self->init.text);
+  self->init.pending = TRUE;
+  self->init.valid = TRUE;
+  self->init.box = *box;
+  self->init.text = g_strdup (text);
+}
+
+/* Call with the object lock held. A text that does not parse is reported
+ * on the next frame, where the bus is sure to exist. */
+static void
+request_init_text (GstMcvtTrack *self, const gchar *text)
+{
+  GstMcvtBox box;
+
+  if (mcvt_box_parse (text, &box)) {
+    request_init_box (self, &box, text);
+    return;
+  }
+  g_free (self->init.text);
+  self->init.pending = TRUE;
+  self->init.valid = FALSE;
+  self->init.text = g_strdup (text);
+}
+
+static gchar *
+box_text (gdouble x, gdouble y, gdouble w, gdouble h)
+{
+  GString *s = g_string_new (NULL);
+  GstMcvtBox box = { x, y, w, h };
+
+  mcvt_box_append (s, &box);
+  return g_string_free (s, FALSE);
+}
+
+/* The "init" action signal. */
+static gboolean
+gst_mcvt_track_init_action (GstMcvtTrack *self, gdouble x, gdouble y, gdouble w,
+    gdouble h)
+{
+  gchar *text = box_text (x, y, w, h);
+
+  GST_OBJECT_LOCK (self);
+  request_init_text (self, text);
+  GST_OBJECT_UNLOCK (self);
+  g_free (text);
+  return isfinite (x) && isfinite (y) && isfinite (w) && isfinite (h) && w > 0 && h > 0;
+}
+
+static void
+handle_init_event (GstMcvtTrack *self, const GstStructure *s)
+{
+  gdouble x, y, w, h;
+  guint id;
+
+  GST_OBJECT_LOCK (self);
+  if (gst_structure_get_uint (s, "track-id", &id) && id != self->track_id) {
+    GST_OBJECT_UNLOCK (self);
+    GST_DEBUG_OBJECT (self, "mcvt-init for track %u, not ours", id);
+    return;
+  }
+  if (gst_structure_get_double (s, "x", &x) && gst_structure_get_double (s, "y", &y)
+      && gst_structure_get_double (s, "w", &w) && gst_structure_get_double (s, "h", &h)) {
+    gchar *text = box_text (x, y, w, h);
+    request_init_text (self, text);
+    g_free (text);
+  } else {
+    gchar *text = gst_structure_to_string (s);
+    request_init_text (self, text);  /* does not parse: warned on the next frame */
+    g_free (text);
+  }
+  GST_OBJECT_UNLOCK (self);
+}
+
+/* Forgets the track; init-box, when set, starts it again on the next frame. */
+static void
+reset_track (GstMcvtTrack *self)
+{
+  self->tracking = FALSE;
+  self->frame = 0;
+  self->doubtful_run = 0;
+  self->posted_state = GST_MCVT_STATE_NOT_INITIALISED;
+  GST_OBJECT_LOCK (self);
+  self->init.pending = FALSE;
+  if (self->init_box)
+    request_init_text (self, self->init_box);
+  GST_OBJECT_UNLOCK (self);
+}
+
+/* --------------------------------------------------------------- frame */
+
+static void
+post_state (GstMcvtTrack *self, GstMcvtState state, guint track_id,
+    GstClockTime pts, gdouble confidence, const GstMcvtBox *box)
+{
+  GValue array = G_VALUE_INIT, v = G_VALUE_INIT;
+  const gdouble coords[4] = { box->x, box->y, box->width, box->height };
+  GstStructure *s;
+
+  if (state == self->posted_state)
+    return;
+  self->posted_state = state;
+  gst_value_array_init (&array, 4);
+  g_value_init (&v, G_TYPE_DOUBLE);
+  for (int i = 0; i < 4; i++) {
+    g_value_set_double (&v, coords[i]);
+    gst_value_array_append_value (&array, &v);
+  }
+  s = gst_structure_new ("mcvt-state", "state", GST_TYPE_MCVT_STATE, state,
+      "track-id", G_TYPE_UINT, track_id, "frame", G_TYPE_UINT64, self->frame,
+      "pts", G_TYPE_UINT64, pts, "confidence", G_TYPE_DOUBLE, confidence, NULL);
+  gst_structure_take_value (s, "box", &array);
+  g_value_unset (&v);
+  gst_element_post_message (GST_ELEMENT (self), gst_message_new_element (GST_OBJECT (self), s));
+}
+
+/* The pending init of this frame, if any: an explicit request first, else a
+ * region-of-interest meta of init-roi-type. FALSE when there is none. */
+static gboolean
+take_init (GstMcvtTrack *self, GstBuffer *buf, GstMcvtTrackInit *init)
+{
+  GstVideoRegionOfInterestMeta *roi;
+  GQuark roi_type = 0;
+
+  GST_OBJECT_LOCK (self);
+  *init = self->init;
+  self->init = (GstMcvtTrackInit) { 0 };
+  if (self->init_roi_type)
+    roi_type = g_quark_from_string (self->init_roi_type);
+  GST_OBJECT_UNLOCK (self);
+  if (init->pending || !roi_type)
+    return init->pending;
+
+  for (gpointer state = NULL; (roi = (GstVideoRegionOfInterestMeta *)
+          gst_buffer_iterate_meta_filtered (buf, &state,
+              GST_VIDEO_REGION_OF_INTEREST_META_API_TYPE));)
+    if (roi->roi_type == roi_type)
+      break;
+  if (!roi)
+    return FALSE;
+  *init = (GstMcvtTrackInit) { TRUE, TRUE, { roi->x, roi->y, roi->w, roi->h },
+  g_strdup_printf ("%u,%u,%u,%u (region of interest \"%s\", id %d)", roi->x, roi->y,
+        roi->w, roi->h, g_quark_to_string (roi->roi_type), roi->id) };
+  return TRUE;
+}
+
+/* A new frame size invalidates the track's geometry: start again on the
+ * last box scaled to the new size, and say so. */
+static gboolean
+init_after_resize (GstMcvtTrack *self, const McvtImage *image, GstMcvtTrackInit *init)
+{
+  gdouble sx = (gdouble) image->width / self->track_width;
+  gdouble sy = (gdouble) image->height / self->track_height;
+  GstMcvtBox b = self->last_box;
+
+  GST_ELEMENT_WARNING (self, STREAM, FORMAT, ("Frame size changed while tracking"),
+      ("from %dx%d to %dx%d: the track starts again on its last box scaled to the new size",
+          self->track_width, self->track_height, image->width, image->height));
+  *init = (GstMcvtTrackInit) { TRUE, TRUE, { b.x * sx, b.y * sy, b.width * sx,
+      b.height * sy }, box_text (b.x * sx, b.y * sy, b.width * sx, b.height * sy) };
+  return TRUE;
+}
+
+static GstFlowReturn
+start_track (GstMcvtTrack *self, GstBuffer *buf, const McvtImage *image,
+    GstMcvtTrackInit *init, GstMcvtMeta *meta)
+{
+  McvtBox box = { init->box.x, init->box.y, init->box.width, init->box.height };
+  McvtError error = { 0 };
+
+  if (!init->valid) {
+    GST_ELEMENT_WARNING (self, STREAM, FAILED, ("Cannot start the track"),
+        ("\"%s\" is not a box x,y,w,h with a positive size", init->text));
+    self->tracking = FALSE;
+    return GST_FLOW_OK;
+  }
+  if (mcvt_tracker_init (self->tracker, image, &box, &error) != MCVT_OK) {
+    GST_ELEMENT_WARNING (self, STREAM, FAILED, ("Cannot start the track on %s", init->text),
+        ("%s", error.message));
+    self->tracking = FALSE;
+    return GST_FLOW_OK;
+  }
+  GST_DEBUG_OBJECT (self, "track starts on %s", init->text);
+  self->tracking = TRUE;
+  self->doubtful_run = 0;
+  meta->initialised = TRUE;
+  meta->state = GST_MCVT_STATE_TRACKING;
+  meta->confidence = 1.0;
+  meta->gate_passed = TRUE;
+  meta->box = meta->predicted = init->box;
+  return GST_FLOW_OK;
+}
+
+static GstFlowReturn
+continue_track (GstMcvtTrack *self, const McvtImage *image, guint lost_after,
+    GstMcvtMeta *meta)
+{
+  const McvtParams *params = mcvt_tracker_get_params (self->tracker);
+  McvtError error = { 0 };
+  McvtResult result;
+
+  if (mcvt_tracker_track (self->tracker, image, &result, &error) != MCVT_OK) {
+    GST_ELEMENT_ERROR (self, STREAM, FAILED, ("Tracking failed on frame %" G_GUINT64_FORMAT,
+            self->frame), ("%s", error.message));
+    return GST_FLOW_ERROR;
+  }
+  mcvt_state_fill_meta (meta, &result);
+  meta->confidence = mcvt_state_confidence (&result, params);
+  meta->state = mcvt_state_follow (mcvt_state_of_result (&result, params),
+      &self->doubtful_run, lost_after);
+  return GST_FLOW_OK;
+}
+
+static GstFlowReturn
+gst_mcvt_track_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame)
+{
+  GstMcvtTrack *self = GST_MCVT_TRACK (filter);
+  GstBuffer *buf = frame->buffer;
+  GstMcvtTrackInit init;
+  GstMcvtMeta tmp;
+  McvtImage image;
+  GstFlowReturn ret = GST_FLOW_OK;
+  guint track_id, lost_after;
+  gboolean restart;
+
+  if (!mcvt_image_from_video_frame (&image, frame)) {
+    GST_ELEMENT_ERROR (self, STREAM, FORMAT, (NULL), ("unexpected format %s",
+            gst_video_format_to_string (GST_VIDEO_FRAME_FORMAT (frame))));
+    return GST_FLOW_NOT_NEGOTIATED;
+  }
+  GST_OBJECT_LOCK (self);
+  track_id = self->track_id;
+  lost_after = self->lost_after;
+  GST_OBJECT_UNLOCK (self);
+
+  restart = take_init (self, buf, &init);
+  if (!restart && self->tracking && (image.width != self->track_width
+          || image.height != self->track_height))
+    restart = init_after_resize (self, &image, &init);
+
+  /* The result goes into a meta on the stack first: nothing is attached to
+   * a frame the track does not cover. */
+  gst_mcvt_meta_clear (&tmp);
+  if (restart)
+    ret = start_track (self, buf, &image, &init, &tmp);
+  else if (self->tracking)
+    ret = continue_track (self, &image, lost_after, &tmp);
+  g_free (init.text);
+  if (ret != GST_FLOW_OK)
+    return ret;
+
+  if (self->tracking) {
+    self->track_width = image.width;
+    self->track_height = image.height;
+    self->last_box = tmp.box;
+    tmp.track_id = track_id;
+    tmp.frame = self->frame;
+    gst_mcvt_meta_add_roi (buf, gst_buffer_add_mcvt_meta_from (buf, &tmp), image.width,
+        image.height);
+  }
+  post_state (self, self->tracking ? tmp.state : GST_MCVT_STATE_NOT_INITIALISED, track_id,
+      GST_BUFFER_PTS (buf), tmp.confidence, &tmp.box);
+  self->frame++;
+  return GST_FLOW_OK;
+}
+
+/* ------------------------------------------------------ events, states */
+
+static gboolean
+gst_mcvt_track_sink_event (GstBaseTransform *trans, GstEvent *event)
+{
+  GstMcvtTrack *self = GST_MCVT_TRACK (trans);
+
+  switch (GST_EVENT_TYPE (event)) {
+    case GST_EVENT_CUSTOM_DOWNSTREAM:
+      if (gst_event_has_name (event, "mcvt-init"))
+        handle_init_event (self, gst_event_get_structure (event));
+      break;
+    case GST_EVENT_FLUSH_STOP:
+      reset_track (self);
+      break;
+    default:
+      break;
+  }
+  /* Passed on: trackers further down may be waiting for their own. */
+  return GST_BASE_TRANSFORM_CLASS (gst_mcvt_track_parent_class)->sink_event (trans, event);
+}
+
+static gboolean
+gst_mcvt_track_start (GstBaseTransform *trans)
+{
+  GstMcvtTrack *self = GST_MCVT_TRACK (trans);
+  McvtParams params;
+  McvtError error = { 0 };
+
+  mcvt_params_init (&params);
+  GST_OBJECT_LOCK (self);
+  params.cues = self->cues;
+  /* The tracker copies the path: the lock covers its only use. */
+  params.colornames_path = self->colornames_location;
+  self->tracker = mcvt_tracker_new (&params, &error);
+  GST_OBJECT_UNLOCK (self);
+  if (!self->tracker) {
+    /* The library's message names the file it could not read. */
+    GST_ELEMENT_ERROR (self, RESOURCE, OPEN_READ, ("Cannot create the tracker: %s",
+            error.message), (NULL));
+    return FALSE;
+  }
+  reset_track (self);
+  return TRUE;
+}
+
+static gboolean
+gst_mcvt_track_stop (GstBaseTransform *trans)
+{
+  GstMcvtTrack *self = GST_MCVT_TRACK (trans);
+
+  mcvt_tracker_free (self->tracker);
+  self->tracker = NULL;
+  reset_track (self);
+  return TRUE;
+}
+
+/* ---------------------------------------------------------- properties */
+
+static void
+gst_mcvt_track_set_property (GObject *object, guint prop_id, const GValue *value,
+    GParamSpec *pspec)
+{
+  GstMcvtTrack *self = GST_MCVT_TRACK (object);
+
+  GST_OBJECT_LOCK (self);
+  switch (prop_id) {
+    case PROP_INIT_BOX:
+      g_free (self->init_box);
+      self->init_box = g_value_dup_string (value);
+      if (self->init_box && *self->init_box)
+        request_init_text (self, self->init_box);
+      break;
+    case PROP_TRACK_ID:
+      self->track_id = g_value_get_uint (value);
+      break;
+    case PROP_CUES:
+      self->cues = g_value_get_flags (value);
+      break;
+    case PROP_COLORNAMES_LOCATION:
+      g_free (self->colornames_location);
+      self->colornames_location = g_value_dup_string (value);
+      break;
+    case PROP_INIT_ROI_TYPE:
+      g_free (self->init_roi_type);
+      self->init_roi_type = g_value_dup_string (value);
+      break;
+    case PROP_LOST_AFTER:
+      self->lost_after = g_value_get_uint (value);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+      break;
+  }
+  GST_OBJECT_UNLOCK (self);
+}
+
+static void
+gst_mcvt_track_get_property (GObject *object, guint prop_id, GValue *value,
+    GParamSpec *pspec)
+{
+  GstMcvtTrack *self = GST_MCVT_TRACK (object);
+
+  GST_OBJECT_LOCK (self);
+  switch (prop_id) {
+    case PROP_INIT_BOX:
+      g_value_set_string (value, self->init_box);
+      break;
+    case PROP_TRACK_ID:
+      g_value_set_uint (value, self->track_id);
+      break;
+    case PROP_CUES:
+      g_value_set_flags (value, self->cues);
+      break;
+    case PROP_COLORNAMES_LOCATION:
+      g_value_set_string (value, self->colornames_location);
+      break;
+    case PROP_INIT_ROI_TYPE:
+      g_value_set_string (value, self->init_roi_type);
+      break;
+    case PROP_LOST_AFTER:
+      g_value_set_uint (value, self->lost_after);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+      break;
+  }
+  GST_OBJECT_UNLOCK (self);
+}
+
+static void
+gst_mcvt_track_finalize (GObject *object)
+{
+  GstMcvtTrack *self = GST_MCVT_TRACK (object);
+
+  mcvt_tracker_free (self->tracker);
+  g_free (self->init_box);
+  g_free (self->colornames_location);
+  g_free (self->init_roi_type);
+  g_free (self->init.text);
+  G_OBJECT_CLASS (gst_mcvt_track_parent_class)->finalize (object);
+}
+
+static void
+gst_mcvt_track_class_init (GstMcvtTrackClass *klass)
+{
+  GObjectClass *gobject_class = G_OBJECT_CLASS (klass);
+  GstElementClass *element_class = GST_ELEMENT_CLASS (klass);
+  GstBaseTransformClass *trans_class = GST_BASE_TRANSFORM_CLASS (klass);
+  GstVideoFilterClass *filter_class = GST_VIDEO_FILTER_CLASS (klass);
+  const GParamFlags rw = G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS;
+
+  gobject_class->set_property = gst_mcvt_track_set_property;
+  gobject_class->get_property = gst_mcvt_track_get_property;
+  gobject_class->finalize = gst_mcvt_track_finalize;
+
+  g_object_class_install_property (gobject_class, PROP_INIT_BOX,
+      g_param_spec_string ("init-box", "Initial box",
+          "\"x,y,w,h\" in frame pixels: the track starts (again) on it on the next "
+          "frame, and after each flush or restart; NULL: no box from this property",
+          DEFAULT_PROP_INIT_BOX, rw | GST_PARAM_MUTABLE_PLAYING));
+  g_object_class_install_property (gobject_class, PROP_TRACK_ID,
+      g_param_spec_uint ("track-id", "Track id",
+          "Id of the track in the metas and messages (the region-of-interest meta's id)",
+          0, G_MAXINT, DEFAULT_PROP_TRACK_ID, rw | GST_PARAM_MUTABLE_PLAYING));
+  g_object_class_install_property (gobject_class, PROP_CUES,
+      g_param_spec_flags ("cues", "Cues",
+          "Features the correlation filters use (read when the element starts)",
+          GST_TYPE_MCVT_CUES, DEFAULT_PROP_CUES, rw | GST_PARAM_MUTABLE_READY));
+  g_object_class_install_property (gobject_class, PROP_COLORNAMES_LOCATION,
+      g_param_spec_string ("colornames-location", "Color-Names table",
+          "The w2crs.f32 table the cn cue reads when the element starts; NULL: the "
+          "library's default ($MCVT_COLORNAMES, $MCVT_ASSETS_DIR/colornames/w2crs.f32 "
+          "or the build's assets folder)",
+          DEFAULT_PROP_COLORNAMES_LOCATION, rw | GST_PARAM_MUTABLE_READY));
+  g_object_class_install_property (gobject_class, PROP_INIT_ROI_TYPE,
+      g_param_spec_string ("init-roi-type", "Initialising ROI type",
+          "When set, the first region-of-interest meta of this roi_type on a buffer "
+          "starts the track (again) on its box, on that buffer; NULL: ignore them",
+          DEFAULT_PROP_INIT_ROI_TYPE, rw | GST_PARAM_MUTABLE_PLAYING));
+  g_object_class_install_property (gobject_class, PROP_LOST_AFTER,
+      g_param_spec_uint ("lost-after", "Lost after",
+          "The state becomes lost on this many doubtful frames in a row (0: never)",
+          0, G_MAXUINT, DEFAULT_PROP_LOST_AFTER, rw | GST_PARAM_MUTABLE_PLAYING));
+
+  /**
+   * GstMcvtTrack::init:
+   * @self: the element
+   * @x, @y, @w, @h: the box in frame pixels
+   *
+   * Starts the track again on the box, on the next frame. Returns FALSE when
+   * the box has a non-finite coordinate or no area (the next frame then
+   * posts a warning and passes untracked).
+   */
+  gst_mcvt_track_signals[SIGNAL_INIT] = g_signal_new_class_handler ("init",
+      G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST | G_SIGNAL_ACTION,
+      G_CALLBACK (gst_mcvt_track_init_action), NULL, NULL, NULL,
+      G_TYPE_BOOLEAN, 4, G_TYPE_DOUBLE, G_TYPE_DOUBLE, G_TYPE_DOUBLE, G_TYPE_DOUBLE);
+
+  gst_element_class_set_static_metadata (element_class, "MCVT tracker",
+      "Filter/Analyzer/Video",
+      "Tracks one object with libmcvt (fHOG, gray and Color-Names correlation filters "
+      "and the ISLR gate) and attaches GstMcvtMeta and region-of-interest meta. "
+      "Example: gst-launch-1.0 videotestsrc num-buffers=60 pattern=ball ! "
+      "video/x-raw,width=320,height=240,framerate=120/1 ! mcvttrack "
+      "init-box=135,95,50,50 track-id=1 ! fakesink",
+      "The mcvt project");
+  gst_element_class_add_static_pad_template (element_class, &sink_template);
+  gst_element_class_add_static_pad_template (element_class, &src_template);
+
+  trans_class->start = GST_DEBUG_FUNCPTR (gst_mcvt_track_start);
+  trans_class->stop = GST_DEBUG_FUNCPTR (gst_mcvt_track_stop);
+  trans_class->sink_event = GST_DEBUG_FUNCPTR (gst_mcvt_track_sink_event);
+  filter_class->transform_frame_ip = GST_DEBUG_FUNCPTR (gst_mcvt_track_transform_frame_ip);
+
+  gst_type_mark_as_plugin_api (GST_TYPE_MCVT_CUES, 0);
+  gst_type_mark_as_plugin_api (GST_TYPE_MCVT_STATE, 0);
+  GST_DEBUG_CATEGORY_INIT (gst_mcvt_track_debug, "mcvttrack", 0, "MCVT tracker");
+}
+
+static void
+gst_mcvt_track_init (GstMcvtTrack *self)
+{
+  /* A dropped frame would be a frame missing from the track and from the
+   * results: keep them all, late or not. */
+  gst_base_transform_set_qos_enabled (GST_BASE_TRANSFORM (self), FALSE);
+  self->track_id = DEFAULT_PROP_TRACK_ID;
+  self->cues = DEFAULT_PROP_CUES;
+  self->lost_after = DEFAULT_PROP_LOST_AFTER;
+  self->posted_state = GST_MCVT_STATE_NOT_INITIALISED;
+}

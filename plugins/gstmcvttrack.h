@@ -1,0 +1,50 @@
+/* mcvttrack: one MCVT track over a video stream (docs/plugins.md). */
+#ifndef GST_MCVT_TRACK_H
+#define GST_MCVT_TRACK_H
+
+#include <gst/video/gstvideofilter.h>
+
+#include "gstmcvtmeta.h"
+#include "mcvt.h"
+
+G_BEGIN_DECLS
+
+#define GST_TYPE_MCVT_TRACK (gst_mcvt_track_get_type ())
+G_DECLARE_FINAL_TYPE (GstMcvtTrack, gst_mcvt_track, GST, MCVT_TRACK, GstVideoFilter)
+
+/* A re-initialisation asked for by a property, the signal or an event,
+ * applied by the next frame. */
+typedef struct {
+  gboolean pending;
+  gboolean valid;          /* FALSE: @text did not parse, warn on the next frame */
+  GstMcvtBox box;
+  gchar *text;             /* what was asked, for the messages */
+} GstMcvtTrackInit;
+
+struct _GstMcvtTrack {
+  GstVideoFilter parent;
+
+  /* Properties and the pending init: under the object lock. */
+  gchar *init_box;
+  guint track_id;
+  GstMcvtCues cues;
+  gchar *colornames_location;
+  gchar *init_roi_type;
+  guint lost_after;
+  GstMcvtTrackInit init;
+
+  /* Streaming state: the streaming thread, or start/stop. */
+  McvtTracker *tracker;
+  gboolean tracking;
+  gint track_width, track_height;  /* the frame size the track runs on */
+  GstMcvtBox last_box;
+  guint64 frame;
+  guint doubtful_run;
+  GstMcvtState posted_state;       /* as of the last mcvt-state message (since start or flush) */
+};
+
+GST_ELEMENT_REGISTER_DECLARE (mcvttrack);
+
+G_END_DECLS
+
+#endif

@@ -1,0 +1,33 @@
+/* GstVideoFrame to McvtImage. */
+#include "mcvtimage.h"
+
+static gboolean
+mcvt_format_from_video_format (GstVideoFormat format, McvtFormat *out)
+{
+  switch (format) {
+    case GST_VIDEO_FORMAT_RGB: *out = MCVT_FORMAT_RGB; return TRUE;
+    case GST_VIDEO_FORMAT_BGR: *out = MCVT_FORMAT_BGR; return TRUE;
+    case GST_VIDEO_FORMAT_RGBx: *out = MCVT_FORMAT_RGBX; return TRUE;
+    case GST_VIDEO_FORMAT_BGRx: *out = MCVT_FORMAT_BGRX; return TRUE;
+    case GST_VIDEO_FORMAT_I420: *out = MCVT_FORMAT_I420; return TRUE;
+    case GST_VIDEO_FORMAT_NV12: *out = MCVT_FORMAT_NV12; return TRUE;
+    default: return FALSE;
+  }
+}
+
+gboolean
+mcvt_image_from_video_frame (McvtImage *image, const GstVideoFrame *frame)
+{
+  /* Plane pointers and strides come from the frame, never from the default
+   * layout: upstream may pad rows or place planes anywhere in memory. */
+  if (!mcvt_format_from_video_format (GST_VIDEO_FRAME_FORMAT (frame), &image->format))
+    return FALSE;
+  image->width = GST_VIDEO_FRAME_WIDTH (frame);
+  image->height = GST_VIDEO_FRAME_HEIGHT (frame);
+  for (guint p = 0; p < 3; p++) {
+    gboolean present = p < GST_VIDEO_FRAME_N_PLANES (frame);
+    image->plane[p] = present ? GST_VIDEO_FRAME_PLANE_DATA (frame, p) : NULL;
+    image->stride[p] = present ? GST_VIDEO_FRAME_PLANE_STRIDE (frame, p) : 0;
+  }
+  return TRUE;
+}

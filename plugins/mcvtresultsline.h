@@ -1,0 +1,25 @@
+/* The lines mcvtresults writes for one frame. */
+#ifndef MCVT_RESULTS_LINE_H
+#define MCVT_RESULTS_LINE_H
+
+#include "gstmcvtmeta.h"
+
+G_BEGIN_DECLS
+
+/* The box a results file gets for @buffer: its first GstMcvtMeta's box,
+ * else its first region-of-interest meta's, else none (FALSE). */
+gboolean mcvt_results_box (GstBuffer *buffer, GstMcvtBox *box);
+
+/* Appends the OTB line of @buffer: "x,y,w,h\n" in mcvt-bench's number
+ * format, NaN,NaN,NaN,NaN when it carries no box. */
+void mcvt_results_append_otb (GString *s, GstBuffer *buffer);
+
+/* Appends one JSON object and a newline describing @buffer, the @frame-th
+ * buffer: its pts, and the state of its first GstMcvtMeta, else the box
+ * of its first region-of-interest meta, else "state": null, "box": null.
+ * Non-finite numbers are null. */
+void mcvt_results_append_json (GString *s, GstBuffer *buffer, guint64 frame);
+
+G_END_DECLS
+
+#endif

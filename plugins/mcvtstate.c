@@ -1,0 +1,86 @@
+/* Track state and confidence from an McvtResult. */
+#include "mcvtstate.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+/* The meta's cue flags and index order are the library's. */
+G_STATIC_ASSERT (GST_MCVT_CUE_HOG == MCVT_CUE_BIT (MCVT_CUE_HOG));
+G_STATIC_ASSERT (GST_MCVT_CUE_GRAY == MCVT_CUE_BIT (MCVT_CUE_GRAY));
+G_STATIC_ASSERT (GST_MCVT_CUE_CN == MCVT_CUE_BIT (MCVT_CUE_CN));
+G_STATIC_ASSERT (GST_MCVT_N_CUES == MCVT_N_CUES);
+
+static int
+compare_doubles (const void *a, const void *b)
+{
+  double x = *(const double *) a, y = *(const double *) b;
+  return (x > y) - (x < y);
+}
+
+gdouble
+mcvt_state_confidence (const McvtResult *result, const McvtParams *p)
+{
+  double v[MCVT_N_CUES];
+  int n = 0;
+  double margin;
+
+  for (int c = 0; c < MCVT_N_CUES; c++)
+    if ((result->cues & MCVT_CUE_BIT (c)) && isfinite (result->islr[c]))
+      v[n++] = result->islr[c];
+  if (n == 0)
+    return result->gate == MCVT_GATE_PASS ? 0.5 : 0.0;
+  qsort (v, n, sizeof v[0], compare_doubles);
+  /* The gate (lib/gate.c) fails when all ISLRs are below g1 (the largest
+   * is), two are below g2 (the second smallest is) or one is below g3 (the
+   * smallest is): its margin is the least of those three distances. */
+  margin = fmin (v[n - 1] - p->gate_g1, v[0] - p->gate_g3);
+  if (n >= 2)
+    margin = fmin (margin, v[1] - p->gate_g2);
+  return 1.0 / (1.0 + exp (-margin));
+}
+
+GstMcvtState
+mcvt_state_of_result (const McvtResult *r, const McvtParams *p)
+{
+  if (r->corrected)
+    return GST_MCVT_STATE_CORRECTED;
+  if (r->verified)
+    return r->verify_score >= p->tau1 ? GST_MCVT_STATE_VERIFIED : GST_MCVT_STATE_DOUBTFUL;
+  return r->gate == MCVT_GATE_PASS ? GST_MCVT_STATE_TRACKING : GST_MCVT_STATE_DOUBTFUL;
+}
+
+GstMcvtState
+mcvt_state_follow (GstMcvtState state, guint *doubtful_run, guint lost_after)
+{
+  if (state != GST_MCVT_STATE_DOUBTFUL) {
+    *doubtful_run = 0;
+    return state;
+  }
+  if (*doubtful_run < G_MAXUINT)
+    (*doubtful_run)++;
+  return lost_after > 0 && *doubtful_run >= lost_after ? GST_MCVT_STATE_LOST : state;
+}
+
+static GstMcvtBox
+box_of (const McvtBox *b)
+{
+  return (GstMcvtBox) { b->x, b->y, b->width, b->height };
+}
+
+void
+mcvt_state_fill_meta (GstMcvtMeta *m, const McvtResult *r)
+{
+  m->box = box_of (&r->box);
+  m->predicted = box_of (&r->predicted);
+  m->correction = box_of (&r->correction);
+  m->gate_passed = r->gate == MCVT_GATE_PASS;
+  m->cues = (GstMcvtCues) (r->cues & GST_MCVT_CUES_ALL);
+  for (int c = 0; c < MCVT_N_CUES; c++) {
+    m->islr[c] = r->islr[c];
+    m->peak[c] = r->peak[c];
+  }
+  m->verified = r->verified;
+  m->corrected = r->corrected;
+  m->verify_score = r->verify_score;
+  m->correct_score = r->correct_score;
+}

@@ -1,0 +1,31 @@
+/* From the library's per-frame result to the elements' track state. */
+#ifndef MCVT_STATE_H
+#define MCVT_STATE_H
+
+#include "gstmcvtmeta.h"
+#include "mcvt.h"
+
+G_BEGIN_DECLS
+
+/* How sure the correlation filters are, from 0 to 1: the logistic of the
+ * ISLR gate's margin in dB, the smallest distance of the ISLRs of
+ * @result's cues to the thresholds of @params that decide the verdict.
+ * 0.5 on the threshold; above 0.5 exactly when the gate passes. */
+gdouble mcvt_state_confidence (const McvtResult *result, const McvtParams *params);
+
+/* The state @result alone gives: corrected, verified, tracking (gate passed)
+ * or doubtful. Never lost or not-initialised. */
+GstMcvtState mcvt_state_of_result (const McvtResult *result, const McvtParams *params);
+
+/* Turns a frame's state into the reported one: the @lost_after-th
+ * doubtful frame in a row and those after it are lost (0: never lost).
+ * @doubtful_run counts the run and is reset by any other state. */
+GstMcvtState mcvt_state_follow (GstMcvtState state, guint *doubtful_run, guint lost_after);
+
+/* Fills @meta's result fields (boxes, gate, cues, ISLR, peaks, verifier)
+ * from @result. */
+void mcvt_state_fill_meta (GstMcvtMeta *meta, const McvtResult *result);
+
+G_END_DECLS
+
+#endif

@@ -1,0 +1,30 @@
+# libgstmcvt: the GStreamer elements over libmcvt (docs/plugins.md).
+gst_req = '>= 1.22'
+gst_dep = dependency('gstreamer-1.0', version : gst_req)
+gst_base_dep = dependency('gstreamer-base-1.0', version : gst_req)
+gst_video_dep = dependency('gstreamer-video-1.0', version : gst_req)
+
+plugins_install_dir = get_option('libdir') / 'gstreamer-1.0'
+
+gstmcvt_sources = files(
+  'gstmcvt.c',
+  'gstmcvtmeta.c',
+  'gstmcvtoverlay.c',
+  'gstmcvtresults.c',
+  'gstmcvttrack.c',
+  'mcvtdraw.c',
+  'mcvtfont.c',
+  'mcvtbox.c',
+  'mcvtimage.c',
+  'mcvtresultsline.c',
+  'mcvtstate.c',
+)
+
+gstmcvt = shared_module('gstmcvt', gstmcvt_sources,
+  c_args : ['-DPACKAGE="mcvt"', '-DVERSION="' + meson.project_version() + '"'],
+  dependencies : [mcvt_dep, gst_dep, gst_base_dep, gst_video_dep, m_dep],
+  install : true,
+  install_dir : plugins_install_dir)
+
+# The folder tests and pipelines/ point GST_PLUGIN_PATH at.
+gstmcvt_build_dir = meson.current_build_dir()
