@@ -6,9 +6,19 @@ gst_video_dep = dependency('gstreamer-video-1.0', version : gst_req)
 
 plugins_install_dir = get_option('libdir') / 'gstreamer-1.0'
 
+# GstMcvtMeta lives in a library of its own: the plugin and every
+# application that reads the meta must share one registration of its types.
+gstmcvtmeta_lib = library('gstmcvtmeta-1.0', 'gstmcvtmeta.c',
+  version : meson.project_version(),
+  dependencies : [gst_dep, gst_video_dep, m_dep],
+  install : true)
+gstmcvtmeta_dep = declare_dependency(link_with : gstmcvtmeta_lib,
+  include_directories : include_directories('.'),
+  dependencies : [gst_dep, gst_video_dep])
+install_headers('gstmcvtmeta.h', subdir : 'mcvt')
+
 gstmcvt_sources = files(
   'gstmcvt.c',
-  'gstmcvtmeta.c',
   'gstmcvtoverlay.c',
   'gstmcvtresults.c',
   'gstmcvttrack.c',
@@ -22,7 +32,7 @@ gstmcvt_sources = files(
 
 gstmcvt = shared_module('gstmcvt', gstmcvt_sources,
   c_args : ['-DPACKAGE="mcvt"', '-DVERSION="' + meson.project_version() + '"'],
-  dependencies : [mcvt_dep, gst_dep, gst_base_dep, gst_video_dep, m_dep],
+  dependencies : [mcvt_dep, gstmcvtmeta_dep, gst_dep, gst_base_dep, gst_video_dep, m_dep],
   install : true,
   install_dir : plugins_install_dir)
 

@@ -1,0 +1,25 @@
+# The GStreamer elements, each through GstHarness on real frames of
+# ../shared/data decoded by jpegdec (libmcvt plays no part in decoding),
+# plus the documented launch lines and pipelines/track-sequence.sh run for
+# real. The uninstalled plugin is found through GST_PLUGIN_PATH, with a
+# private registry so the user's is never touched.
+gst_check_dep = dependency('gstreamer-check-1.0', version : gst_req)
+gst_app_dep = dependency('gstreamer-app-1.0', version : gst_req)
+
+plugins_test_env = environment()
+plugins_test_env.set('GST_PLUGIN_PATH', gstmcvt_build_dir)
+plugins_test_env.set('GST_REGISTRY', meson.current_build_dir() / 'registry.bin')
+plugins_test_env.set('MCVT_SHARED_DIR', shared_dir)
+plugins_test_env.set('MCVT_ASSETS_DIR', assets_dir)
+# One process per test case (check's default) keeps a crash in one visible.
+plugins_test_env.set('CK_DEFAULT_TIMEOUT', '120')
+
+plugin_tests = ['mcvttrack', 'mcvtmeta', 'mcvtoverlay', 'mcvtresults']
+
+foreach name : plugin_tests
+  exe = executable('test-' + name, ['test-' + name + '.c', 'test-plugins-common.c'],
+    dependencies : [mcvt_dep, gstmcvtmeta_dep, gst_check_dep, gst_app_dep, gst_video_dep, m_dep])
+  test(name, exe, suite : 'plugins', env : plugins_test_env, depends : gstmcvt,
+    timeout : 300)
+endforeach
+

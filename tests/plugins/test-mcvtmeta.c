@@ -1,0 +1,137 @@
+/* GstMcvtMeta: its defaults, its ROI mirror, and what happens to it in
+ * videoscale (boxes scaled), videoconvert (copied) and videocrop (dropped). */
+#include "test-plugins-common.h"
+
+#include <math.h>
+
+#include "gstmcvtmeta.h"
+
+static GstBuffer *
+frame_with_meta (GstVideoInfo *info, const gchar *format, gint w, gint h)
+{
+  GstBuffer *buf;
+  GstMcvtMeta *m;
+
+  gst_video_info_set_format (info, gst_video_format_from_string (format), w, h);
+  buf = gst_buffer_new_and_alloc (GST_VIDEO_INFO_SIZE (info));
+  gst_buffer_memset (buf, 0, 0x80, GST_VIDEO_INFO_SIZE (info));
+  m = gst_buffer_add_mcvt_meta (buf);
+  m->track_id = 5;
+  m->state = GST_MCVT_STATE_TRACKING;
+  m->confidence = 0.75;
+  m->box = (GstMcvtBox) { 100, 60, 40, 20 };
+  m->predicted = (GstMcvtBox) { 102, 62, 40, 20 };
+  m->correction = (GstMcvtBox) { 90, 50, 40, 20 };
+  m->islr[0] = 3.5;
+  gst_mcvt_meta_add_roi (buf, m, w, h);
+  return buf;
+}
+
+static GstBuffer *
+through (const gchar *pipeline, const GstVideoInfo *info, GstBuffer *in)
+{
+  GstHarness *h = gst_harness_new_parse (pipeline);
+  GstBuffer *out;
+
+  gst_harness_set_src_caps (h, gst_video_info_to_caps (info));
+  fail_unless_equals_int (gst_harness_push (h, in), GST_FLOW_OK);
+  out = gst_harness_pull (h);
+  gst_harness_teardown (h);
+  return out;
+}
+
+GST_START_TEST (test_defaults_and_mirror)
+{
+  GstBuffer *buf = gst_buffer_new ();
+  GstMcvtMeta *m = gst_buffer_add_mcvt_meta (buf);
+  GstVideoRegionOfInterestMeta *roi;
+
+  fail_unless_equals_int (m->state, GST_MCVT_STATE_NOT_INITIALISED);
+  fail_unless (isnan (m->confidence) && isnan (m->islr[0]) && isnan (m->verify_score));
+  fail_unless_equals_string (gst_mcvt_state_get_name (GST_MCVT_STATE_LOST), "lost");
+
+  /* Clipped to the frame and rounded; the id is the track id. */
+  m->track_id = 9;
+  m->box = (GstMcvtBox) { -10.4, 5.6, 50, 30 };
+  roi = gst_mcvt_meta_add_roi (buf, m, 32, 24);
+  fail_unless (roi != NULL);
+  fail_unless_equals_string (g_quark_to_string (roi->roi_type), GST_MCVT_ROI_TYPE);
+  fail_unless_equals_int (roi->id, 9);
+  fail_unless_equals_int (roi->x, 0);
+  fail_unless_equals_int (roi->y, 6);
+  fail_unless_equals_int (roi->w, 32);
+  fail_unless_equals_int (roi->h, 18);
+  fail_unless (gst_mcvt_meta_roi_is_mirror (buf, roi));
+
+  /* Nothing inside the frame: no region. */
+  m->box = (GstMcvtBox) { 100, 100, 10, 10 };
+  fail_unless (gst_mcvt_meta_add_roi (buf, m, 32, 24) == NULL);
+  gst_buffer_unref (buf);
+}
+GST_END_TEST;
+
+GST_START_TEST (test_scaled_by_videoscale)
+{
+  GstVideoInfo info;
+  GstBuffer *out = through ("videoscale ! capsfilter caps=video/x-raw,width=160,height=240",
+      &info, frame_with_meta (&info, "I420", 320, 240));
+  GstMcvtMeta *m = gst_buffer_get_mcvt_meta (out);
+
+  fail_unless (m != NULL, "videoscale dropped the meta");
+  fail_unless_equals_int (m->track_id, 5);
+  fail_unless_equals_float (m->confidence, 0.75);
+  fail_unless_equals_float (m->islr[0], 3.5);
+  fail_unless_equals_float (m->box.x, 50);
+  fail_unless_equals_float (m->box.width, 20);
+  fail_unless_equals_float (m->box.y, 60);
+  fail_unless_equals_float (m->box.height, 20);
+  fail_unless_equals_float (m->predicted.x, 51);
+  fail_unless_equals_float (m->correction.x, 45);
+  gst_buffer_unref (out);
+}
+GST_END_TEST;
+
+GST_START_TEST (test_copied_by_videoconvert)
+{
+  GstVideoInfo info;
+  GstBuffer *out = through ("videoconvert ! capsfilter caps=video/x-raw,format=RGB",
+      &info, frame_with_meta (&info, "I420", 320, 240));
+  GstMcvtMeta *m = gst_buffer_get_mcvt_meta (out);
+  GstVideoRegionOfInterestMeta *roi = gst_buffer_get_video_region_of_interest_meta (out);
+
+  fail_unless (m != NULL && roi != NULL);
+  fail_unless_equals_float (m->box.x, 100);
+  fail_unless_equals_int (m->state, GST_MCVT_STATE_TRACKING);
+  fail_unless_equals_int (roi->id, 5);
+  fail_unless (gst_mcvt_meta_roi_is_mirror (out, roi));
+  gst_buffer_unref (out);
+}
+GST_END_TEST;
+
+/* A crop would leave the boxes wrong: the meta does not survive it. */
+GST_START_TEST (test_dropped_by_videocrop)
+{
+  GstVideoInfo info;
+  GstBuffer *out = through ("videocrop left=16",
+      &info, frame_with_meta (&info, "I420", 320, 240));
+
+  fail_unless (gst_buffer_get_mcvt_meta (out) == NULL);
+  gst_buffer_unref (out);
+}
+GST_END_TEST;
+
+static Suite *
+mcvtmeta_suite (void)
+{
+  Suite *s = suite_create ("mcvtmeta");
+  TCase *tc = tcase_create ("general");
+
+  suite_add_tcase (s, tc);
+  tcase_add_test (tc, test_defaults_and_mirror);
+  tcase_add_test (tc, test_scaled_by_videoscale);
+  tcase_add_test (tc, test_copied_by_videoconvert);
+  tcase_add_test (tc, test_dropped_by_videocrop);
+  return s;
+}
+
+GST_CHECK_MAIN (mcvtmeta);

@@ -1,0 +1,240 @@
+/* mcvtresults: one line per frame in mcvt-bench's format, each on disk as
+ * soon as its frame has passed, everything on disk at EOS, a clear error
+ * when the file cannot be opened. */
+#include "test-plugins-common.h"
+
+#include <string.h>
+
+#include <glib/gstdio.h>
+
+#include "gstmcvtmeta.h"
+
+static gchar *
+temp_path (const gchar *name)
+{
+  gchar *dir = g_dir_make_tmp ("mcvt-results-XXXXXX", NULL);
+  gchar *path = g_build_filename (dir, name, NULL);
+
+  g_free (dir);
+  return path;
+}
+
+/* Removes @path and the temporary folder temp_path() made for it. */
+static void
+remove_temp (gchar *path)
+{
+  gchar *dir = g_path_get_dirname (path);
+
+  g_unlink (path);
+  g_rmdir (dir);
+  g_free (dir);
+  g_free (path);
+}
+
+/* The lines of @path now, or NULL when it cannot be read. */
+static gchar **
+read_lines (const gchar *path, guint *n)
+{
+  gchar *text, **lines;
+
+  if (!g_file_get_contents (path, &text, NULL, NULL))
+    return NULL;
+  lines = g_strsplit (text, "\n", -1);
+  /* A complete file ends with a newline: the last piece is empty. */
+  *n = g_strv_length (lines);
+  fail_unless (*n > 0 && lines[*n - 1][0] == '\0', "%s does not end with a newline", path);
+  (*n)--;
+  g_free (text);
+  return lines;
+}
+
+GST_START_TEST (test_lines_on_disk_as_frames_pass)
+{
+  GstCaps *caps;
+  GPtrArray *frames = tp_decode (TP_SEQUENCE, 10, NULL, 0, 0, &caps);
+  gchar *path = temp_path ("boxes.txt"), *json = temp_path ("boxes.jsonl");
+  gdouble gt[4];
+  gchar *init, *desc;
+  GstHarness *h;
+  GString *expected = g_string_new (NULL);
+  gchar **lines;
+  guint n;
+
+  tp_groundtruth (TP_SEQUENCE, 1, gt);
+  init = tp_box_text (gt[0], gt[1], gt[2], gt[3]);
+  desc = g_strdup_printf ("mcvttrack init-box=%s ! mcvtresults location=\"%s\" "
+      "json-location=\"%s\"", init, path, json);
+  h = gst_harness_new_parse (desc);
+  gst_harness_set_src_caps (h, gst_caps_ref (caps));
+
+  for (guint i = 0; i < frames->len; i++) {
+    GstBuffer *out;
+    GstMcvtMeta *m;
+    gchar *box;
+
+    fail_unless_equals_int (gst_harness_push (h, gst_buffer_ref (frames->pdata[i])), GST_FLOW_OK);
+    out = gst_harness_pull (h);
+    m = gst_buffer_get_mcvt_meta (out);
+    box = tp_box_text (m->box.x, m->box.y, m->box.width, m->box.height);
+    g_string_append_printf (expected, "%s\n", box);
+    g_free (box);
+    gst_buffer_unref (out);
+
+    /* Before EOS: the lines of the frames through so far, no more, no less. */
+    lines = read_lines (path, &n);
+    fail_unless (lines != NULL);
+    fail_unless_equals_int (n, i + 1);
+    g_strfreev (lines);
+    lines = read_lines (json, &n);
+    fail_unless_equals_int (n, i + 1);
+    fail_unless (g_str_has_prefix (lines[i], "{\"frame\":"), "%s", lines[i]);
+    g_strfreev (lines);
+  }
+  fail_unless (gst_harness_push_event (h, gst_event_new_eos ()));
+
+  {
+    gchar *text;
+    fail_unless (g_file_get_contents (path, &text, NULL, NULL));
+    fail_unless_equals_string (text, expected->str);
+    g_free (text);
+  }
+  lines = read_lines (json, &n);
+  fail_unless_equals_int (n, 10);
+  fail_unless (strstr (lines[0], "\"state\":\"tracking\"") && strstr (lines[0], "\"initialised\":true"),
+      "%s", lines[0]);
+  fail_unless (strstr (lines[1], "\"islr\":{\"hog\":") != NULL, "%s", lines[1]);
+  g_strfreev (lines);
+
+  gst_harness_teardown (h);
+  remove_temp (path);
+  remove_temp (json);
+  g_string_free (expected, TRUE);
+  g_free (desc);
+  g_free (init);
+  gst_caps_unref (caps);
+  g_ptr_array_unref (frames);
+}
+GST_END_TEST;
+
+/* No meta: NaN; a plain ROI meta (another tracker's): its box. Buffers
+ * pass unchanged. */
+GST_START_TEST (test_nan_and_roi_lines)
+{
+  gchar *path = temp_path ("boxes.txt"), *json = temp_path ("boxes.jsonl");
+  gchar *desc = g_strdup_printf ("mcvtresults location=\"%s\" json-location=\"%s\"", path, json);
+  GstHarness *h = gst_harness_new_parse (desc);
+  GstBuffer *a = gst_buffer_new_allocate (NULL, 160 * 120 * 3 / 2, NULL);
+  GstBuffer *b = gst_buffer_new_allocate (NULL, 160 * 120 * 3 / 2, NULL);
+  GstBuffer *out;
+  gchar *text, **lines;
+  guint n;
+
+  gst_harness_set_src_caps_str (h, "video/x-raw,format=I420,width=160,height=120,framerate=10/1");
+  gst_buffer_add_video_region_of_interest_meta (b, "cvtracker", 10, 20, 30, 40);
+  fail_unless_equals_int (gst_harness_push (h, gst_buffer_ref (a)), GST_FLOW_OK);
+  out = gst_harness_pull (h);
+  fail_unless (out == a, "the buffer did not pass through");
+  gst_buffer_unref (out);
+  fail_unless_equals_int (gst_harness_push (h, gst_buffer_ref (b)), GST_FLOW_OK);
+  gst_buffer_unref (gst_harness_pull (h));
+  fail_unless (gst_harness_push_event (h, gst_event_new_eos ()));
+
+  fail_unless (g_file_get_contents (path, &text, NULL, NULL));
+  fail_unless_equals_string (text, "NaN,NaN,NaN,NaN\n10,20,30,40\n");
+  g_free (text);
+  lines = read_lines (json, &n);
+  fail_unless_equals_int (n, 2);
+  fail_unless (strstr (lines[0], "\"state\":null,\"box\":null") != NULL, "%s", lines[0]);
+  fail_unless (strstr (lines[1], "\"roi-type\":\"cvtracker\"") != NULL, "%s", lines[1]);
+  fail_unless (strstr (lines[1], "\"box\":[10,20,30,40]") != NULL, "%s", lines[1]);
+  g_strfreev (lines);
+
+  gst_harness_teardown (h);
+  gst_buffer_unref (a);
+  gst_buffer_unref (b);
+  remove_temp (path);
+  remove_temp (json);
+  g_free (desc);
+}
+GST_END_TEST;
+
+/* A whole pipeline: at the EOS message, every frame's line is on disk. */
+GST_START_TEST (test_complete_at_eos)
+{
+  gchar *seq = tp_shared_path (TP_SEQUENCE);
+  gchar *path = temp_path ("boxes.txt");
+  gdouble gt[4];
+  gchar *init, *desc, **lines;
+  GstElement *pipeline;
+  GstBus *bus;
+  GstMessage *msg;
+  guint n;
+
+  tp_groundtruth (TP_SEQUENCE, 1, gt);
+  init = tp_box_text (gt[0], gt[1], gt[2], gt[3]);
+  desc = g_strdup_printf ("multifilesrc location=\"%s/img/%%06d.jpg\" index=1 stop-index=20 "
+      "caps=image/jpeg,framerate=10/1 ! jpegdec ! mcvttrack init-box=%s ! "
+      "mcvtresults location=\"%s\" ! fakesink", seq, init, path);
+  pipeline = gst_parse_launch (desc, NULL);
+  fail_unless (pipeline != NULL);
+  bus = gst_element_get_bus (pipeline);
+  fail_unless (gst_element_set_state (pipeline, GST_STATE_PLAYING) != GST_STATE_CHANGE_FAILURE);
+  msg = gst_bus_timed_pop_filtered (bus, GST_CLOCK_TIME_NONE, GST_MESSAGE_EOS | GST_MESSAGE_ERROR);
+  fail_unless_equals_int (GST_MESSAGE_TYPE (msg), GST_MESSAGE_EOS);
+  gst_message_unref (msg);
+
+  lines = read_lines (path, &n);   /* still PLAYING: not closed by stop() */
+  fail_unless_equals_int (n, 20);
+  fail_unless_equals_string (lines[0], init);
+  g_strfreev (lines);
+
+  gst_element_set_state (pipeline, GST_STATE_NULL);
+  gst_object_unref (bus);
+  gst_object_unref (pipeline);
+  remove_temp (path);
+  g_free (desc);
+  g_free (init);
+  g_free (seq);
+}
+GST_END_TEST;
+
+GST_START_TEST (test_open_failure_names_path)
+{
+  const gchar *path = "/nonexistent-folder/results.txt";
+  gchar *desc = g_strdup_printf ("videotestsrc num-buffers=3 ! mcvtresults location=%s ! fakesink", path);
+  GstElement *pipeline = gst_parse_launch (desc, NULL);
+  GstBus *bus = gst_element_get_bus (pipeline);
+  GstMessage *msg;
+  gchar *text;
+
+  fail_unless_equals_int (gst_element_set_state (pipeline, GST_STATE_PLAYING),
+      GST_STATE_CHANGE_FAILURE);
+  msg = gst_bus_pop_filtered (bus, GST_MESSAGE_ERROR);
+  fail_unless (msg != NULL);
+  text = tp_message_text (msg);
+  fail_unless (strstr (text, path) != NULL, "%s", text);
+  g_free (text);
+  gst_message_unref (msg);
+  gst_element_set_state (pipeline, GST_STATE_NULL);
+  gst_object_unref (bus);
+  gst_object_unref (pipeline);
+  g_free (desc);
+}
+GST_END_TEST;
+
+static Suite *
+mcvtresults_suite (void)
+{
+  Suite *s = suite_create ("mcvtresults");
+  TCase *tc = tcase_create ("general");
+
+  tcase_set_timeout (tc, 120);
+  suite_add_tcase (s, tc);
+  tcase_add_test (tc, test_lines_on_disk_as_frames_pass);
+  tcase_add_test (tc, test_nan_and_roi_lines);
+  tcase_add_test (tc, test_complete_at_eos);
+  tcase_add_test (tc, test_open_failure_names_path);
+  return s;
+}
+
+GST_CHECK_MAIN (mcvtresults);

@@ -1,0 +1,766 @@
+/* mcvttrack on real frames of boat5 (decoded by jpegdec): caps, metas,
+ * the same boxes as libmcvt run directly, the four re-initialisation
+ * routes, flush, a size change, and clean failures. */
+#include "test-plugins-common.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <glib/gstdio.h>
+
+#include "gstmcvtmeta.h"
+#include "mcvt.h"
+
+#define N_FRAMES 30
+
+/* A box away from the boat, on open water, for the re-init tests. */
+static const gdouble new_box[4] = { 100, 500, 150, 100 };
+
+static GstHarness *
+harness (const gchar *properties, GstCaps *caps)
+{
+  gchar *desc = g_strdup_printf ("mcvttrack name=t %s", properties);
+  GstHarness *h = gst_harness_new_parse (desc);
+
+  g_free (desc);
+  gst_harness_set_src_caps (h, gst_caps_ref (caps));
+  return h;
+}
+
+static GstElement *
+tracker_of (GstHarness *h)
+{
+  GstElement *t = gst_bin_get_by_name (GST_BIN (h->element), "t");
+  gst_object_unref (t);         /* the bin keeps it */
+  return t;
+}
+
+static gchar *
+gt_text (guint index)
+{
+  gdouble gt[4];
+  tp_groundtruth (TP_SEQUENCE, index, gt);
+  return tp_box_text (gt[0], gt[1], gt[2], gt[3]);
+}
+
+static GstBuffer *
+push_pull (GstHarness *h, GstBuffer *in)
+{
+  fail_unless_equals_int (gst_harness_push (h, gst_buffer_ref (in)), GST_FLOW_OK);
+  return gst_harness_pull (h);
+}
+
+static void
+box_of (const GstMcvtMeta *m, gdouble b[4])
+{
+  b[0] = m->box.x;
+  b[1] = m->box.y;
+  b[2] = m->box.width;
+  b[3] = m->box.height;
+}
+
+/* ----------------------------------------------------------- caps, metas */
+
+GST_START_TEST (test_caps_six_formats)
+{
+  static const gchar *formats[] = { "I420", "NV12", "RGB", "BGR", "RGBx", "BGRx" };
+
+  for (guint f = 0; f < G_N_ELEMENTS (formats); f++) {
+    GstCaps *caps, *negotiated;
+    GPtrArray *frames = tp_decode (TP_SEQUENCE, 3, formats[f], 0, 0, &caps);
+    gchar *init = gt_text (1), *props = g_strdup_printf ("init-box=%s", init);
+    GstHarness *h = harness (props, caps);
+
+    for (guint i = 0; i < frames->len; i++) {
+      GstBuffer *out = push_pull (h, frames->pdata[i]);
+      GstMcvtMeta *m = gst_buffer_get_mcvt_meta (out);
+      gdouble gt[4], b[4];
+
+      fail_unless (m != NULL, "%s frame %u: no GstMcvtMeta", formats[f], i);
+      tp_groundtruth (TP_SEQUENCE, i + 1, gt);
+      box_of (m, b);
+      fail_unless (tp_iou (b, gt) > 0.7, "%s frame %u: IoU %g", formats[f], i, tp_iou (b, gt));
+      gst_buffer_unref (out);
+    }
+    negotiated = gst_pad_get_current_caps (h->sinkpad);
+    fail_unless_equals_string (gst_structure_get_string (gst_caps_get_structure (negotiated,
+                0), "format"), formats[f]);
+    gst_caps_unref (negotiated);
+    gst_harness_teardown (h);
+    g_free (props);
+    g_free (init);
+    gst_caps_unref (caps);
+    g_ptr_array_unref (frames);
+  }
+}
+GST_END_TEST;
+
+/* Every tracked frame: GstMcvtMeta and its ROI mirror, near the ground
+ * truth, one state message per state change. */
+GST_START_TEST (test_metas_on_real_sequence)
+{
+  GstCaps *caps;
+  GPtrArray *frames = tp_decode (TP_SEQUENCE, N_FRAMES, NULL, 0, 0, &caps);
+  gchar *init = gt_text (1), *props = g_strdup_printf ("init-box=%s track-id=7", init);
+  GstHarness *h = harness (props, caps);
+  GstBus *bus = tp_watch (h->element);
+  GstMcvtState states[N_FRAMES];
+  guint changes = 0;
+  GstMessage *msg;
+
+  for (guint i = 0; i < N_FRAMES; i++) {
+    GstBuffer *out = push_pull (h, frames->pdata[i]);
+    GstMcvtMeta *m = gst_buffer_get_mcvt_meta (out);
+    GstVideoRegionOfInterestMeta *roi = gst_buffer_get_video_region_of_interest_meta (out);
+    gdouble gt[4], b[4];
+
+    fail_unless (m != NULL && roi != NULL, "frame %u: metas missing", i);
+    fail_unless_equals_int (m->track_id, 7);
+    fail_unless_equals_uint64 (m->frame, i);
+    fail_unless_equals_int (m->initialised, i == 0);
+    fail_unless_equals_string (g_quark_to_string (roi->roi_type), "mcvt");
+    fail_unless_equals_int (roi->id, 7);
+    fail_unless (fabs (roi->x - m->box.x) <= 0.5 && fabs (roi->w - m->box.width) <= 1.0);
+    tp_groundtruth (TP_SEQUENCE, i + 1, gt);
+    box_of (m, b);
+    fail_unless (tp_iou (b, gt) > 0.6, "frame %u: IoU %g with the ground truth", i,
+        tp_iou (b, gt));
+    fail_unless (m->confidence >= 0 && m->confidence <= 1);
+    if (i > 0) {
+      fail_unless_equals_int (m->confidence >= 0.5, m->gate_passed);
+      fail_unless (m->state == (m->gate_passed ? GST_MCVT_STATE_TRACKING
+              : GST_MCVT_STATE_DOUBTFUL) || m->state == GST_MCVT_STATE_LOST);
+      fail_unless (isfinite (m->islr[0]) && isfinite (m->islr[1]) && isfinite (m->islr[2]));
+    }
+    fail_if (m->verified);      /* the verifier is off */
+    states[i] = m->state;
+    changes += i == 0 || states[i] != states[i - 1];
+    gst_buffer_unref (out);
+  }
+
+  /* The messages: exactly one per change, carrying that frame's state. */
+  for (guint n = 0; n <= changes; n++) {
+    const GstStructure *s;
+    GstMcvtState state;
+    guint64 frame;
+    guint id;
+
+    msg = tp_pop (bus, GST_MESSAGE_ELEMENT);
+    if (n == changes) {
+      fail_unless (msg == NULL, "more state messages than state changes");
+      break;
+    }
+    fail_unless (msg != NULL, "state message %u of %u missing", n, changes);
+    s = gst_message_get_structure (msg);
+    fail_unless (gst_structure_has_name (s, "mcvt-state"));
+    fail_unless (gst_structure_get_enum (s, "state", GST_TYPE_MCVT_STATE, (gint *) & state));
+    fail_unless (gst_structure_get_uint64 (s, "frame", &frame));
+    fail_unless (gst_structure_get_uint (s, "track-id", &id));
+    fail_unless_equals_int (id, 7);
+    fail_unless (frame < N_FRAMES && states[frame] == state);
+    fail_unless (frame == 0 || states[frame - 1] != state);
+    fail_unless (gst_structure_has_field (s, "pts") && gst_structure_has_field (s, "box")
+        && gst_structure_has_field (s, "confidence"));
+    gst_message_unref (msg);
+  }
+
+  gst_object_unref (bus);
+  gst_harness_teardown (h);
+  g_free (props);
+  g_free (init);
+  gst_caps_unref (caps);
+  g_ptr_array_unref (frames);
+}
+GST_END_TEST;
+
+/* ------------------------------------------------- same as the library */
+
+/* A tightly packed copy of @frame's planes (the test's own layout, not
+ * the element's), seen as an McvtImage. */
+static guint8 *
+packed_copy (GstVideoFrame *frame, McvtImage *image)
+{
+  GstVideoFormat format = GST_VIDEO_FRAME_FORMAT (frame);
+  gint w = GST_VIDEO_FRAME_WIDTH (frame), h = GST_VIDEO_FRAME_HEIGHT (frame);
+  gsize size = 0, offset = 0;
+  guint8 *data;
+
+  for (guint p = 0; p < GST_VIDEO_FRAME_N_PLANES (frame); p++)
+    size += (gsize) GST_VIDEO_FRAME_COMP_WIDTH (frame, p) * GST_VIDEO_FRAME_COMP_PSTRIDE (frame,
+        p) * GST_VIDEO_FRAME_COMP_HEIGHT (frame, p);
+  data = g_malloc (size);
+  for (guint p = 0; p < GST_VIDEO_FRAME_N_PLANES (frame); p++) {
+    gsize row = (gsize) GST_VIDEO_FRAME_COMP_WIDTH (frame, p) * GST_VIDEO_FRAME_COMP_PSTRIDE (frame, p);
+    for (gint y = 0; y < GST_VIDEO_FRAME_COMP_HEIGHT (frame, p); y++, offset += row)
+      memcpy (data + offset, (guint8 *) GST_VIDEO_FRAME_PLANE_DATA (frame, p)
+          + (gsize) y * GST_VIDEO_FRAME_PLANE_STRIDE (frame, p), row);
+  }
+  if (format == GST_VIDEO_FORMAT_I420)
+    fail_unless (mcvt_image_init_planar (image, MCVT_FORMAT_I420, w, h, data) == MCVT_OK);
+  else if (format == GST_VIDEO_FORMAT_RGB)
+    fail_unless (mcvt_image_init_packed (image, MCVT_FORMAT_RGB, w, h, data, 3 * w) == MCVT_OK);
+  else
+    fail ("no packed copy for this format");
+  return data;
+}
+
+/* @frame's own planes and strides as an McvtImage. */
+static void
+frame_image (GstVideoFrame *frame, McvtImage *image)
+{
+  static const struct { GstVideoFormat gst; McvtFormat mcvt; } formats[] = {
+    {GST_VIDEO_FORMAT_RGB, MCVT_FORMAT_RGB}, {GST_VIDEO_FORMAT_I420, MCVT_FORMAT_I420},
+  };
+
+  memset (image, 0, sizeof *image);
+  for (guint i = 0; i < G_N_ELEMENTS (formats); i++)
+    if (formats[i].gst == GST_VIDEO_FRAME_FORMAT (frame))
+      image->format = formats[i].mcvt;
+  image->width = GST_VIDEO_FRAME_WIDTH (frame);
+  image->height = GST_VIDEO_FRAME_HEIGHT (frame);
+  for (guint p = 0; p < GST_VIDEO_FRAME_N_PLANES (frame); p++) {
+    image->plane[p] = GST_VIDEO_FRAME_PLANE_DATA (frame, p);
+    image->stride[p] = GST_VIDEO_FRAME_PLANE_STRIDE (frame, p);
+  }
+}
+
+/* The boxes libmcvt gives run directly on @frames, one line each: on the
+ * frames' own memory, or on tightly packed copies (@copy). */
+static GString *
+library_boxes (GPtrArray *frames, GstCaps *caps, const gdouble init[4], gboolean copy)
+{
+  GString *lines = g_string_new (NULL);
+  McvtParams params;
+  McvtError error = { 0 };
+  McvtTracker *t;
+  GstVideoInfo info;
+
+  mcvt_params_init (&params);
+  t = mcvt_tracker_new (&params, &error);
+  fail_unless (t != NULL, "%s", error.message);
+  fail_unless (gst_video_info_from_caps (&info, caps));
+  for (guint i = 0; i < frames->len; i++) {
+    GstVideoFrame frame;
+    McvtImage image;
+    McvtResult r;
+    McvtBox box = { init[0], init[1], init[2], init[3] };
+    guint8 *data = NULL;
+    gchar *text;
+
+    fail_unless (gst_video_frame_map (&frame, &info, frames->pdata[i], GST_MAP_READ));
+    if (copy)
+      data = packed_copy (&frame, &image);
+    else
+      frame_image (&frame, &image);
+    if (i == 0) {
+      fail_unless (mcvt_tracker_init (t, &image, &box, &error) == MCVT_OK, "%s", error.message);
+      r.box = box;
+    } else {
+      fail_unless (mcvt_tracker_track (t, &image, &r, &error) == MCVT_OK, "%s", error.message);
+    }
+    text = tp_box_text (r.box.x, r.box.y, r.box.width, r.box.height);
+    g_string_append_printf (lines, "%s\n", text);
+    g_free (text);
+    g_free (data);
+    gst_video_frame_unmap (&frame);
+  }
+  mcvt_tracker_free (t);
+  return lines;
+}
+
+static GString *
+element_boxes (GPtrArray *frames, GstCaps *caps, const gdouble init[4])
+{
+  GString *lines = g_string_new (NULL);
+  gchar *box = tp_box_text (init[0], init[1], init[2], init[3]);
+  gchar *props = g_strdup_printf ("init-box=%s", box);
+  GstHarness *h = harness (props, caps);
+
+  for (guint i = 0; i < frames->len; i++) {
+    GstBuffer *out = push_pull (h, frames->pdata[i]);
+    GstMcvtMeta *m = gst_buffer_get_mcvt_meta (out);
+    gchar *text;
+
+    fail_unless (m != NULL);
+    text = tp_box_text (m->box.x, m->box.y, m->box.width, m->box.height);
+    g_string_append_printf (lines, "%s\n", text);
+    g_free (text);
+    gst_buffer_unref (out);
+  }
+  gst_harness_teardown (h);
+  g_free (props);
+  g_free (box);
+  return lines;
+}
+
+static void
+check_same_as_library (const gchar *format, gint width)
+{
+  GstCaps *caps;
+  GPtrArray *frames;
+  GString *lib, *packed, *elem;
+  gdouble gt[4];
+  gchar *text;
+
+  /* A @width that is not a multiple of 4 gives RGB rows padded past 3 x
+   * width: the element must read GStreamer's strides. 0: 1280x720. */
+  frames = tp_decode (TP_SEQUENCE, N_FRAMES, format, width, width ? 719 : 0, &caps);
+  tp_groundtruth (TP_SEQUENCE, 1, gt);
+  if (width) {
+    GstVideoInfo info;
+    fail_unless (gst_video_info_from_caps (&info, caps));
+    fail_unless (GST_VIDEO_INFO_PLANE_STRIDE (&info, 0) != 3 * width,
+        "the test needs padded rows");
+    gt[0] *= width / 1280.0;
+    gt[2] *= width / 1280.0;
+    gt[1] *= 719 / 720.0;
+    gt[3] *= 719 / 720.0;
+  }
+  /* The init box as the element reads it: through its text. */
+  text = tp_box_text (gt[0], gt[1], gt[2], gt[3]);
+  fail_unless_equals_int (sscanf (text, "%lf,%lf,%lf,%lf", &gt[0], &gt[1], &gt[2], &gt[3]), 4);
+  /* The same frames: the same text, byte for byte, whether libmcvt reads
+   * the frames' own memory or tightly packed copies (an element that
+   * ignored the strides would be off by whole pixels). */
+  lib = library_boxes (frames, caps, gt, FALSE);
+  packed = library_boxes (frames, caps, gt, TRUE);
+  elem = element_boxes (frames, caps, gt);
+  fail_unless_equals_string (elem->str, lib->str);
+  fail_unless_equals_string (elem->str, packed->str);
+  g_string_free (lib, TRUE);
+  g_string_free (packed, TRUE);
+  g_string_free (elem, TRUE);
+  g_free (text);
+  gst_caps_unref (caps);
+  g_ptr_array_unref (frames);
+}
+
+GST_START_TEST (test_same_boxes_as_library_i420)
+{
+  check_same_as_library (NULL, 0);      /* jpegdec's own I420 */
+}
+GST_END_TEST;
+
+GST_START_TEST (test_same_boxes_as_library_rgb_padded)
+{
+  check_same_as_library ("RGB", 1277);
+}
+GST_END_TEST;
+
+/* ------------------------------------------------------------- re-init */
+
+typedef enum { ROUTE_PROPERTY, ROUTE_ROI_META, ROUTE_EVENT, ROUTE_SIGNAL } Route;
+
+/* Tracks the boat for 5 frames, asks for @new_box by @route before frame
+ * 5, and checks frame 5 starts there and frame 6 follows it. */
+static void
+check_reinit (Route route)
+{
+  GstCaps *caps;
+  GPtrArray *frames = tp_decode (TP_SEQUENCE, 7, NULL, 0, 0, &caps);
+  gchar *init = gt_text (1);
+  gchar *props = g_strdup_printf ("init-box=%s track-id=3 init-roi-type=detector", init);
+  GstHarness *h = harness (props, caps);
+  gchar *text = tp_box_text (new_box[0], new_box[1], new_box[2], new_box[3]);
+  GstBuffer *in5 = gst_buffer_copy (frames->pdata[5]), *out;
+  GstMcvtMeta *m;
+  gdouble b[4], gt[4];
+  gboolean ok = FALSE;
+
+  for (guint i = 0; i < 5; i++)
+    gst_buffer_unref (push_pull (h, frames->pdata[i]));
+
+  switch (route) {
+    case ROUTE_PROPERTY:
+      g_object_set (tracker_of (h), "init-box", text, NULL);
+      break;
+    case ROUTE_ROI_META:
+      /* A region of another type first: only the chosen type counts. */
+      gst_buffer_add_video_region_of_interest_meta (in5, "face", 600, 100, 50, 50);
+      gst_buffer_add_video_region_of_interest_meta (in5, "detector", new_box[0], new_box[1],
+          new_box[2], new_box[3]);
+      break;
+    case ROUTE_EVENT:
+      fail_unless (gst_harness_push_event (h, gst_event_new_custom (GST_EVENT_CUSTOM_DOWNSTREAM,
+                  gst_structure_new ("mcvt-init", "x", G_TYPE_DOUBLE, new_box[0],
+                      "y", G_TYPE_DOUBLE, new_box[1], "w", G_TYPE_DOUBLE, new_box[2],
+                      "h", G_TYPE_DOUBLE, new_box[3], NULL))));
+      break;
+    case ROUTE_SIGNAL:
+      g_signal_emit_by_name (tracker_of (h), "init", new_box[0], new_box[1], new_box[2],
+          new_box[3], &ok);
+      fail_unless (ok);
+      break;
+  }
+
+  out = push_pull (h, in5);
+  m = gst_buffer_get_mcvt_meta (out);
+  fail_unless (m != NULL && m->initialised);
+  box_of (m, b);
+  fail_unless (b[0] == new_box[0] && b[1] == new_box[1] && b[2] == new_box[2]
+      && b[3] == new_box[3], "frame 5 box %g,%g,%g,%g", b[0], b[1], b[2], b[3]);
+  gst_buffer_unref (out);
+
+  out = push_pull (h, frames->pdata[6]);
+  m = gst_buffer_get_mcvt_meta (out);
+  fail_unless (m != NULL && !m->initialised);
+  box_of (m, b);
+  tp_groundtruth (TP_SEQUENCE, 7, gt);
+  fail_unless (tp_iou (b, new_box) > 0.7, "frame 6: IoU %g with the new box", tp_iou (b, new_box));
+  fail_unless (tp_iou (b, gt) == 0, "frame 6 still on the boat");
+  gst_buffer_unref (out);
+
+  gst_harness_teardown (h);
+  g_free (text);
+  g_free (props);
+  g_free (init);
+  gst_caps_unref (caps);
+  g_ptr_array_unref (frames);
+}
+
+GST_START_TEST (test_reinit_property)
+{
+  check_reinit (ROUTE_PROPERTY);
+}
+GST_END_TEST;
+
+GST_START_TEST (test_reinit_roi_meta)
+{
+  check_reinit (ROUTE_ROI_META);
+}
+GST_END_TEST;
+
+GST_START_TEST (test_reinit_event)
+{
+  check_reinit (ROUTE_EVENT);
+}
+GST_END_TEST;
+
+GST_START_TEST (test_reinit_signal)
+{
+  check_reinit (ROUTE_SIGNAL);
+}
+GST_END_TEST;
+
+/* An mcvt-init event naming another track id changes nothing. */
+GST_START_TEST (test_event_for_other_track)
+{
+  GstCaps *caps;
+  GPtrArray *frames = tp_decode (TP_SEQUENCE, 3, NULL, 0, 0, &caps);
+  gchar *init = gt_text (1), *props = g_strdup_printf ("init-box=%s track-id=3", init);
+  GstHarness *h = harness (props, caps);
+  GstBuffer *out;
+
+  gst_buffer_unref (push_pull (h, frames->pdata[0]));
+  fail_unless (gst_harness_push_event (h, gst_event_new_custom (GST_EVENT_CUSTOM_DOWNSTREAM,
+              gst_structure_new ("mcvt-init", "track-id", G_TYPE_UINT, 4, "x", G_TYPE_DOUBLE,
+                  new_box[0], "y", G_TYPE_DOUBLE, new_box[1], "w", G_TYPE_DOUBLE,
+                  new_box[2], "h", G_TYPE_DOUBLE, new_box[3], NULL))));
+  out = push_pull (h, frames->pdata[1]);
+  fail_if (gst_buffer_get_mcvt_meta (out)->initialised);
+  gst_buffer_unref (out);
+  gst_harness_teardown (h);
+  g_free (props);
+  g_free (init);
+  gst_caps_unref (caps);
+  g_ptr_array_unref (frames);
+}
+GST_END_TEST;
+
+/* ------------------------------------------------------ flush, resize */
+
+static void
+flush (GstHarness *h)
+{
+  GstSegment segment;
+
+  fail_unless (gst_harness_push_event (h, gst_event_new_flush_start ()));
+  fail_unless (gst_harness_push_event (h, gst_event_new_flush_stop (TRUE)));
+  gst_segment_init (&segment, GST_FORMAT_TIME);
+  fail_unless (gst_harness_push_event (h, gst_event_new_segment (&segment)));
+}
+
+GST_START_TEST (test_flush_resets)
+{
+  GstCaps *caps;
+  GPtrArray *frames = tp_decode (TP_SEQUENCE, 5, NULL, 0, 0, &caps);
+  gchar *init = gt_text (1), *props = g_strdup_printf ("init-box=%s", init);
+  GstHarness *h = harness (props, caps);
+  GstBuffer *out;
+  GstMcvtMeta *m;
+  gdouble gt[4];
+  gboolean ok;
+
+  for (guint i = 0; i < 5; i++)
+    gst_buffer_unref (push_pull (h, frames->pdata[i]));
+
+  /* init-box is set: the track starts over on it. */
+  flush (h);
+  out = push_pull (h, frames->pdata[0]);
+  m = gst_buffer_get_mcvt_meta (out);
+  tp_groundtruth (TP_SEQUENCE, 1, gt);
+  fail_unless (m != NULL && m->initialised);
+  fail_unless_equals_uint64 (m->frame, 0);
+  fail_unless (m->box.x == gt[0] && m->box.y == gt[1] && m->box.width == gt[2]);
+  gst_buffer_unref (out);
+
+  /* A track started by the signal is gone after a flush. */
+  g_object_set (tracker_of (h), "init-box", NULL, NULL);
+  g_signal_emit_by_name (tracker_of (h), "init", new_box[0], new_box[1], new_box[2],
+      new_box[3], &ok);
+  out = push_pull (h, frames->pdata[1]);
+  fail_unless (gst_buffer_get_mcvt_meta (out)->initialised);
+  gst_buffer_unref (out);
+  flush (h);
+  out = push_pull (h, frames->pdata[2]);
+  fail_unless (gst_buffer_get_mcvt_meta (out) == NULL);
+  fail_unless (gst_buffer_get_video_region_of_interest_meta (out) == NULL);
+  gst_buffer_unref (out);
+
+  gst_harness_teardown (h);
+  g_free (props);
+  g_free (init);
+  gst_caps_unref (caps);
+  g_ptr_array_unref (frames);
+}
+GST_END_TEST;
+
+GST_START_TEST (test_resolution_change)
+{
+  GstCaps *caps, *small_caps;
+  GPtrArray *frames = tp_decode (TP_SEQUENCE, 6, NULL, 0, 0, &caps);
+  GPtrArray *small = tp_decode (TP_SEQUENCE, 6, NULL, 640, 360, &small_caps);
+  gchar *init = gt_text (1), *props = g_strdup_printf ("init-box=%s", init);
+  GstHarness *h = harness (props, caps);
+  GstBus *bus = tp_watch (h->element);
+  GstMcvtMeta *m;
+  GstMessage *msg;
+  GstBuffer *out;
+  gdouble last[4], b[4], gt[4];
+  gchar *text;
+
+  for (guint i = 0; i < 3; i++) {
+    out = push_pull (h, frames->pdata[i]);
+    box_of (gst_buffer_get_mcvt_meta (out), last);
+    gst_buffer_unref (out);
+  }
+  gst_harness_set_src_caps (h, gst_caps_ref (small_caps));
+  out = push_pull (h, small->pdata[3]);
+  m = gst_buffer_get_mcvt_meta (out);
+  fail_unless (m != NULL && m->initialised, "no restart at the new size");
+  box_of (m, b);
+  for (int k = 0; k < 4; k++)
+    fail_unless (fabs (b[k] - last[k] / 2) < 1e-9, "box not scaled: %g vs %g", b[k], last[k] / 2);
+  gst_buffer_unref (out);
+  msg = tp_pop (bus, GST_MESSAGE_WARNING);
+  fail_unless (msg != NULL, "no warning about the new size");
+  text = tp_message_text (msg);
+  fail_unless (strstr (text, "1280x720") && strstr (text, "640x360"), "%s", text);
+  g_free (text);
+  gst_message_unref (msg);
+
+  for (guint i = 4; i < 6; i++) {
+    out = push_pull (h, small->pdata[i]);
+    m = gst_buffer_get_mcvt_meta (out);
+    fail_unless (m != NULL && !m->initialised);
+    box_of (m, b);
+    tp_groundtruth (TP_SEQUENCE, i + 1, gt);
+    for (int k = 0; k < 4; k++)
+      gt[k] /= 2;
+    fail_unless (tp_iou (b, gt) > 0.6, "frame %u at 640x360: IoU %g", i, tp_iou (b, gt));
+    gst_buffer_unref (out);
+  }
+  gst_object_unref (bus);
+  gst_harness_teardown (h);
+  g_free (props);
+  g_free (init);
+  gst_caps_unref (caps);
+  gst_caps_unref (small_caps);
+  g_ptr_array_unref (frames);
+  g_ptr_array_unref (small);
+}
+GST_END_TEST;
+
+/* ------------------------------------------------------------- errors */
+
+/* The pipeline does not start, and the error names the table. */
+static void
+check_start_fails (const gchar *table)
+{
+  gchar *desc = g_strdup_printf ("videotestsrc num-buffers=3 ! mcvttrack init-box=10,10,20,20 "
+      "colornames-location=\"%s\" ! fakesink", table);
+  GstElement *pipeline = gst_parse_launch (desc, NULL);
+  GstBus *bus = gst_element_get_bus (pipeline);
+  GstMessage *msg;
+  gchar *text;
+
+  fail_unless_equals_int (gst_element_set_state (pipeline, GST_STATE_PLAYING),
+      GST_STATE_CHANGE_FAILURE);
+  msg = gst_bus_pop_filtered (bus, GST_MESSAGE_ERROR);
+  fail_unless (msg != NULL, "no error message");
+  text = tp_message_text (msg);
+  fail_unless (strstr (text, table) != NULL, "the error does not name %s: %s", table, text);
+  g_free (text);
+  gst_message_unref (msg);
+  gst_element_set_state (pipeline, GST_STATE_NULL);
+  gst_object_unref (bus);
+  gst_object_unref (pipeline);
+  g_free (desc);
+}
+
+GST_START_TEST (test_missing_colornames)
+{
+  check_start_fails ("/nonexistent/colornames/w2crs.f32");
+}
+GST_END_TEST;
+
+GST_START_TEST (test_truncated_colornames)
+{
+  gchar *path = g_build_filename (g_get_tmp_dir (), "mcvt-test-short-w2crs.f32", NULL);
+
+  fail_unless (g_file_set_contents (path, "0123456789abcdef", 16, NULL));
+  check_start_fails (path);
+  g_unlink (path);
+  g_free (path);
+}
+GST_END_TEST;
+
+/* Without the cn cue no table is read: a missing one is no error. */
+GST_START_TEST (test_no_table_needed_without_cn)
+{
+  GstElement *pipeline = gst_parse_launch ("videotestsrc num-buffers=3 ! mcvttrack "
+      "cues=hog+gray colornames-location=/nonexistent/w2crs.f32 init-box=10,10,20,20 ! fakesink",
+      NULL);
+  GstBus *bus = gst_element_get_bus (pipeline);
+  GstMessage *msg;
+
+  fail_unless (gst_element_set_state (pipeline, GST_STATE_PLAYING) != GST_STATE_CHANGE_FAILURE);
+  msg = gst_bus_timed_pop_filtered (bus, GST_CLOCK_TIME_NONE, GST_MESSAGE_EOS | GST_MESSAGE_ERROR);
+  fail_unless_equals_int (GST_MESSAGE_TYPE (msg), GST_MESSAGE_EOS);
+  gst_message_unref (msg);
+  gst_element_set_state (pipeline, GST_STATE_NULL);
+  gst_object_unref (bus);
+  gst_object_unref (pipeline);
+}
+GST_END_TEST;
+
+static void
+check_rejected_init (const gchar *box, const gchar *expected)
+{
+  GstCaps *caps;
+  GPtrArray *frames = tp_decode (TP_SEQUENCE, 3, NULL, 0, 0, &caps);
+  gchar *props = g_strdup_printf ("init-box=\"%s\"", box);
+  GstHarness *h = harness (props, caps);
+  GstBus *bus = tp_watch (h->element);
+  GstMessage *msg;
+  GstBuffer *out;
+  gboolean ok;
+  gchar *text;
+
+  for (guint i = 0; i < 2; i++) {
+    out = push_pull (h, frames->pdata[i]);
+    fail_unless (gst_buffer_get_mcvt_meta (out) == NULL);
+    fail_unless (gst_buffer_get_video_region_of_interest_meta (out) == NULL);
+    gst_buffer_unref (out);
+  }
+  msg = tp_pop (bus, GST_MESSAGE_WARNING);
+  fail_unless (msg != NULL, "no warning");
+  text = tp_message_text (msg);
+  fail_unless (strstr (text, expected) != NULL, "warning \"%s\" lacks \"%s\"", text, expected);
+  g_free (text);
+  gst_message_unref (msg);
+  fail_unless (tp_pop (bus, GST_MESSAGE_WARNING) == NULL, "warned again without a new request");
+
+  /* A good box afterwards starts the track. */
+  g_signal_emit_by_name (tracker_of (h), "init", new_box[0], new_box[1], new_box[2],
+      new_box[3], &ok);
+  out = push_pull (h, frames->pdata[2]);
+  fail_unless (gst_buffer_get_mcvt_meta (out) != NULL);
+  gst_buffer_unref (out);
+
+  gst_object_unref (bus);
+  gst_harness_teardown (h);
+  g_free (props);
+  gst_caps_unref (caps);
+  g_ptr_array_unref (frames);
+}
+
+GST_START_TEST (test_init_box_outside_frame)
+{
+  check_rejected_init ("5000,5000,50,50", "outside");
+}
+GST_END_TEST;
+
+GST_START_TEST (test_init_box_not_a_box)
+{
+  check_rejected_init ("12,abc", "is not a box");
+}
+GST_END_TEST;
+
+/* ------------------------------------------------------------ lost-after */
+
+/* With lost-after=1 every frame the gate fails on is lost; with 0 none. */
+GST_START_TEST (test_lost_after)
+{
+  GstCaps *caps;
+  GPtrArray *frames = tp_decode (TP_SEQUENCE, N_FRAMES, NULL, 0, 0, &caps);
+  gchar *init = gt_text (1);
+
+  for (guint lost_after = 0; lost_after <= 1; lost_after++) {
+    gchar *props = g_strdup_printf ("init-box=%s lost-after=%u", init, lost_after);
+    GstHarness *h = harness (props, caps);
+    guint failed = 0;
+
+    for (guint i = 0; i < N_FRAMES; i++) {
+      GstBuffer *out = push_pull (h, frames->pdata[i]);
+      GstMcvtMeta *m = gst_buffer_get_mcvt_meta (out);
+
+      if (!m->gate_passed) {
+        failed++;
+        fail_unless_equals_int (m->state, lost_after ? GST_MCVT_STATE_LOST
+            : GST_MCVT_STATE_DOUBTFUL);
+      } else {
+        fail_unless_equals_int (m->state, GST_MCVT_STATE_TRACKING);
+      }
+      gst_buffer_unref (out);
+    }
+    fail_unless (failed > 0, "the gate never failed: the test checks nothing");
+    gst_harness_teardown (h);
+    g_free (props);
+  }
+  g_free (init);
+  gst_caps_unref (caps);
+  g_ptr_array_unref (frames);
+}
+GST_END_TEST;
+
+static Suite *
+mcvttrack_suite (void)
+{
+  Suite *s = suite_create ("mcvttrack");
+  TCase *tc = tcase_create ("general");
+
+  tcase_set_timeout (tc, 120);
+  suite_add_tcase (s, tc);
+  tcase_add_test (tc, test_caps_six_formats);
+  tcase_add_test (tc, test_metas_on_real_sequence);
+  tcase_add_test (tc, test_same_boxes_as_library_i420);
+  tcase_add_test (tc, test_same_boxes_as_library_rgb_padded);
+  tcase_add_test (tc, test_reinit_property);
+  tcase_add_test (tc, test_reinit_roi_meta);
+  tcase_add_test (tc, test_reinit_event);
+  tcase_add_test (tc, test_reinit_signal);
+  tcase_add_test (tc, test_event_for_other_track);
+  tcase_add_test (tc, test_flush_resets);
+  tcase_add_test (tc, test_resolution_change);
+  tcase_add_test (tc, test_missing_colornames);
+  tcase_add_test (tc, test_truncated_colornames);
+  tcase_add_test (tc, test_no_table_needed_without_cn);
+  tcase_add_test (tc, test_init_box_outside_frame);
+  tcase_add_test (tc, test_init_box_not_a_box);
+  tcase_add_test (tc, test_lost_after);
+  return s;
+}
+
+GST_CHECK_MAIN (mcvttrack);

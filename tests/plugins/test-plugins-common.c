@@ -1,0 +1,157 @@
+#include "test-plugins-common.h"
+
+#include <gst/app/gstappsink.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+gchar *
+tp_shared_path (const gchar *relative)
+{
+  const gchar *dir = g_getenv ("MCVT_SHARED_DIR");
+  return g_build_filename (dir ? dir : "../shared", relative, NULL);
+}
+
+/* The frame files of the shared sequences are numbered from 1 with as many
+ * digits as the first one has: work the multifilesrc pattern out of it. */
+static gchar *
+frame_pattern (const gchar *img_dir)
+{
+  GDir *dir = g_dir_open (img_dir, 0, NULL);
+  const gchar *name;
+  gchar *first = NULL, *pattern;
+  gsize digits, prefix;
+
+  fail_unless (dir != NULL, "no folder %s", img_dir);
+  while ((name = g_dir_read_name (dir)))
+    if (g_str_has_suffix (name, ".jpg") && (!first || g_strcmp0 (name, first) < 0)) {
+      g_free (first);
+      first = g_strdup (name);
+    }
+  g_dir_close (dir);
+  fail_unless (first != NULL, "no frames in %s", img_dir);
+  digits = strlen (first) - 4;
+  for (prefix = digits; prefix > 0 && g_ascii_isdigit (first[prefix - 1]); prefix--);
+  pattern = g_strdup_printf ("%s/%.*s%%0%" G_GSIZE_FORMAT "d.jpg", img_dir, (int) prefix,
+      first, digits - prefix);
+  g_free (first);
+  return pattern;
+}
+
+GPtrArray *
+tp_decode (const gchar *sequence, guint n, const gchar *format, gint width,
+    gint height, GstCaps **caps)
+{
+  gchar *seq = tp_shared_path (sequence);
+  gchar *img = g_build_filename (seq, "img", NULL);
+  gchar *pattern = frame_pattern (img);
+  GString *desc = g_string_new (NULL);
+  GPtrArray *frames = g_ptr_array_new_with_free_func ((GDestroyNotify) gst_buffer_unref);
+  GstElement *pipeline, *sink;
+  GstSample *sample;
+
+  g_string_printf (desc, "multifilesrc location=\"%s\" index=1 stop-index=%u "
+      "caps=image/jpeg,framerate=10/1 ! jpegdec", pattern, n);
+  if (width > 0)
+    g_string_append_printf (desc, " ! videoscale ! video/x-raw,width=%d,height=%d", width, height);
+  if (format)
+    g_string_append_printf (desc, " ! videoconvert ! video/x-raw,format=%s", format);
+  g_string_append (desc, " ! appsink name=sink sync=false");
+  pipeline = gst_parse_launch (desc->str, NULL);
+  fail_unless (pipeline != NULL, "cannot build %s", desc->str);
+  sink = gst_bin_get_by_name (GST_BIN (pipeline), "sink");
+  fail_unless (gst_element_set_state (pipeline, GST_STATE_PLAYING) != GST_STATE_CHANGE_FAILURE);
+  *caps = NULL;
+  while ((sample = gst_app_sink_pull_sample (GST_APP_SINK (sink)))) {
+    g_ptr_array_add (frames, gst_buffer_ref (gst_sample_get_buffer (sample)));
+    if (!*caps)
+      *caps = gst_caps_ref (gst_sample_get_caps (sample));
+    gst_sample_unref (sample);
+  }
+  gst_element_set_state (pipeline, GST_STATE_NULL);
+  fail_unless_equals_int (frames->len, n);
+  gst_object_unref (sink);
+  gst_object_unref (pipeline);
+  g_string_free (desc, TRUE);
+  g_free (pattern);
+  g_free (img);
+  g_free (seq);
+  return frames;
+}
+
+void
+tp_groundtruth (const gchar *sequence, guint index, gdouble box[4])
+{
+  gchar *seq = tp_shared_path (sequence);
+  gchar *path = g_build_filename (seq, "groundtruth_rect.txt", NULL);
+  gchar *text, **lines;
+
+  fail_unless (g_file_get_contents (path, &text, NULL, NULL), "cannot read %s", path);
+  lines = g_strsplit (text, "\n", -1);
+  fail_unless (index >= 1 && index <= g_strv_length (lines));
+  fail_unless_equals_int (sscanf (lines[index - 1], "%lf,%lf,%lf,%lf", &box[0], &box[1],
+          &box[2], &box[3]), 4);
+  g_strfreev (lines);
+  g_free (text);
+  g_free (path);
+  g_free (seq);
+}
+
+static void
+put (GString *s, gdouble v, const gchar *after)
+{
+  gchar buf[G_ASCII_DTOSTR_BUF_SIZE];
+  g_string_append (s, isfinite (v) ? g_ascii_formatd (buf, sizeof buf, "%.10g", v) : "NaN");
+  g_string_append (s, after);
+}
+
+gchar *
+tp_box_text (gdouble x, gdouble y, gdouble w, gdouble h)
+{
+  GString *s = g_string_new (NULL);
+  put (s, x, ",");
+  put (s, y, ",");
+  put (s, w, ",");
+  put (s, h, "");
+  return g_string_free (s, FALSE);
+}
+
+gdouble
+tp_iou (const gdouble a[4], const gdouble b[4])
+{
+  gdouble ix = fmin (a[0] + a[2], b[0] + b[2]) - fmax (a[0], b[0]);
+  gdouble iy = fmin (a[1] + a[3], b[1] + b[3]) - fmax (a[1], b[1]);
+  gdouble inter = ix > 0 && iy > 0 ? ix * iy : 0;
+  return inter / (a[2] * a[3] + b[2] * b[3] - inter);
+}
+
+GstBus *
+tp_watch (GstElement *element)
+{
+  GstBus *bus = gst_bus_new ();
+  gst_element_set_bus (element, bus);
+  return bus;
+}
+
+GstMessage *
+tp_pop (GstBus *bus, GstMessageType type)
+{
+  return gst_bus_pop_filtered (bus, type);
+}
+
+gchar *
+tp_message_text (GstMessage *message)
+{
+  GError *error = NULL;
+  gchar *debug = NULL, *text;
+
+  if (GST_MESSAGE_TYPE (message) == GST_MESSAGE_ERROR)
+    gst_message_parse_error (message, &error, &debug);
+  else
+    gst_message_parse_warning (message, &error, &debug);
+  text = g_strdup_printf ("%s | %s", error->message, debug ? debug : "");
+  g_error_free (error);
+  g_free (debug);
+  return text;
+}
