@@ -23,3 +23,10 @@ foreach name : plugin_tests
     timeout : 300)
 endforeach
 
+bash = find_program('bash')
+test('launch-lines', bash,
+  args : [files('test-launch-lines.sh'), meson.project_source_root() / 'plugins'],
+  suite : 'plugins', env : plugins_test_env, depends : gstmcvt, timeout : 120)
+test('track-sequence', bash,
+  args : [files('test-track-sequence.sh'), meson.project_source_root() / 'pipelines' / 'track-sequence.sh'],
+  suite : 'plugins', env : plugins_test_env, depends : gstmcvt, timeout : 300)

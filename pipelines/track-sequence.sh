@@ -1,0 +1,136 @@
+#!/usr/bin/env bash
+# Runs one sequence in the OTB layout through a GStreamer pipeline and
+# writes the tracker's boxes as an OTB results file.
+#
+#   pipelines/track-sequence.sh [--tracker mcvt|cvtracker-csrt|none] [--overlay FILE] SEQ_DIR OUT_DIR
+#
+# SEQ_DIR holds img/ (JPEG frames numbered from any start, with any number
+# of digits and an optional prefix: 0001.jpg, 000001.jpg, img00001.jpg)
+# and groundtruth_rect.txt; its first line is the initial box.
+#
+# --tracker mcvt (default): jpegdec ! mcvttrack; the frames stay in
+#   jpegdec's format.
+# --tracker cvtracker-csrt: gst-plugins-bad's cvtracker algorithm=CSRT, which
+#   reads RGB only (videoconvert) and gives its boxes as region-of-interest
+#   meta; mcvtresults writes those.
+# --tracker none: decodes and sinks, nothing else (no results file).
+# --overlay FILE: draws the boxes (mcvtoverlay) and writes FILE: an .mp4 when
+#   x264enc is installed, otherwise PNG frames into the folder FILE (with
+#   .mp4 stripped), one per frame.
+#
+# Writes OUT_DIR/results.txt (one x,y,w,h line per frame, mcvt-bench's
+# format), OUT_DIR/results.jsonl (the state per frame) and
+# OUT_DIR/gst-launch.log, and prints what it wrote. Run from the source
+# tree, it uses the plugin built in build/plugins (or $MCVT_BUILD_DIR/plugins).
+set -euo pipefail
+
+die() { echo "track-sequence.sh: $*" >&2; exit 1; }
+usage() { sed -n '4p' "$0" | sed 's/^#   /usage: /'; }
+
+tracker=mcvt
+overlay=
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --tracker) [ $# -ge 2 ] || die "--tracker needs a value"; tracker=$2; shift 2 ;;
+    --tracker=*) tracker=${1#*=}; shift ;;
+    --overlay) [ $# -ge 2 ] || die "--overlay needs a file"; overlay=$2; shift 2 ;;
+    --overlay=*) overlay=${1#*=}; shift ;;
+    -h|--help) usage; exit 0 ;;
+    --) shift; break ;;
+    -*) usage >&2; die "unknown option $1" ;;
+    *) break ;;
+  esac
+done
+[ $# -eq 2 ] || { usage >&2; exit 2; }
+seq=${1%/}
+out=$2
+case "$tracker" in mcvt|cvtracker-csrt|none) ;; *) die "unknown tracker '$tracker' (mcvt, cvtracker-csrt or none)" ;; esac
+
+# ------------------------------------------------------------ the sequence
+[ -d "$seq" ] || die "$seq: no such folder"
+[ -d "$seq/img" ] || die "$seq: no img/ folder (expected the OTB layout: img/*.jpg and groundtruth_rect.txt)"
+[ -f "$seq/groundtruth_rect.txt" ] || die "$seq: no groundtruth_rect.txt"
+mapfile -t frames < <(cd "$seq/img" && ls | grep -E '\.jpg$' | sort)
+[ ${#frames[@]} -gt 0 ] || die "$seq/img: no .jpg frames"
+[[ ${frames[0]} =~ ^(.*[^0-9])?([0-9]+)\.jpg$ ]] \
+  || die "$seq/img/${frames[0]}: no frame number before .jpg"
+prefix=${BASH_REMATCH[1]}
+digits=${BASH_REMATCH[2]}
+start=$((10#$digits))
+stop=$((start + ${#frames[@]} - 1))
+last=$(printf "%s%0${#digits}d.jpg" "$prefix" "$stop")
+[ "${frames[-1]}" = "$last" ] \
+  || die "$seq/img: frames are not numbered ${frames[0]}..$last without gaps (last is ${frames[-1]})"
+
+read -r gt_line < "$seq/groundtruth_rect.txt" || die "$seq/groundtruth_rect.txt: empty"
+IFS=', 	' read -r -a box <<< "${gt_line%$'\r'}"
+[ ${#box[@]} -eq 4 ] || die "$seq/groundtruth_rect.txt:1: expected x,y,w,h, found '$gt_line'"
+for v in "${box[@]}"; do
+  [[ $v =~ ^-?[0-9]+(\.[0-9]*)?$ ]] || die "$seq/groundtruth_rect.txt:1: '$gt_line' is not a box (the target must be visible on the first frame)"
+done
+init_box="${box[0]},${box[1]},${box[2]},${box[3]}"
+
+# -------------------------------------------------------------- the plugin
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+build=${MCVT_BUILD_DIR:-$here/../build}
+if [ -f "$build/plugins/libgstmcvt.so" ]; then
+  export GST_PLUGIN_PATH="$(cd "$build/plugins" && pwd)${GST_PLUGIN_PATH:+:$GST_PLUGIN_PATH}"
+fi
+gst-inspect-1.0 mcvtresults >/dev/null 2>&1 \
+  || die "the mcvt GStreamer plugin is not found: build it (ninja -C build) or install it"
+
+# ------------------------------------------------------------ the pipeline
+mkdir -p "$out"
+results=$out/results.txt
+json=$out/results.jsonl
+log=$out/gst-launch.log
+pipeline=(multifilesrc "location=$seq/img/$prefix%0${#digits}d.jpg" "index=$start"
+  "stop-index=$stop" caps=image/jpeg,framerate=10/1 ! jpegdec)
+
+round() { printf '%.0f' "$1"; }
+case "$tracker" in
+  mcvt)
+    pipeline+=(! mcvttrack "init-box=$init_box") ;;
+  cvtracker-csrt)
+    gst-inspect-1.0 cvtracker >/dev/null 2>&1 \
+      || die "cvtracker is not installed (Debian: gstreamer1.0-opencv)"
+    pipeline+=(! videoconvert ! video/x-raw,format=RGB ! cvtracker algorithm=CSRT draw-rect=false
+      "object-initial-x=$(round "${box[0]}")" "object-initial-y=$(round "${box[1]}")"
+      "object-initial-width=$(round "${box[2]}")" "object-initial-height=$(round "${box[3]}")") ;;
+esac
+if [ "$tracker" != none ]; then
+  pipeline+=(! mcvtresults "location=$results" "json-location=$json")
+fi
+
+wrote=()
+if [ -n "$overlay" ]; then
+  pipeline+=(! mcvtoverlay show-text=true ! videoconvert)
+  if gst-inspect-1.0 x264enc >/dev/null 2>&1 && [[ $overlay == *.mp4 ]]; then
+    pipeline+=(! x264enc ! mp4mux ! filesink "location=$overlay")
+    wrote+=("$overlay (H.264 video of the drawn frames)")
+  else
+    frames_dir=${overlay%.mp4}
+    if [[ $overlay == *.mp4 ]]; then
+      echo "track-sequence.sh: x264enc is not installed: writing PNG frames to $frames_dir/ instead of $overlay" >&2
+    fi
+    mkdir -p "$frames_dir"
+    rm -f "$frames_dir"/*.png
+    pipeline+=(! pngenc ! multifilesink "location=$frames_dir/%06d.png")
+    wrote+=("$frames_dir/000000.png .. (${#frames[@]} PNG frames, boxes drawn)")
+  fi
+else
+  pipeline+=(! fakesink)
+fi
+
+if ! gst-launch-1.0 -e "${pipeline[@]}" > "$log" 2>&1; then
+  cat "$log" >&2
+  die "the pipeline failed (log: $log)"
+fi
+
+echo "sequence: $seq (${#frames[@]} frames, ${frames[0]}..${frames[-1]}), tracker: $tracker, init box: $init_box"
+if [ "$tracker" != none ]; then
+  echo "wrote $results ($(wc -l < "$results") lines, one x,y,w,h per frame)"
+  echo "wrote $json (the state of each frame)"
+fi
+for w in ${wrote[@]+"${wrote[@]}"}; do echo "wrote $w"; done
+echo "wrote $log"

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Each element's example launch line, as gst-inspect-1.0 prints it, must be
+# the one in its source's documentation comment, and must run: gst-launch-1.0
+# exits 0 and the files it names are written in full.
+#   test-launch-lines.sh PLUGINS_SOURCE_DIR
+set -euo pipefail
+src=$1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+for element in mcvttrack mcvtoverlay mcvtresults; do
+  page=$(gst-inspect-1.0 "$element") || fail "gst-inspect-1.0 $element"
+  klass=$(sed -n 's/^  Klass *//p' <<< "$page")
+  description=$(sed -n 's/^  Description *//p' <<< "$page" | head -n 1)  # the element's, not the plugin's
+  [ -n "$klass" ] || fail "$element: no Klass"
+  [[ $description == *"Example: gst-launch-1.0 "* ]] || fail "$element: no example in the description"
+  inspect_line=gst-launch-1.0\ ${description#*Example: gst-launch-1.0 }
+  doc_line=$(sed -n 's/^ \* \(gst-launch-1\.0 .*\)$/\1/p' "$src/gst$element.c" | head -n 1)
+  [ "$inspect_line" = "$doc_line" ] \
+    || fail "$element: gst-inspect says '$inspect_line', the doc comment '$doc_line'"
+  echo "$element: $inspect_line"
+  (cd "$tmp" && eval "$inspect_line" > "$element.log" 2>&1) \
+    || { cat "$tmp/$element.log" >&2; fail "$element: the launch line failed"; }
+done
+
+# What the lines write: 60 frames each.
+[ "$(wc -l < "$tmp/ball.txt")" -eq 60 ] || fail "ball.txt has $(wc -l < "$tmp/ball.txt") lines, not 60"
+[ "$(wc -l < "$tmp/ball.jsonl")" -eq 60 ] || fail "ball.jsonl does not have 60 lines"
+[ "$(head -n 1 "$tmp/ball.txt")" = "135,95,50,50" ] || fail "ball.txt does not start with the init box"
+pngs=("$tmp"/ball-*.png)
+[ ${#pngs[@]} -eq 60 ] || fail "${#pngs[@]} PNG frames, not 60"
+echo "ok"
