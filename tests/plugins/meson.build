@@ -6,13 +6,15 @@
 gst_check_dep = dependency('gstreamer-check-1.0', version : gst_req)
 gst_app_dep = dependency('gstreamer-app-1.0', version : gst_req)
 
-plugins_test_env = environment()
-plugins_test_env.set('GST_PLUGIN_PATH', gstmcvt_build_dir)
-plugins_test_env.set('GST_REGISTRY', meson.current_build_dir() / 'registry.bin')
-plugins_test_env.set('MCVT_SHARED_DIR', shared_dir)
-plugins_test_env.set('MCVT_ASSETS_DIR', assets_dir)
-# One process per test case (check's default) keeps a crash in one visible.
-plugins_test_env.set('CK_DEFAULT_TIMEOUT', '120')
+plugins_test_vars = {
+  'GST_PLUGIN_PATH' : gstmcvt_build_dir,
+  'GST_REGISTRY' : meson.current_build_dir() / 'registry.bin',
+  'MCVT_SHARED_DIR' : shared_dir,
+  'MCVT_ASSETS_DIR' : assets_dir,
+  # check forks per test case (its default): a crash in one stays visible.
+  'CK_DEFAULT_TIMEOUT' : '120',
+}
+plugins_test_env = environment(plugins_test_vars)
 
 plugin_tests = ['mcvttrack', 'mcvtmeta', 'mcvtoverlay', 'mcvtresults']
 
@@ -27,6 +29,9 @@ bash = find_program('bash')
 test('launch-lines', bash,
   args : [files('test-launch-lines.sh'), meson.project_source_root() / 'plugins'],
   suite : 'plugins', env : plugins_test_env, depends : gstmcvt, timeout : 120)
+# The script looks for the plugin in $MCVT_BUILD_DIR/plugins: this build's.
+track_sequence_env = environment(plugins_test_vars
+  + {'MCVT_BUILD_DIR' : meson.project_build_root()})
 test('track-sequence', bash,
   args : [files('test-track-sequence.sh'), meson.project_source_root() / 'pipelines' / 'track-sequence.sh'],
-  suite : 'plugins', env : plugins_test_env, depends : gstmcvt, timeout : 300)
+  suite : 'plugins', env : track_sequence_env, depends : gstmcvt, timeout : 300)
