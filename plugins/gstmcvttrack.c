@@ -44,6 +44,10 @@ GST_DEBUG_CATEGORY_STATIC (gst_mcvt_track_debug);
 #define DEFAULT_PROP_COLORNAMES_LOCATION NULL
 #define DEFAULT_PROP_INIT_ROI_TYPE NULL
 #define DEFAULT_PROP_LOST_AFTER 10
+/* the library's calibrated gate, see mcvt_params_init() */
+#define DEFAULT_PROP_GATE_G1 -7.0
+#define DEFAULT_PROP_GATE_G2 -10.0
+#define DEFAULT_PROP_GATE_G3 -10.0
 
 enum {
   PROP_0,
@@ -53,6 +57,9 @@ enum {
   PROP_COLORNAMES_LOCATION,
   PROP_INIT_ROI_TYPE,
   PROP_LOST_AFTER,
+  PROP_GATE_G1,
+  PROP_GATE_G2,
+  PROP_GATE_G3,
 };
 
 enum {
@@ -387,6 +394,9 @@ gst_mcvt_track_start (GstBaseTransform *trans)
   mcvt_params_init (&params);
   GST_OBJECT_LOCK (self);
   params.cues = self->cues;
+  params.gate_g1 = self->gate[0];
+  params.gate_g2 = self->gate[1];
+  params.gate_g3 = self->gate[2];
   /* The tracker copies the path: the lock covers its only use. */
   params.colornames_path = self->colornames_location;
   self->tracker = mcvt_tracker_new (&params, &error);
@@ -445,6 +455,11 @@ gst_mcvt_track_set_property (GObject *object, guint prop_id, const GValue *value
     case PROP_LOST_AFTER:
       self->lost_after = g_value_get_uint (value);
       break;
+    case PROP_GATE_G1:
+    case PROP_GATE_G2:
+    case PROP_GATE_G3:
+      self->gate[prop_id - PROP_GATE_G1] = g_value_get_double (value);
+      break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
       break;
@@ -477,6 +492,11 @@ gst_mcvt_track_get_property (GObject *object, guint prop_id, GValue *value,
       break;
     case PROP_LOST_AFTER:
       g_value_set_uint (value, self->lost_after);
+      break;
+    case PROP_GATE_G1:
+    case PROP_GATE_G2:
+    case PROP_GATE_G3:
+      g_value_set_double (value, self->gate[prop_id - PROP_GATE_G1]);
       break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
@@ -539,6 +559,18 @@ gst_mcvt_track_class_init (GstMcvtTrackClass *klass)
       g_param_spec_uint ("lost-after", "Lost after",
           "The state becomes lost on this many doubtful frames in a row (0: never)",
           0, G_MAXUINT, DEFAULT_PROP_LOST_AFTER, rw | GST_PARAM_MUTABLE_PLAYING));
+  g_object_class_install_property (gobject_class, PROP_GATE_G1,
+      g_param_spec_double ("gate-g1", "Gate G1",
+          "The ISLR gate fails when all cues' ISLRs (dB, 2-D form) are below this",
+          -100, 100, DEFAULT_PROP_GATE_G1, rw | GST_PARAM_MUTABLE_READY));
+  g_object_class_install_property (gobject_class, PROP_GATE_G2,
+      g_param_spec_double ("gate-g2", "Gate G2",
+          "... or when two cues' ISLRs (dB) are below this",
+          -100, 100, DEFAULT_PROP_GATE_G2, rw | GST_PARAM_MUTABLE_READY));
+  g_object_class_install_property (gobject_class, PROP_GATE_G3,
+      g_param_spec_double ("gate-g3", "Gate G3",
+          "... or when one cue's ISLR (dB) is below this",
+          -100, 100, DEFAULT_PROP_GATE_G3, rw | GST_PARAM_MUTABLE_READY));
 
   /**
    * GstMcvtTrack::init:
@@ -588,5 +620,8 @@ gst_mcvt_track_init (GstMcvtTrack *self)
   self->track_id = DEFAULT_PROP_TRACK_ID;
   self->cues = DEFAULT_PROP_CUES;
   self->lost_after = DEFAULT_PROP_LOST_AFTER;
+  self->gate[0] = DEFAULT_PROP_GATE_G1;
+  self->gate[1] = DEFAULT_PROP_GATE_G2;
+  self->gate[2] = DEFAULT_PROP_GATE_G3;
   self->posted_state = GST_MCVT_STATE_NOT_INITIALISED;
 }

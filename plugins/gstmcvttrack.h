@@ -31,6 +31,7 @@ struct _GstMcvtTrack {
   gchar *colornames_location;
   gchar *init_roi_type;
   guint lost_after;
+  gdouble gate[3];              /* ISLR gate thresholds g1, g2, g3 (dB) */
   GstMcvtTrackInit init;
 
   /* Streaming state: the streaming thread, or start/stop. */

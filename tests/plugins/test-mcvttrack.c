@@ -700,7 +700,9 @@ GST_END_TEST;
 
 /* ------------------------------------------------------------ lost-after */
 
-/* With lost-after=1 every frame the gate fails on is lost; with 0 none. */
+/* With lost-after=1 every frame the gate fails on is lost; with 0 none.
+ * The gate is raised (g1 = -1 dB: the cues' ISLRs on boat5 go below that
+ * together now and then) so that it fails on some of these frames. */
 GST_START_TEST (test_lost_after)
 {
   GstCaps *caps;
@@ -708,7 +710,7 @@ GST_START_TEST (test_lost_after)
   gchar *init = gt_text (1);
 
   for (guint lost_after = 0; lost_after <= 1; lost_after++) {
-    gchar *props = g_strdup_printf ("init-box=%s lost-after=%u", init, lost_after);
+    gchar *props = g_strdup_printf ("init-box=%s lost-after=%u gate-g1=-1", init, lost_after);
     GstHarness *h = harness (props, caps);
     guint failed = 0;
 
