@@ -7,8 +7,10 @@
 #   2. assets    fill assets/ from the shared assets folder, or else download
 #                the files pinned in assets.sha256 and check their sha256
 #   3. build     meson setup build (only when not configured), ninja -C build
-#   4. main job  track a default sequence with mcvt-cf (mcvt-bench), draw the
-#                boxes onto its frames and a contact sheet (mcvt-annotate) and
+#   4. main job  track a default sequence through the GStreamer pipeline
+#                (pipelines/track-sequence.sh: jpegdec ! mcvttrack ! mcvtresults
+#                ! mcvtoverlay), draw its boxes and the ground truth onto the
+#                frames and a contact sheet (mcvt-annotate) and
 #                print where all went
 #
 # Environment:
@@ -227,24 +229,20 @@ main_job() {
 
   rm -rf "$out"
   mkdir -p "$out"
-  say "tracking $seq with mcvt-cf"
-  build/tools/mcvt-bench --trackers mcvt-cf --results "$out" --plots "$out" \
-    --json "$out/bench.json" "$seq"
-  boxes=$out/mcvt-cf/$name.txt
-  [ -f "$boxes" ] || die "mcvt-bench wrote no $boxes"
+  say "tracking $seq through the GStreamer pipeline"
+  MCVT_BUILD_DIR=build pipelines/track-sequence.sh --tracker mcvt --overlay "$out/overlay" \
+    "$seq" "$out/pipeline"
+  boxes=$out/pipeline/results.txt
+  [ -s "$boxes" ] || die "the pipeline wrote no $boxes"
   build/tools/annotate/mcvt-annotate --groundtruth --sheet "$out/$name-sheet.png" \
     "$seq" "$boxes" "$out/frames"
-
-  local plots
-  plots=$(find "$out" -maxdepth 2 -type f \( -name '*.png' -o -name '*.svg' -o -name '*.pdf' \) \
-    ! -name "$name-sheet.png" | sort | tr '\n' ' ')
   echo
-  say "tracked $name ($(find "$out/frames" -name '*.jpg' | wc -l) frames) with mcvt-cf:"
-  echo "  boxes (x,y,w,h per frame)  $boxes"
-  echo "  annotated frames           $out/frames/"
-  echo "  contact sheet              $out/$name-sheet.png"
-  echo "  plots                      ${plots:-none written}"
-  echo "  benchmark summary          $out/bench.json"
+  say "tracked $name ($(wc -l < "$boxes") frames) with the mcvt GStreamer elements:"
+  echo "  boxes (x,y,w,h per frame)    $boxes"
+  echo "  state per frame (JSON)       $out/pipeline/results.jsonl"
+  echo "  frames drawn by mcvtoverlay  $out/overlay/"
+  echo "  annotated frames             $out/frames/ (tracker magenta, ground truth green)"
+  echo "  contact sheet                $out/$name-sheet.png"
 }
 
 ensure_packages "${packages[@]}"
