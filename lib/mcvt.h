@@ -166,6 +166,11 @@ typedef struct {
   double tau2;                 /* the best correction replaces it when its score >= tau2 */
   double correct_margin;       /* ... and beats the prediction's score by at least this much */
   double correct_peak_ratio;   /* ... and the filters' peak_ratio (McvtResult) is below this */
+  /* 1: the tracker decides when to verify and takes verdicts from the
+   * caller (mcvt_tracker_finish(), a McvtVerifier on another thread, as the
+   * GStreamer elements do) and loads no network itself; 0: it runs its own
+   * verifier inside mcvt_tracker_track(). Only read when verify is not OFF. */
+  int external_verifier;
   int sticky_doubt;            /* once the gate fails, verify every frame until a verification passes (the reference's rule) */
   int dnn_threads;             /* OpenCV threads (process-wide); 0 leaves them as they are */
 } McvtParams;
@@ -192,6 +197,7 @@ typedef struct {
   double fused_peak;             /* maximum of the fused (softmax product) map */
   double peak_ratio;             /* the cues' peaks relative to their recent average (mean over cues) */
   McvtGateVerdict gate;          /* stage-1 verdict on this frame */
+  int needs_verification;        /* the gate (or a sticky doubt) asks the network about this frame */
 
   /* stage 2 */
   McvtBox predicted;             /* the fused prediction, before any correction */
@@ -226,6 +232,81 @@ McvtStatus mcvt_tracker_track (McvtTracker *tracker, const McvtImage *image,
 
 /* The parameters the tracker runs with (after defaults were resolved). */
 const McvtParams *mcvt_tracker_get_params (const McvtTracker *tracker);
+
+/* ----------------------------------------------------------- the verifier */
+
+/* The Siamese network of stage 2 with its first-frame target T_obj, on its
+ * own so that it can run on another thread than the tracker. One verifier
+ * must be used from one thread at a time. */
+typedef struct _McvtVerifier McvtVerifier;
+
+/* What the network says about one predicted box. */
+typedef struct {
+  McvtBox predicted;             /* the box that was checked */
+  double score;                  /* the prediction's score (head logit at its centre) */
+  double best_score;             /* the best candidate of the correction region */
+  McvtBox best_box;              /* that candidate */
+  double ms;                     /* time in the network */
+} McvtVerdict;
+
+/* Loads the networks named by @params (backbone_path, head_path; NULL: the
+ * defaults) with params->dnn_threads. A missing or wrong file is an error
+ * naming it. NULL @params: the defaults. */
+McvtVerifier *mcvt_verifier_new (const McvtParams *params, McvtError *error);
+void mcvt_verifier_free (McvtVerifier *verifier);
+
+/* The files it loaded. */
+const char *mcvt_verifier_backbone_path (const McvtVerifier *verifier);
+const char *mcvt_verifier_head_path (const McvtVerifier *verifier);
+
+/* Embeds T_obj from @box of @image (the frame the track starts on). */
+McvtStatus mcvt_verifier_set_target (McvtVerifier *verifier, const McvtImage *image,
+    const McvtBox *box, McvtError *error);
+
+/* Scores @predicted in @image and finds the best correction candidate. */
+McvtStatus mcvt_verifier_check (McvtVerifier *verifier, const McvtImage *image,
+    const McvtBox *predicted, McvtVerdict *verdict, McvtError *error);
+
+/* ------------------------------------------------------- stage by stage */
+
+/* mcvt_tracker_track() is these calls in this order on one frame; a pipeline
+ * that runs the stages in separate elements calls them one by one, each on
+ * the result the previous one filled, and gets the same boxes bit for bit.
+ * Between two frames every stage must have run once (predict and finish are
+ * mandatory; the image must be the same one and stay valid until finish). */
+
+/* Step 1: samples the search patch around the last position and computes
+ * the features of every cue. Clears @result. */
+McvtStatus mcvt_tracker_extract (McvtTracker *tracker, const McvtImage *image,
+    McvtResult *result, McvtError *error);
+
+/* Step 2: the response map of each cue, their peaks, ISLRs and peak_ratio. */
+void mcvt_tracker_respond (McvtTracker *tracker, McvtResult *result);
+
+/* Steps 3 and 4: fusion; the predicted box (result->predicted, result->box). */
+void mcvt_tracker_fuse (McvtTracker *tracker, const McvtImage *image, McvtResult *result);
+
+/* Step 5: the ISLR gate, and whether the network should check the
+ * prediction (result->needs_verification). */
+void mcvt_tracker_gate (McvtTracker *tracker, McvtResult *result);
+
+/* Steps 6 to 9: takes the network's @verdict on result->predicted (NULL when
+ * none was asked for or none came in time), corrects the box when the
+ * verdict says so, estimates the scale at the final position and updates
+ * the filters there; result->box is the frame's output. With an internal
+ * verifier (external_verifier = 0) and @verdict NULL, runs it itself when
+ * result->needs_verification. */
+McvtStatus mcvt_tracker_finish (McvtTracker *tracker, const McvtImage *image,
+    const McvtVerdict *verdict, McvtResult *result, McvtError *error);
+
+/* A verdict that arrives after its frame was finished (the verifier runs
+ * asynchronously; @frame is that frame's result as finish left it): when it
+ * would have corrected that frame, the track is moved now by the same offset
+ * (the filters keep what they learnt meanwhile: the cheap rule of
+ * docs/architecture.md) and 1 is returned; otherwise 0. A passed
+ * verification clears the doubt. @image is the current frame. */
+int mcvt_tracker_apply_late_verdict (McvtTracker *tracker, const McvtImage *image,
+    const McvtResult *frame, const McvtVerdict *verdict);
 
 #ifdef __cplusplus
 }

@@ -18,6 +18,7 @@ lib_sources = files(
   'siamese.cpp',
   'tracker.c',
   'translation-filter.c',
+  'verifier.c',
 )
 
 lib_c_args = ['-DMCVT_ASSETS_DIR="' + assets_dir + '"']

@@ -61,6 +61,7 @@ mcvt_params_init (McvtParams *p)
   p->tau2 = 4.0;
   p->correct_margin = 2.0;
   p->correct_peak_ratio = 0.95;
+  p->external_verifier = 0;
   p->sticky_doubt = 1;
   p->dnn_threads = 1;
 }

@@ -16,7 +16,6 @@
 #include "patch.h"
 #include "response.h"
 #include "scale-filter.h"
-#include "siamese.h"
 #include "translation-filter.h"
 
 #include <math.h>
@@ -32,9 +31,8 @@
 struct _McvtTracker {
   McvtParams params;
   char colornames_path[4096];
-  char backbone_path[4096], head_path[4096];
   McvtColorNames *colornames;
-  McvtSiamese *siamese;            /* NULL when verification is off */
+  McvtVerifier *verifier;          /* NULL when verification is off or external */
   int initialised;
   int doubtful;                    /* the gate failed and no verification has passed since */
   double peak_history[MCVT_N_CUES][PEAK_HISTORY]; /* each cue's last response peaks ... */
@@ -112,23 +110,6 @@ check_params (const McvtParams *p, McvtError *error)
   return MCVT_OK;
 }
 
-/* Loads the verifier's networks; the paths (defaults resolved) are kept in
- * the tracker and its params. */
-static int
-load_siamese (McvtTracker *t, const McvtParams *params, McvtError *error)
-{
-  snprintf (t->backbone_path, sizeof t->backbone_path, "%s", params->backbone_path
-      ? params->backbone_path : mcvt_default_model_path (mcvt_siamese_default_backbone ()));
-  snprintf (t->head_path, sizeof t->head_path, "%s", params->head_path
-      ? params->head_path : mcvt_default_model_path (mcvt_siamese_default_head ()));
-  t->siamese = mcvt_siamese_new (t->backbone_path, t->head_path, params->dnn_threads, error);
-  if (!t->siamese)
-    return 0;
-  t->params.backbone_path = t->backbone_path;
-  t->params.head_path = t->head_path;
-  return 1;
-}
-
 McvtTracker *
 mcvt_tracker_new (const McvtParams *params, McvtError *error)
 {
@@ -164,9 +145,15 @@ mcvt_tracker_new (const McvtParams *params, McvtError *error)
   /* The copy must not point into the caller's memory. */
   t->params.colornames_path = t->colornames ? t->colornames_path : NULL;
   t->params.backbone_path = t->params.head_path = NULL;
-  if (params->verify != MCVT_VERIFY_OFF && !load_siamese (t, params, error)) {
-    mcvt_tracker_free (t);
-    return NULL;
+  if (params->verify != MCVT_VERIFY_OFF && !params->external_verifier) {
+    t->verifier = mcvt_verifier_new (params, error);
+    if (!t->verifier) {
+      mcvt_tracker_free (t);
+      return NULL;
+    }
+    /* The copy names the files it loaded (owned by the verifier). */
+    t->params.backbone_path = mcvt_verifier_backbone_path (t->verifier);
+    t->params.head_path = mcvt_verifier_head_path (t->verifier);
   }
   return t;
 }
@@ -202,7 +189,7 @@ mcvt_tracker_free (McvtTracker *t)
     return;
   free_buffers (t);
   mcvt_colornames_free (t->colornames);
-  mcvt_siamese_free (t->siamese);
+  mcvt_verifier_free (t->verifier);
   free (t);
 }
 
@@ -471,48 +458,50 @@ fill_box (const McvtTracker *t, McvtResult *result)
   result->cues = t->params.cues;
 }
 
-/* Stage 2 (spec steps 6 and 7): when the gate doubts the frame (or, with a
- * sticky doubt, has doubted one since the last passed verification), the
- * network scores the prediction against the first frame's target; a score
- * below tau1 calls for the correction, which moves the target to the best
- * candidate of the region when that one scores at least tau2, beats the
- * prediction by correct_margin, and the filters' peaks have dropped
- * (peak_ratio below correct_peak_ratio): on its own the network moves the
- * box to look-alikes (docs/siamese.md). */
-static McvtStatus
-verify_and_correct (McvtTracker *t, const McvtImage *im, McvtResult *result,
-    McvtError *error)
+/* Whether the network should check this frame: the gate failed, or (sticky
+ * doubt) failed on a frame since the last passed verification. */
+static int
+needs_verification (McvtTracker *t, const McvtResult *result)
 {
   const McvtParams *p = &t->params;
-  McvtSiameseVerdict verdict;
-  McvtStatus status;
 
   if (result->gate == MCVT_GATE_FAIL)
     t->doubtful = 1;
-  if (!t->siamese || (p->verify == MCVT_VERIFY_GATED
-          && !(result->gate == MCVT_GATE_FAIL || (p->sticky_doubt && t->doubtful))))
-    return MCVT_OK;
+  if (p->verify == MCVT_VERIFY_OFF)
+    return 0;
+  return p->verify == MCVT_VERIFY_ALWAYS || result->gate == MCVT_GATE_FAIL
+      || (p->sticky_doubt && t->doubtful);
+}
 
-  status = mcvt_siamese_evaluate (t->siamese, im, &result->predicted, &verdict, error);
-  if (status != MCVT_OK)
-    return status;
-  result->verified = 1;
-  result->verify_score = verdict.score;
-  result->dnn_ms = verdict.ms;
-  if (verdict.score >= p->tau1) {
+/* Stage 2 (spec steps 6 and 7) on a verdict: a score of tau1 keeps the
+ * prediction and ends the doubt; below it, the best candidate replaces the
+ * prediction when it scores at least tau2, beats the prediction by
+ * correct_margin, and the filters' peaks have dropped (peak_ratio below
+ * correct_peak_ratio): on its own the network moves the box to look-alikes
+ * (docs/siamese.md). Returns whether to correct. */
+static int
+decide (McvtTracker *t, const McvtResult *frame, const McvtVerdict *v)
+{
+  const McvtParams *p = &t->params;
+
+  if (v->score >= p->tau1) {
     t->doubtful = 0;
-    return MCVT_OK;
+    return 0;
   }
-  result->correct_score = verdict.best_score;
-  result->correction = verdict.best_box;
-  if (result->peak_ratio >= p->correct_peak_ratio)
-    return MCVT_OK;
-  if (verdict.best_score >= p->tau2 && verdict.best_score - verdict.score >= p->correct_margin) {
-    t->cx = clamp (verdict.best_box.x + verdict.best_box.width / 2, 0, im->width);
-    t->cy = clamp (verdict.best_box.y + verdict.best_box.height / 2, 0, im->height);
-    result->corrected = 1;
+  return frame->peak_ratio < p->correct_peak_ratio && v->best_score >= p->tau2
+      && v->best_score - v->score >= p->correct_margin;
+}
+
+static void
+record_verdict (McvtResult *result, const McvtVerdict *v, double tau1)
+{
+  result->verified = 1;
+  result->verify_score = v->score;
+  result->dnn_ms = v->ms;
+  if (v->score < tau1) {
+    result->correct_score = v->best_score;
+    result->correction = v->best_box;
   }
-  return MCVT_OK;
 }
 
 McvtStatus
@@ -532,7 +521,7 @@ mcvt_tracker_init (McvtTracker *t, const McvtImage *im, const McvtBox *box,
     free_buffers (t);
     return status;
   }
-  if (t->siamese && (status = mcvt_siamese_set_template (t->siamese, im, box, error)) != MCVT_OK) {
+  if (t->verifier && (status = mcvt_verifier_set_target (t->verifier, im, box, error)) != MCVT_OK) {
     free_buffers (t);
     return status;
   }
@@ -545,42 +534,115 @@ mcvt_tracker_init (McvtTracker *t, const McvtImage *im, const McvtBox *box,
 }
 
 McvtStatus
-mcvt_tracker_track (McvtTracker *t, const McvtImage *im, McvtResult *result,
+mcvt_tracker_extract (McvtTracker *t, const McvtImage *im, McvtResult *result,
     McvtError *error)
 {
   McvtStatus status;
-  double islr[MCVT_N_CUES];
-  const McvtParams *p;
 
   if (!t || !result)
     return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "no tracker or result given");
   if (!t->initialised)
     return mcvt_set_error (error, MCVT_ERROR_NOT_INITIALISED,
-        "mcvt_tracker_track() called before mcvt_tracker_init()");
+        "tracking called before mcvt_tracker_init()");
   if ((status = check_image (im, error)) != MCVT_OK)
     return status;
-  p = &t->params;
   memset (result, 0, sizeof *result);
   for (int c = 0; c < MCVT_N_CUES; c++)
     result->peak[c] = result->islr[c] = NAN;
   result->verify_score = result->correct_score = NAN;
-
   extract_features (t, im, 0);
+  return MCVT_OK;
+}
+
+void
+mcvt_tracker_respond (McvtTracker *t, McvtResult *result)
+{
   respond (t, result);
   rate_peaks (t, result);
+}
+
+void
+mcvt_tracker_fuse (McvtTracker *t, const McvtImage *im, McvtResult *result)
+{
   fuse_and_move (t, im, result);
+  fill_box (t, result);
+  result->predicted = result->box;
+}
+
+void
+mcvt_tracker_gate (McvtTracker *t, McvtResult *result)
+{
+  const McvtParams *p = &t->params;
+  double islr[MCVT_N_CUES];
+
   for (int k = 0; k < t->n_cues; k++)
     islr[k] = result->islr[t->cues[k]];
   result->gate = mcvt_gate (islr, t->n_cues, p->gate_g1, p->gate_g2, p->gate_g3);
-  fill_box (t, result);
-  result->predicted = result->box;
-  if ((status = verify_and_correct (t, im, result, error)) != MCVT_OK)
-    return status;
+  result->needs_verification = needs_verification (t, result);
+}
 
+static void
+move_to (McvtTracker *t, const McvtImage *im, double cx, double cy)
+{
+  t->cx = clamp (cx, 0, im->width);
+  t->cy = clamp (cy, 0, im->height);
+}
+
+McvtStatus
+mcvt_tracker_finish (McvtTracker *t, const McvtImage *im, const McvtVerdict *verdict,
+    McvtResult *result, McvtError *error)
+{
+  const McvtParams *p = &t->params;
+  McvtVerdict own;
+  McvtStatus status;
+
+  if (!t || !result)
+    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "no tracker or result given");
+  if (!verdict && t->verifier && result->needs_verification) {
+    status = mcvt_verifier_check (t->verifier, im, &result->predicted, &own, error);
+    if (status != MCVT_OK)
+      return status;
+    verdict = &own;
+  }
+  if (verdict) {
+    record_verdict (result, verdict, p->tau1);
+    if (decide (t, result, verdict)) {
+      move_to (t, im, verdict->best_box.x + verdict->best_box.width / 2,
+          verdict->best_box.y + verdict->best_box.height / 2);
+      result->corrected = 1;
+    }
+  }
   t->scale = clamp (t->scale * mcvt_scale_filter_detect (&t->scale_filter, im,
           t->cx, t->cy, t->base_width * t->scale, t->base_height * t->scale),
       t->min_scale, t->max_scale);
   train (t, im, p->learning_rate);
   fill_box (t, result);
   return MCVT_OK;
+}
+
+int
+mcvt_tracker_apply_late_verdict (McvtTracker *t, const McvtImage *im,
+    const McvtResult *frame, const McvtVerdict *verdict)
+{
+  if (!t || !t->initialised || !frame || !verdict || !decide (t, frame, verdict))
+    return 0;
+  move_to (t, im, t->cx + (verdict->best_box.x + verdict->best_box.width / 2)
+      - (verdict->predicted.x + verdict->predicted.width / 2),
+      t->cy + (verdict->best_box.y + verdict->best_box.height / 2)
+      - (verdict->predicted.y + verdict->predicted.height / 2));
+  return 1;
+}
+
+McvtStatus
+mcvt_tracker_track (McvtTracker *t, const McvtImage *im, McvtResult *result,
+    McvtError *error)
+{
+  McvtStatus status = mcvt_tracker_extract (t, im, result, error);
+
+  if (status != MCVT_OK)
+    return status;
+  mcvt_tracker_respond (t, result);
+  mcvt_tracker_fuse (t, im, result);
+  mcvt_tracker_gate (t, result);
+  return mcvt_tracker_finish (t, im, NULL, result, error);
 }

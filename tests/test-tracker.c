@@ -287,6 +287,86 @@ test_peak_ratio (void)
   mcvt_tracker_free (t);
 }
 
+/* The stages called one by one, the network run outside the tracker by a
+ * McvtVerifier (as the GStreamer elements do), give the boxes of
+ * mcvt_tracker_track() with its own verifier, bit for bit: car14, 20
+ * frames, verification on every frame. A late verdict that would correct
+ * moves the track by the correction's offset; one that passes does not. */
+static void
+test_stages_equal_track (void)
+{
+  char sequence[4096];
+  McvtBox boxes[20], staged[20];
+  McvtParams params;
+  McvtError error = { 0 };
+  McvtTracker *t;
+  McvtVerifier *v;
+  double gt[4];
+
+  snprintf (sequence, sizeof sequence, "%s", test_shared_path ("data/UAV123_10fps/car14"));
+  verify_mode = MCVT_VERIFY_ALWAYS;
+  CHECK (run (sequence, 20, MCVT_FORMAT_RGB, MCVT_CUES_ALL, boxes) == 20);
+  verify_mode = MCVT_VERIFY_OFF;
+
+  mcvt_params_init (&params);
+  params.verify = MCVT_VERIFY_ALWAYS;
+  params.external_verifier = 1;
+  t = mcvt_tracker_new (&params, &error);
+  v = mcvt_verifier_new (&params, &error);
+  CHECK (t && v && test_groundtruth (sequence, 1, gt) == 0);
+  for (int i = 1; t && v && i <= 20; i++) {
+    int w, h;
+    uint8_t *rgb = test_load_rgb (test_frame_path (sequence, i), &w, &h);
+    McvtImage image;
+    McvtResult r;
+    McvtVerdict verdict;
+    if (!rgb)
+      break;
+    mcvt_image_init_packed (&image, MCVT_FORMAT_RGB, w, h, rgb, 3 * w);
+    if (i == 1) {
+      McvtBox box = { gt[0], gt[1], gt[2], gt[3] };
+      CHECK (mcvt_tracker_init (t, &image, &box, &error) == MCVT_OK);
+      CHECK (mcvt_verifier_set_target (v, &image, &box, &error) == MCVT_OK);
+      staged[0] = box;
+    } else {
+      CHECK (mcvt_tracker_extract (t, &image, &r, &error) == MCVT_OK);
+      mcvt_tracker_respond (t, &r);
+      mcvt_tracker_fuse (t, &image, &r);
+      mcvt_tracker_gate (t, &r);
+      CHECK (r.needs_verification);
+      CHECK (mcvt_verifier_check (v, &image, &r.predicted, &verdict, &error) == MCVT_OK);
+      CHECK (mcvt_tracker_finish (t, &image, &verdict, &r, &error) == MCVT_OK);
+      staged[i - 1] = r.box;
+      if (i == 20) {
+        /* a verdict that passes: nothing moves */
+        CHECK (mcvt_tracker_apply_late_verdict (t, &image, &r, &verdict) == (verdict.score < params.tau1));
+        /* one that fails with a strong candidate 30 px right, on a frame whose peaks dropped */
+        McvtResult dropped = r;
+        McvtVerdict late = verdict;
+        dropped.peak_ratio = 0.5;
+        late.score = params.tau1 - 5;
+        late.best_score = params.tau2 + 1;
+        late.best_box = late.predicted;
+        late.best_box.x += 30;
+        CHECK (mcvt_tracker_apply_late_verdict (t, &image, &dropped, &late) == 1);
+        McvtResult next;
+        CHECK (mcvt_tracker_extract (t, &image, &next, &error) == MCVT_OK);
+        mcvt_tracker_respond (t, &next);
+        mcvt_tracker_fuse (t, &image, &next);
+        /* the search now starts 30 px right, on the same frame: the filters
+         * find the car again, 30 px back to the left of where they looked */
+        printf ("late correction: searched 30 px right, the filters' peak %.1f px from the old box\n",
+            fabs (next.predicted.x - r.box.x));
+        CHECK (fabs (next.predicted.x - r.box.x) < 5);
+      }
+    }
+    free (rgb);
+  }
+  CHECK (memcmp (boxes, staged, sizeof boxes) == 0);
+  mcvt_tracker_free (t);
+  mcvt_verifier_free (v);
+}
+
 static void
 test_missing_model (void)
 {
@@ -320,6 +400,7 @@ main (void)
   test_colornames_table_errors ();
   test_verifier_deterministic ();
   test_peak_ratio ();
+  test_stages_equal_track ();
   test_missing_model ();
   return test_finish ();
 }
