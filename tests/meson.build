@@ -22,3 +22,4 @@ foreach name, sources : unit_tests
 endforeach
 subdir('bench')
 subdir('plugins')
+subdir('pipelines')

@@ -23,6 +23,9 @@ MODE is one of:
   bad-line        a ground truth line that is not four numbers
   bad-frame       frames that are not JPEG images, a truncated JPEG, and a PNG
                   frame file; a JPEG with a harmless warning must run, noted
+  pixels          --pixels bgr and i420 on wakeboard7: both run, the boxes
+                  differ a little; i420 with csrt and an unknown value are
+                  usage errors
 The error modes expect a non-zero exit that is not a signal, and a message
 naming the offending path. No timing or memory is checked anywhere.
 """
@@ -429,6 +432,28 @@ def mode_no_module(bench, shared, tmp):
     check(proc.returncode == 0, f"mcvt-cf alone does not need the module (exit {proc.returncode})")
 
 
+def mode_pixels(bench, shared, tmp):
+    """--pixels i420 decodes as jpegdec does: MCVT tracks on those planes, the
+    boxes are close to the BGR run's (the same frames, another decoding) but
+    not the same; OpenCV's trackers are refused; a bad value is a usage error."""
+    seq = os.path.join(shared, "data", SEQUENCES["wakeboard7"])
+    out = {}
+    for pixels in ("bgr", "i420"):
+        results = os.path.join(tmp, pixels)
+        proc = run(bench, ["--trackers", "mcvt-cf", "--pixels", pixels, "--results", results, seq])
+        check(proc.returncode == 0, f"--pixels {pixels} runs (exit {proc.returncode})")
+        out[pixels] = read_boxes(os.path.join(results, "mcvt-cf", "wakeboard7.txt"))
+    check(len(out["bgr"]) == len(out["i420"]) == 67, "one box per frame either way")
+    check(out["bgr"] != out["i420"], "the two decodings give different boxes")
+    close = sum(1 for a, b in zip(out["bgr"], out["i420"]) if centre_error(a, b) <= 20)
+    check(close >= 0.8 * len(out["bgr"]), f"{close} of 67 boxes within 20 px of the BGR run's")
+    proc = expect_error(bench, ["--pixels", "i420", seq], "csrt", "--pixels i420 with csrt",
+                        trackers="mcvt-cf,csrt")
+    check(proc.returncode == 2, f"a usage error (exit {proc.returncode})")
+    proc = expect_error(bench, ["--pixels", "nv12", seq], "nv12", "--pixels nv12")
+    check(proc.returncode == 2, f"a usage error (exit {proc.returncode})")
+
+
 MODES = {
     "run": mode_run,
     "reference": mode_reference,
@@ -439,6 +464,7 @@ MODES = {
     "bad-frame": mode_bad_frame,
     "memory": mode_memory,
     "no-module": mode_no_module,
+    "pixels": mode_pixels,
 }
 
 

@@ -104,7 +104,7 @@ test_same_pixels_as_imread ()
 
   int compared = 0, identical = 0;
   for (const auto &frames : sequences) {
-    BenchFrame *frame = bench_frame_new ();
+    BenchFrame *frame = bench_frame_new (BENCH_PIXELS_BGR);
     const uint8_t *first_buffer = nullptr;
     for (size_t i = 0; i < frames.size (); i++) {
       if (i % 10 != 0 && i + 1 != frames.size ())
@@ -144,7 +144,7 @@ test_grey ()
   std::string path = tmp_dir + "/grey.jpg";
   CHECK (cv::imwrite (path, grey));
 
-  BenchFrame *frame = bench_frame_new ();
+  BenchFrame *frame = bench_frame_new (BENCH_PIXELS_BGR);
   CHECK (bench_frame_load (frame, path.c_str (), nullptr));
   CHECK (frame->width == 64 && frame->height == 48);
   CHECK (same_as_imread (frame, path));
@@ -159,7 +159,7 @@ test_buffer_reuse (const std::string &big)
   std::string small_path = tmp_dir + "/small.jpg";
   CHECK (cv::imwrite (small_path, small));
 
-  BenchFrame *frame = bench_frame_new ();
+  BenchFrame *frame = bench_frame_new (BENCH_PIXELS_BGR);
   CHECK (bench_frame_load (frame, big.c_str (), nullptr));
   const uint8_t *buffer = frame->data;
   CHECK (bench_frame_load (frame, small_path.c_str (), nullptr));
@@ -197,7 +197,7 @@ test_errors (const std::string &good)
 {
   std::vector<unsigned char> jpeg = read_file (good);
   CHECK (jpeg.size () > 10000);
-  BenchFrame *frame = bench_frame_new ();
+  BenchFrame *frame = bench_frame_new (BENCH_PIXELS_BGR);
 
   expect_error (frame, tmp_dir + "/missing.jpg", "cannot open", good);
   expect_error (frame, write_file ("empty.jpg", {}), "empty file", good);
@@ -236,7 +236,7 @@ test_harmless_warning (const std::string &good)
   jpeg.insert (jpeg.end () - 2, { 0x00, 0x11, 0x22 });
   std::string path = write_file ("extraneous.jpg", jpeg);
 
-  BenchFrame *frame = bench_frame_new ();
+  BenchFrame *frame = bench_frame_new (BENCH_PIXELS_BGR);
   GError *error = nullptr;
   CHECK (bench_frame_load (frame, path.c_str (), &error));
   CHECK (error == nullptr);

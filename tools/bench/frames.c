@@ -1,4 +1,4 @@
-/* JPEG frames decoded with libjpeg into one reused BGR buffer.
+/* JPEG frames decoded with libjpeg into one reused BGR (or I420) buffer.
  *
  * libjpeg reports a fatal error by calling error_exit, which by default
  * prints and calls exit(); ours formats the message and longjmp()s back to
@@ -33,6 +33,7 @@ typedef struct {
 typedef struct {
   struct jpeg_decompress_struct cinfo;
   DecodeError err;
+  BenchPixels format;
   uint8_t *pixels;
   size_t capacity;  /* bytes allocated at pixels */
 } Decoder;
@@ -83,11 +84,12 @@ on_output (j_common_ptr cinfo)
 /* ---------------------------------------------------------------- frames */
 
 BenchFrame *
-bench_frame_new (void)
+bench_frame_new (BenchPixels pixels)
 {
   BenchFrame *frame = g_new0 (BenchFrame, 1);
   Decoder *d = g_new0 (Decoder, 1);
 
+  frame->pixels = d->format = pixels;
   d->cinfo.err = jpeg_std_error (&d->err.pub);
   d->err.pub.error_exit = on_error;
   d->err.pub.emit_message = on_message;
@@ -120,6 +122,8 @@ clear_pixels (BenchFrame *frame)
   frame->width = frame->height = frame->stride = 0;
   frame->data = NULL;
   frame->warning = NULL;
+  memset (frame->planes, 0, sizeof frame->planes);
+  memset (frame->strides, 0, sizeof frame->strides);
 }
 
 /* The format of a file that is not a JPEG, by its first bytes, for the
@@ -175,6 +179,29 @@ reserve (Decoder *d, size_t size)
   return d->pixels != NULL;
 }
 
+/* After jpeg_read_header(), for I420: the component planes as they are
+ * (raw data out: no upsampling, no colour conversion), with jpegdec's
+ * defaults, so that the planes are those jpegdec puts into its I420 frames. */
+static bool
+set_raw_output (Decoder *d, const char *path, GError **error)
+{
+  struct jpeg_decompress_struct *cinfo = &d->cinfo;
+  jpeg_component_info *c = cinfo->comp_info;
+
+  if (cinfo->num_components != 3 || cinfo->jpeg_color_space != JCS_YCbCr
+      || c[0].h_samp_factor != 2 || c[0].v_samp_factor != 2
+      || c[1].h_samp_factor != 1 || c[1].v_samp_factor != 1
+      || c[2].h_samp_factor != 1 || c[2].v_samp_factor != 1) {
+    g_set_error (error, BENCH_ERROR, BENCH_ERROR_BAD_FILE,
+        "%s: not a 4:2:0 YCbCr JPEG; --pixels i420 takes only those", path);
+    return false;
+  }
+  cinfo->raw_data_out = TRUE;
+  cinfo->dct_method = JDCT_IFAST;      /* jpegdec's idct-method default */
+  cinfo->do_fancy_upsampling = FALSE;
+  return true;
+}
+
 /* After jpeg_read_header(): BGR out, as OpenCV asks for it. */
 static bool
 set_output (Decoder *d, const char *path, GError **error)
@@ -187,6 +214,8 @@ set_output (Decoder *d, const char *path, GError **error)
         path, cinfo->num_components);
     return false;
   }
+  if (d->format == BENCH_PIXELS_I420)
+    return set_raw_output (d, path, error);
 #ifdef JCS_EXTENSIONS
   cinfo->out_color_space = JCS_EXT_BGR;  /* libjpeg-turbo writes BGR itself */
 #else
@@ -208,6 +237,41 @@ rgb_to_bgr (uint8_t *row, int width)
   }
 }
 #endif
+
+/* The planes of a raw decode, MCU-padded (libjpeg writes whole MCUs):
+ * Y 16 x MCUs wide, U and V 8 x MCUs, one after the other in d->pixels. */
+static size_t
+raw_layout (const struct jpeg_decompress_struct *cinfo, int strides[3], size_t offsets[3])
+{
+  size_t rows = (size_t) cinfo->total_iMCU_rows * 16;
+
+  strides[0] = (int) cinfo->MCUs_per_row * 16;
+  strides[1] = strides[2] = (int) cinfo->MCUs_per_row * 8;
+  offsets[0] = 0;
+  offsets[1] = (size_t) strides[0] * rows;
+  offsets[2] = offsets[1] + (size_t) strides[1] * rows / 2;
+  return offsets[2] + (size_t) strides[2] * rows / 2;
+}
+
+/* Decodes the planes into d->pixels, one MCU row (16 luma rows) a call. */
+static void
+read_raw (Decoder *d, const int strides[3], const size_t offsets[3])
+{
+  struct jpeg_decompress_struct *cinfo = &d->cinfo;
+  JSAMPROW y[16], u[8], v[8];
+  JSAMPARRAY planes[3] = { y, u, v };
+
+  while (cinfo->output_scanline < cinfo->output_height) {
+    JDIMENSION first = cinfo->output_scanline;
+    for (int i = 0; i < 16; i++)
+      y[i] = d->pixels + offsets[0] + (first + i) * strides[0];
+    for (int i = 0; i < 8; i++) {
+      u[i] = d->pixels + offsets[1] + (first / 2 + i) * strides[1];
+      v[i] = d->pixels + offsets[2] + (first / 2 + i) * strides[2];
+    }
+    jpeg_read_raw_data (cinfo, planes, 16);
+  }
+}
 
 /* Decodes the whole image into d->pixels; libjpeg errors jump out of it. */
 static void
@@ -269,7 +333,11 @@ bench_frame_load (BenchFrame *frame, const char *path, GError **error)
   jpeg_start_decompress (cinfo);
 
   size_t stride = (size_t) cinfo->output_width * 3;
-  if (!reserve (d, stride * cinfo->output_height)) {
+  int strides[3];
+  size_t offsets[3];
+  size_t size = d->format == BENCH_PIXELS_I420 ? raw_layout (cinfo, strides, offsets)
+      : stride * cinfo->output_height;
+  if (!reserve (d, size)) {
     g_set_error (error, BENCH_ERROR, BENCH_ERROR_BAD_FILE,
         "%s: a %ux%u JPEG; no memory to decode it", path,
         cinfo->output_width, cinfo->output_height);
@@ -277,7 +345,10 @@ bench_frame_load (BenchFrame *frame, const char *path, GError **error)
     fclose (f);
     return false;
   }
-  read_rows (d, stride);
+  if (d->format == BENCH_PIXELS_I420)
+    read_raw (d, strides, offsets);
+  else
+    read_rows (d, stride);
   jpeg_finish_decompress (cinfo);
   fclose (f);
 
@@ -285,6 +356,12 @@ bench_frame_load (BenchFrame *frame, const char *path, GError **error)
   frame->height = (int) cinfo->output_height;
   frame->stride = (int) stride;
   frame->data = d->pixels;
+  if (d->format == BENCH_PIXELS_I420)
+    for (int i = 0; i < 3; i++) {
+      frame->planes[i] = d->pixels + offsets[i];
+      frame->strides[i] = strides[i];
+    }
+  frame->stride = d->format == BENCH_PIXELS_I420 ? strides[0] : (int) stride;
   frame->warning = d->err.warning[0] ? d->err.warning : NULL;
   return true;
 }

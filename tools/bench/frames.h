@@ -14,6 +14,15 @@
 extern "C" {
 #endif
 
+/* How frames are decoded. */
+typedef enum {
+  BENCH_PIXELS_BGR,   /* packed BGR, what cv::imread gives (the default) */
+  /* The Y, U and V planes straight out of the JPEG's 4:2:0 data, as
+   * GStreamer's jpegdec gives them with its default (fast integer) inverse
+   * DCT: a pipeline `multifilesrc ! jpegdec ! mcvt...` sees these pixels. */
+  BENCH_PIXELS_I420,
+} BenchPixels;
+
 /* One decoded frame: packed 8-bit BGR, @stride bytes per row. The pixels
  * belong to the frame and stay valid until the next load or the free. One
  * frame is meant to be loaded with every frame of a sequence in turn: its
@@ -24,12 +33,18 @@ typedef struct {
   const char *warning;  /* what libjpeg warned about in this frame without it
                          * losing data (e.g. extraneous bytes), or NULL */
   void *priv;           /* the decoder and the pixel buffer */
+  /* BENCH_PIXELS_I420: the planes (data is planes[0], stride strides[0]) */
+  BenchPixels pixels;
+  const uint8_t *planes[3];
+  int strides[3];
 } BenchFrame;
 
-/* A frame with no pixels yet, to be filled by bench_frame_load(). */
-BenchFrame *bench_frame_new (void);
+/* A frame with no pixels yet, to be filled by bench_frame_load() as
+ * @pixels. */
+BenchFrame *bench_frame_new (BenchPixels pixels);
 
-/* Decodes the JPEG file @path into @frame as BGR (grey JPEGs are expanded).
+/* Decodes the JPEG file @path into @frame as BGR (grey JPEGs are expanded)
+ * or I420 (only 4:2:0 colour JPEGs, else an error naming @path).
  * Fails, naming @path, when the file cannot be read, is not a JPEG (other
  * formats are named: "only JPEG frames are supported"), holds CMYK, or its
  * data is damaged (truncated, corrupt entropy-coded data): a frame partly

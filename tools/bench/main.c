@@ -35,6 +35,7 @@ typedef struct {
   const char *json;
   const char *results_dir;
   const char *plots_dir;
+  BenchPixels pixels;
   int threads;
   char **paths;
   int n_paths;
@@ -67,6 +68,10 @@ print_help (FILE *out)
       "                       frame, frame 1 being the start box (\"reference=DIR\"\n"
       "                       is written as reference/)\n"
       "  -p, --plots DIR      write DIR/precision.png and DIR/success.png\n"
+      "      --pixels FORMAT  bgr (default) or i420: decode the frames into the planes\n"
+      "                       GStreamer's jpegdec gives (4:2:0 JPEGs, its default\n"
+      "                       fast IDCT), so that MCVT's trackers see the pixels of a\n"
+      "                       `multifilesrc ! jpegdec` pipeline; MCVT trackers only\n"
       "      --threads N      threads OpenCV may use when it is loaded (default 1: each\n"
       "                       tracker runs on one thread, as on the target board)\n"
       "  -h, --help           print this help and exit\n"
@@ -130,13 +135,14 @@ parse_int (const char *text, int *value)
 static int
 parse_options (int argc, char **argv, Options *opt)
 {
-  enum { OPT_THREADS = 1000 };
+  enum { OPT_THREADS = 1000, OPT_PIXELS };
   static const struct option longopts[] = {
     { "trackers", required_argument, NULL, 't' },
     { "json", required_argument, NULL, 'j' },
     { "results", required_argument, NULL, 'r' },
     { "plots", required_argument, NULL, 'p' },
     { "threads", required_argument, NULL, OPT_THREADS },
+    { "pixels", required_argument, NULL, OPT_PIXELS },
     { "help", no_argument, NULL, 'h' },
     { NULL, 0, NULL, 0 },
   };
@@ -149,6 +155,16 @@ parse_options (int argc, char **argv, Options *opt)
       case 'j': opt->json = optarg; break;
       case 'r': opt->results_dir = optarg; break;
       case 'p': opt->plots_dir = optarg; break;
+      case OPT_PIXELS:
+        if (strcmp (optarg, "bgr") == 0)
+          opt->pixels = BENCH_PIXELS_BGR;
+        else if (strcmp (optarg, "i420") == 0)
+          opt->pixels = BENCH_PIXELS_I420;
+        else {
+          fprintf (stderr, "mcvt-bench: --pixels takes bgr or i420, not \"%s\"\n", optarg);
+          return EXIT_USAGE;
+        }
+        break;
       case OPT_THREADS:
         if (!parse_int (optarg, &opt->threads)) {
           fprintf (stderr, "mcvt-bench: --threads wants a whole number from 1, not \"%s\"\n", optarg);
@@ -322,6 +338,21 @@ peak_rss_mb (void)
 
 /* --------------------------------------------------------------- the run */
 
+/* OpenCV's trackers take BGR only: --pixels i420 is for MCVT's. */
+static bool
+check_pixels (const Options *opt, GPtrArray *trackers, GError **error)
+{
+  for (guint t = 0; opt->pixels == BENCH_PIXELS_I420 && t < trackers->len; t++) {
+    const BenchTrackerSpec *spec = trackers->pdata[t];
+    if (spec->info->kind == BENCH_KIND_OPENCV) {
+      g_set_error (error, BENCH_ERROR, BENCH_ERROR_USAGE,
+          "%s takes BGR frames only; --pixels i420 is for MCVT's trackers", spec->label);
+      return false;
+    }
+  }
+  return true;
+}
+
 /* Whether the run needs mcvt-bench-opencv.so: an OpenCV tracker, or plots. */
 static bool
 needs_opencv (const Options *opt, GPtrArray *trackers)
@@ -374,7 +405,7 @@ run_all (const Options *opt, BenchResults *results, GError **error)
     for (guint t = 0; t < results->trackers->len; t++) {
       const BenchTrackerSpec *spec = results->trackers->pdata[t];
       BenchCell *cell = bench_results_cell (results, t, s);
-      if (!bench_run_sequence (spec, seq, &progress, &cell->run, error)) {
+      if (!bench_run_sequence (spec, seq, opt->pixels, &progress, &cell->run, error)) {
         bench_progress_clear (&progress);
         return false;
       }
@@ -406,6 +437,10 @@ main (int argc, char **argv)
   status = EXIT_DATA_ERROR;
 
   if (!(trackers = bench_tracker_specs_parse (opt.trackers, &error))) {
+    status = EXIT_USAGE;
+    goto out;
+  }
+  if (!check_pixels (&opt, trackers, &error)) {
     status = EXIT_USAGE;
     goto out;
   }

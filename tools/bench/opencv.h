@@ -25,7 +25,7 @@
 extern "C" {
 #endif
 
-#define BENCH_OPENCV_SYMBOL "mcvt_bench_opencv_v1"
+#define BENCH_OPENCV_SYMBOL "mcvt_bench_opencv_v2"
 #define BENCH_OPENCV_MODULE_NAME "mcvt-bench-opencv.so"
 #define BENCH_OPENCV_MODULE_ENV "MCVT_BENCH_MODULE"
 

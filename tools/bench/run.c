@@ -38,12 +38,12 @@ load_frame (BenchFrame *frame, const char *path, BenchRun *run, GError **error)
 }
 
 static bool
-run_live (const BenchTrackerSpec *spec, const BenchSequence *seq,
+run_live (const BenchTrackerSpec *spec, const BenchSequence *seq, BenchPixels pixels,
     BenchProgress *progress, BenchRun *run, GError **error)
 {
   int n = seq->frames->len;
   BenchBox box = g_array_index (seq->truth, BenchBox, 0);
-  BenchFrame *frame = bench_frame_new ();
+  BenchFrame *frame = bench_frame_new (pixels);
   BenchTracker *tracker = NULL;
   bool ok = false;
 
@@ -130,10 +130,10 @@ out:
 
 bool
 bench_run_sequence (const BenchTrackerSpec *spec, const BenchSequence *sequence,
-    BenchProgress *progress, BenchRun *run, GError **error)
+    BenchPixels pixels, BenchProgress *progress, BenchRun *run, GError **error)
 {
   memset (run, 0, sizeof *run);
   if (spec->info->kind == BENCH_KIND_STORED)
     return run_stored (spec, sequence, run, error);
-  return run_live (spec, sequence, progress, run, error);
+  return run_live (spec, sequence, pixels, progress, run, error);
 }

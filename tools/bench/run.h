@@ -29,10 +29,11 @@ typedef struct {
  * sequence. Fails, naming the file, on a frame that cannot be decoded or a
  * stored result file with fewer boxes than frames or a bad line, and with
  * the tracker's message when it cannot be created or started. A failure on
- * a later frame is not an error: the previous box is kept and counted. */
+ * a later frame is not an error: the previous box is kept and counted.
+ * Frames are decoded as @pixels. */
 bool bench_run_sequence (const BenchTrackerSpec *spec,
-    const BenchSequence *sequence, BenchProgress *progress, BenchRun *run,
-    GError **error);
+    const BenchSequence *sequence, BenchPixels pixels, BenchProgress *progress,
+    BenchRun *run, GError **error);
 
 /* Frees what @run holds. */
 void bench_run_clear (BenchRun *run);

@@ -209,6 +209,15 @@ struct _BenchTracker {
 static void
 image_of (McvtImage *image, const BenchFrame *frame)
 {
+  if (frame->pixels == BENCH_PIXELS_I420) {
+    *image = (McvtImage) { .format = MCVT_FORMAT_I420, .width = frame->width,
+      .height = frame->height };
+    for (int i = 0; i < 3; i++) {
+      image->plane[i] = frame->planes[i];
+      image->stride[i] = frame->strides[i];
+    }
+    return;
+  }
   mcvt_image_init_packed (image, MCVT_FORMAT_BGR, frame->width, frame->height,
       frame->data, frame->stride);
 }
