@@ -272,8 +272,8 @@ McvtStatus mcvt_verifier_check (McvtVerifier *verifier, const McvtImage *image,
 /* mcvt_tracker_track() is these calls in this order on one frame; a pipeline
  * that runs the stages in separate elements calls them one by one, each on
  * the result the previous one filled, and gets the same boxes bit for bit.
- * Between two frames every stage must have run once (predict and finish are
- * mandatory; the image must be the same one and stay valid until finish). */
+ * Every stage runs once per frame, in this order, on the same image, which
+ * must stay valid until finish returns. */
 
 /* Step 1: samples the search patch around the last position and computes
  * the features of every cue. Clears @result. */
