@@ -62,7 +62,11 @@ mcvt_params_init (McvtParams *p)
   p->correct_margin = 2.0;
   p->correct_peak_ratio = 0.95;
   p->external_verifier = 0;
-  p->sticky_doubt = 1;
+  /* The reference keeps verifying after a failed gate until a verification
+   * passes; on ../shared/data that gives the same boxes as verifying the
+   * gated frames only, with 14.4 instead of 5.3 network runs per 100 frames
+   * (docs/siamese.md). */
+  p->sticky_doubt = 0;
   p->dnn_threads = 1;
 }
 

@@ -17,7 +17,7 @@ set_threads (int threads)
 
 } // namespace
 
-const BenchOpencvModule mcvt_bench_opencv_v1 = {
+const BenchOpencvModule mcvt_bench_opencv_v2 = {
   sizeof (BenchOpencvModule),
   CV_VERSION,
   set_threads,

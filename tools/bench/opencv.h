@@ -53,7 +53,7 @@ typedef struct {
  * dlsym (BENCH_OPENCV_SYMBOL); mcvt-bench never links against it. The one
  * symbol the module exports, though it is built with hidden visibility. */
 __attribute__ ((visibility ("default")))
-extern const BenchOpencvModule mcvt_bench_opencv_v1;
+extern const BenchOpencvModule mcvt_bench_opencv_v2;
 
 /* Loads the module the first time and returns its table; later calls
  * return the same table (it is never unloaded). Looks in turn at
