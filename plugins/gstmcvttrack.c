@@ -33,16 +33,16 @@
 
 #include "mcvtbox.h"
 #include "mcvtimage.h"
+#include "mcvtinit.h"
 #include "mcvtstate.h"
 
 GST_DEBUG_CATEGORY_STATIC (gst_mcvt_track_debug);
 #define GST_CAT_DEFAULT gst_mcvt_track_debug
 
-#define DEFAULT_PROP_INIT_BOX NULL
+/* init-box, track-id, cues, colornames-location, init-roi-type: their specs
+ * and defaults are shared with mcvtfeatures (mcvtinit.c). */
 #define DEFAULT_PROP_TRACK_ID 0
 #define DEFAULT_PROP_CUES GST_MCVT_CUES_ALL
-#define DEFAULT_PROP_COLORNAMES_LOCATION NULL
-#define DEFAULT_PROP_INIT_ROI_TYPE NULL
 #define DEFAULT_PROP_LOST_AFTER 10
 /* the library's calibrated gate, see mcvt_params_init() */
 #define DEFAULT_PROP_GATE_G1 -7.0
@@ -79,83 +79,14 @@ static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE ("src",
 G_DEFINE_TYPE (GstMcvtTrack, gst_mcvt_track, GST_TYPE_VIDEO_FILTER);
 GST_ELEMENT_REGISTER_DEFINE (mcvttrack, "mcvttrack", GST_RANK_NONE, GST_TYPE_MCVT_TRACK);
 
-/* ------------------------------------------------------- pending init */
-
-/* Call with the object lock held. */
-static void
-request_init_box (GstMcvtTrack *self, const GstMcvtBox *box, const gchar *text)
-{
-  g_free (self->init.text);
-  self->init.pending = TRUE;
-  self->init.valid = TRUE;
-  self->init.box = *box;
-  self->init.text = g_strdup (text);
-}
-
-/* Call with the object lock held. A text that does not parse is reported
- * on the next frame, where the bus is sure to exist. */
-static void
-request_init_text (GstMcvtTrack *self, const gchar *text)
-{
-  GstMcvtBox box;
-
-  if (mcvt_box_parse (text, &box)) {
-    request_init_box (self, &box, text);
-    return;
-  }
-  g_free (self->init.text);
-  self->init.pending = TRUE;
-  self->init.valid = FALSE;
-  self->init.text = g_strdup (text);
-}
-
-static gchar *
-box_text (gdouble x, gdouble y, gdouble w, gdouble h)
-{
-  GString *s = g_string_new (NULL);
-  GstMcvtBox box = { x, y, w, h };
-
-  mcvt_box_append (s, &box);
-  return g_string_free (s, FALSE);
-}
+/* ------------------------------------------------------- init routes */
 
 /* The "init" action signal. */
 static gboolean
 gst_mcvt_track_init_action (GstMcvtTrack *self, gdouble x, gdouble y, gdouble w,
     gdouble h)
 {
-  gchar *text = box_text (x, y, w, h);
-
-  GST_OBJECT_LOCK (self);
-  request_init_text (self, text);
-  GST_OBJECT_UNLOCK (self);
-  g_free (text);
-  return isfinite (x) && isfinite (y) && isfinite (w) && isfinite (h) && w > 0 && h > 0;
-}
-
-static void
-handle_init_event (GstMcvtTrack *self, const GstStructure *s)
-{
-  gdouble x, y, w, h;
-  guint id;
-
-  GST_OBJECT_LOCK (self);
-  if (gst_structure_get_uint (s, "track-id", &id) && id != self->track_id) {
-    GST_OBJECT_UNLOCK (self);
-    GST_DEBUG_OBJECT (self, "mcvt-init for track %u, not ours", id);
-    return;
-  }
-  if (gst_structure_get_double (s, "x", &x) && gst_structure_get_double (s, "y", &y)
-      && gst_structure_get_double (s, "w", &w) && gst_structure_get_double (s, "h", &h)) {
-    gchar *text = box_text (x, y, w, h);
-    request_init_text (self, text);
-    g_free (text);
-  } else {
-    gchar *text = gst_structure_to_string (s);
-    request_init_text (self, text);  /* does not parse: warned on the next frame */
-    g_free (text);
-  }
-  GST_OBJECT_UNLOCK (self);
+  return mcvt_init_routes_signal (GST_OBJECT (self), &self->routes, x, y, w, h);
 }
 
 /* Forgets the track; init-box, when set, starts it again on the next frame. */
@@ -166,90 +97,14 @@ reset_track (GstMcvtTrack *self)
   self->frame = 0;
   self->doubtful_run = 0;
   self->posted_state = GST_MCVT_STATE_NOT_INITIALISED;
-  GST_OBJECT_LOCK (self);
-  self->init.pending = FALSE;
-  if (self->init_box)
-    request_init_text (self, self->init_box);
-  GST_OBJECT_UNLOCK (self);
+  mcvt_init_routes_reset (GST_OBJECT (self), &self->routes);
 }
 
 /* --------------------------------------------------------------- frame */
 
-static void
-post_state (GstMcvtTrack *self, GstMcvtState state, guint track_id,
-    GstClockTime pts, gdouble confidence, const GstMcvtBox *box)
-{
-  GValue array = G_VALUE_INIT, v = G_VALUE_INIT;
-  const gdouble coords[4] = { box->x, box->y, box->width, box->height };
-  GstStructure *s;
-
-  if (state == self->posted_state)
-    return;
-  self->posted_state = state;
-  gst_value_array_init (&array, 4);
-  g_value_init (&v, G_TYPE_DOUBLE);
-  for (int i = 0; i < 4; i++) {
-    g_value_set_double (&v, coords[i]);
-    gst_value_array_append_value (&array, &v);
-  }
-  s = gst_structure_new ("mcvt-state", "state", GST_TYPE_MCVT_STATE, state,
-      "track-id", G_TYPE_UINT, track_id, "frame", G_TYPE_UINT64, self->frame,
-      "pts", G_TYPE_UINT64, pts, "confidence", G_TYPE_DOUBLE, confidence, NULL);
-  gst_structure_take_value (s, "box", &array);
-  g_value_unset (&v);
-  gst_element_post_message (GST_ELEMENT (self), gst_message_new_element (GST_OBJECT (self), s));
-}
-
-/* The pending init of this frame, if any: an explicit request first, else a
- * region-of-interest meta of init-roi-type. FALSE when there is none. */
-static gboolean
-take_init (GstMcvtTrack *self, GstBuffer *buf, GstMcvtTrackInit *init)
-{
-  GstVideoRegionOfInterestMeta *roi;
-  GQuark roi_type = 0;
-
-  GST_OBJECT_LOCK (self);
-  *init = self->init;
-  self->init = (GstMcvtTrackInit) { 0 };
-  if (self->init_roi_type)
-    roi_type = g_quark_from_string (self->init_roi_type);
-  GST_OBJECT_UNLOCK (self);
-  if (init->pending || !roi_type)
-    return init->pending;
-
-  for (gpointer state = NULL; (roi = (GstVideoRegionOfInterestMeta *)
-          gst_buffer_iterate_meta_filtered (buf, &state,
-              GST_VIDEO_REGION_OF_INTEREST_META_API_TYPE));)
-    if (roi->roi_type == roi_type)
-      break;
-  if (!roi)
-    return FALSE;
-  *init = (GstMcvtTrackInit) { TRUE, TRUE, { roi->x, roi->y, roi->w, roi->h },
-  g_strdup_printf ("%u,%u,%u,%u (region of interest \"%s\", id %d)", roi->x, roi->y,
-        roi->w, roi->h, g_quark_to_string (roi->roi_type), roi->id) };
-  return TRUE;
-}
-
-/* A new frame size invalidates the track's geometry: start again on the
- * last box scaled to the new size, and say so. */
-static gboolean
-init_after_resize (GstMcvtTrack *self, const McvtImage *image, GstMcvtTrackInit *init)
-{
-  gdouble sx = (gdouble) image->width / self->track_width;
-  gdouble sy = (gdouble) image->height / self->track_height;
-  GstMcvtBox b = self->last_box;
-
-  GST_ELEMENT_WARNING (self, STREAM, FORMAT, ("Frame size changed while tracking"),
-      ("from %dx%d to %dx%d: the track starts again on its last box scaled to the new size",
-          self->track_width, self->track_height, image->width, image->height));
-  *init = (GstMcvtTrackInit) { TRUE, TRUE, { b.x * sx, b.y * sy, b.width * sx,
-      b.height * sy }, box_text (b.x * sx, b.y * sy, b.width * sx, b.height * sy) };
-  return TRUE;
-}
-
 static GstFlowReturn
 start_track (GstMcvtTrack *self, GstBuffer *buf, const McvtImage *image,
-    GstMcvtTrackInit *init, GstMcvtMeta *meta)
+    McvtInitRequest *init, GstMcvtMeta *meta)
 {
   McvtBox box = { init->box.x, init->box.y, init->box.width, init->box.height };
   McvtError error = { 0 };
@@ -302,7 +157,7 @@ gst_mcvt_track_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame)
 {
   GstMcvtTrack *self = GST_MCVT_TRACK (filter);
   GstBuffer *buf = frame->buffer;
-  GstMcvtTrackInit init;
+  McvtInitRequest init;
   GstMcvtMeta tmp;
   McvtImage image;
   GstFlowReturn ret = GST_FLOW_OK;
@@ -319,10 +174,13 @@ gst_mcvt_track_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame)
   lost_after = self->lost_after;
   GST_OBJECT_UNLOCK (self);
 
-  restart = take_init (self, buf, &init);
+  restart = mcvt_init_routes_take (GST_OBJECT (self), &self->routes, buf, &init);
   if (!restart && self->tracking && (image.width != self->track_width
-          || image.height != self->track_height))
-    restart = init_after_resize (self, &image, &init);
+          || image.height != self->track_height)) {
+    mcvt_init_after_resize (GST_ELEMENT (self), &self->last_box, self->track_width,
+        self->track_height, image.width, image.height, &init);
+    restart = TRUE;
+  }
 
   /* The result goes into a meta on the stack first: nothing is attached to
    * a frame the track does not cover. */
@@ -331,7 +189,7 @@ gst_mcvt_track_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame)
     ret = start_track (self, buf, &image, &init, &tmp);
   else if (self->tracking)
     ret = continue_track (self, &image, lost_after, &tmp);
-  g_free (init.text);
+  mcvt_init_request_clear (&init);
   if (ret != GST_FLOW_OK)
     return ret;
 
@@ -344,7 +202,8 @@ gst_mcvt_track_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame)
     gst_mcvt_meta_add_roi (buf, gst_buffer_add_mcvt_meta_from (buf, &tmp), image.width,
         image.height);
   }
-  post_state (self, self->tracking ? tmp.state : GST_MCVT_STATE_NOT_INITIALISED, track_id,
+  mcvt_state_post (GST_ELEMENT (self), &self->posted_state,
+      self->tracking ? tmp.state : GST_MCVT_STATE_NOT_INITIALISED, track_id, self->frame,
       GST_BUFFER_PTS (buf), tmp.confidence, &tmp.box);
   self->frame++;
   return GST_FLOW_OK;
@@ -372,7 +231,8 @@ gst_mcvt_track_sink_event (GstBaseTransform *trans, GstEvent *event)
   switch (GST_EVENT_TYPE (event)) {
     case GST_EVENT_CUSTOM_DOWNSTREAM:
       if (gst_event_has_name (event, "mcvt-init"))
-        handle_init_event (self, gst_event_get_structure (event));
+        mcvt_init_routes_event (GST_OBJECT (self), &self->routes, &self->track_id,
+            gst_event_get_structure (event));
       break;
     case GST_EVENT_FLUSH_STOP:
       reset_track (self);
@@ -433,10 +293,7 @@ gst_mcvt_track_set_property (GObject *object, guint prop_id, const GValue *value
   GST_OBJECT_LOCK (self);
   switch (prop_id) {
     case PROP_INIT_BOX:
-      g_free (self->init_box);
-      self->init_box = g_value_dup_string (value);
-      if (self->init_box && *self->init_box)
-        request_init_text (self, self->init_box);
+      mcvt_init_routes_set_box (&self->routes, g_value_get_string (value));
       break;
     case PROP_TRACK_ID:
       self->track_id = g_value_get_uint (value);
@@ -449,8 +306,8 @@ gst_mcvt_track_set_property (GObject *object, guint prop_id, const GValue *value
       self->colornames_location = g_value_dup_string (value);
       break;
     case PROP_INIT_ROI_TYPE:
-      g_free (self->init_roi_type);
-      self->init_roi_type = g_value_dup_string (value);
+      g_free (self->routes.init_roi_type);
+      self->routes.init_roi_type = g_value_dup_string (value);
       break;
     case PROP_LOST_AFTER:
       self->lost_after = g_value_get_uint (value);
@@ -476,7 +333,7 @@ gst_mcvt_track_get_property (GObject *object, guint prop_id, GValue *value,
   GST_OBJECT_LOCK (self);
   switch (prop_id) {
     case PROP_INIT_BOX:
-      g_value_set_string (value, self->init_box);
+      g_value_set_string (value, self->routes.init_box);
       break;
     case PROP_TRACK_ID:
       g_value_set_uint (value, self->track_id);
@@ -488,7 +345,7 @@ gst_mcvt_track_get_property (GObject *object, guint prop_id, GValue *value,
       g_value_set_string (value, self->colornames_location);
       break;
     case PROP_INIT_ROI_TYPE:
-      g_value_set_string (value, self->init_roi_type);
+      g_value_set_string (value, self->routes.init_roi_type);
       break;
     case PROP_LOST_AFTER:
       g_value_set_uint (value, self->lost_after);
@@ -511,10 +368,8 @@ gst_mcvt_track_finalize (GObject *object)
   GstMcvtTrack *self = GST_MCVT_TRACK (object);
 
   mcvt_tracker_free (self->tracker);
-  g_free (self->init_box);
+  mcvt_init_routes_clear (&self->routes);
   g_free (self->colornames_location);
-  g_free (self->init_roi_type);
-  g_free (self->init.text);
   G_OBJECT_CLASS (gst_mcvt_track_parent_class)->finalize (object);
 }
 
@@ -531,30 +386,13 @@ gst_mcvt_track_class_init (GstMcvtTrackClass *klass)
   gobject_class->get_property = gst_mcvt_track_get_property;
   gobject_class->finalize = gst_mcvt_track_finalize;
 
-  g_object_class_install_property (gobject_class, PROP_INIT_BOX,
-      g_param_spec_string ("init-box", "Initial box",
-          "\"x,y,w,h\" in frame pixels: the track starts (again) on it on the next "
-          "frame, and after each flush or restart; NULL: no box from this property",
-          DEFAULT_PROP_INIT_BOX, rw | GST_PARAM_MUTABLE_PLAYING));
-  g_object_class_install_property (gobject_class, PROP_TRACK_ID,
-      g_param_spec_uint ("track-id", "Track id",
-          "Id of the track in the metas and messages (the region-of-interest meta's id)",
-          0, G_MAXINT, DEFAULT_PROP_TRACK_ID, rw | GST_PARAM_MUTABLE_PLAYING));
-  g_object_class_install_property (gobject_class, PROP_CUES,
-      g_param_spec_flags ("cues", "Cues",
-          "Features the correlation filters use (read when the element starts)",
-          GST_TYPE_MCVT_CUES, DEFAULT_PROP_CUES, rw | GST_PARAM_MUTABLE_READY));
+  g_object_class_install_property (gobject_class, PROP_INIT_BOX, mcvt_init_param_init_box ());
+  g_object_class_install_property (gobject_class, PROP_TRACK_ID, mcvt_init_param_track_id ());
+  g_object_class_install_property (gobject_class, PROP_CUES, mcvt_init_param_cues ());
   g_object_class_install_property (gobject_class, PROP_COLORNAMES_LOCATION,
-      g_param_spec_string ("colornames-location", "Color-Names table",
-          "The w2crs.f32 table the cn cue reads when the element starts; NULL: the "
-          "library's default ($MCVT_COLORNAMES, $MCVT_ASSETS_DIR/colornames/w2crs.f32 "
-          "or the build's assets folder)",
-          DEFAULT_PROP_COLORNAMES_LOCATION, rw | GST_PARAM_MUTABLE_READY));
+      mcvt_init_param_colornames_location ());
   g_object_class_install_property (gobject_class, PROP_INIT_ROI_TYPE,
-      g_param_spec_string ("init-roi-type", "Initialising ROI type",
-          "When set, the first region-of-interest meta of this roi_type on a buffer "
-          "starts the track (again) on its box, on that buffer; NULL: ignore them",
-          DEFAULT_PROP_INIT_ROI_TYPE, rw | GST_PARAM_MUTABLE_PLAYING));
+      mcvt_init_param_init_roi_type ());
   g_object_class_install_property (gobject_class, PROP_LOST_AFTER,
       g_param_spec_uint ("lost-after", "Lost after",
           "The state becomes lost on this many doubtful frames in a row (0: never)",
@@ -581,10 +419,8 @@ gst_mcvt_track_class_init (GstMcvtTrackClass *klass)
    * the box has a non-finite coordinate or no area (the next frame then
    * posts a warning and passes untracked).
    */
-  gst_mcvt_track_signals[SIGNAL_INIT] = g_signal_new_class_handler ("init",
-      G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST | G_SIGNAL_ACTION,
-      G_CALLBACK (gst_mcvt_track_init_action), NULL, NULL, NULL,
-      G_TYPE_BOOLEAN, 4, G_TYPE_DOUBLE, G_TYPE_DOUBLE, G_TYPE_DOUBLE, G_TYPE_DOUBLE);
+  gst_mcvt_track_signals[SIGNAL_INIT] = mcvt_init_signal_new (G_TYPE_FROM_CLASS (klass),
+      G_CALLBACK (gst_mcvt_track_init_action));
 
   gst_element_class_set_static_metadata (element_class, "MCVT tracker",
       "Filter/Analyzer/Video",

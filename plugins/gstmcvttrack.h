@@ -6,33 +6,23 @@
 
 #include "gstmcvtmeta.h"
 #include "mcvt.h"
+#include "mcvtinit.h"
 
 G_BEGIN_DECLS
 
 #define GST_TYPE_MCVT_TRACK (gst_mcvt_track_get_type ())
 G_DECLARE_FINAL_TYPE (GstMcvtTrack, gst_mcvt_track, GST, MCVT_TRACK, GstVideoFilter)
 
-/* A re-initialisation asked for by a property, the signal or an event,
- * applied by the next frame. */
-typedef struct {
-  gboolean pending;
-  gboolean valid;          /* FALSE: @text did not parse, warn on the next frame */
-  GstMcvtBox box;
-  gchar *text;             /* what was asked, for the messages */
-} GstMcvtTrackInit;
-
 struct _GstMcvtTrack {
   GstVideoFilter parent;
 
   /* Properties and the pending init: under the object lock. */
-  gchar *init_box;
+  McvtInitRoutes routes;        /* init-box, init-roi-type, the pending init */
   guint track_id;
   GstMcvtCues cues;
   gchar *colornames_location;
-  gchar *init_roi_type;
   guint lost_after;
   gdouble gate[3];              /* ISLR gate thresholds g1, g2, g3 (dB) */
-  GstMcvtTrackInit init;
 
   /* Streaming state: the streaming thread, or start/stop. */
   McvtTracker *tracker;

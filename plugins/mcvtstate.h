@@ -26,6 +26,14 @@ GstMcvtState mcvt_state_follow (GstMcvtState state, guint *doubtful_run, guint l
  * from @result. */
 void mcvt_state_fill_meta (GstMcvtMeta *meta, const McvtResult *result);
 
+/* Posts the element message "mcvt-state" (state, track-id, frame, pts,
+ * confidence, box) from @element when @state differs from *@posted, the
+ * state of the last message, which it updates: a message per change, never
+ * per frame. */
+void mcvt_state_post (GstElement *element, GstMcvtState *posted, GstMcvtState state,
+    guint track_id, guint64 frame, GstClockTime pts, gdouble confidence,
+    const GstMcvtBox *box);
+
 G_END_DECLS
 
 #endif

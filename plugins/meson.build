@@ -26,6 +26,7 @@ gstmcvt_sources = files(
   'mcvtfont.c',
   'mcvtbox.c',
   'mcvtimage.c',
+  'mcvtinit.c',
   'mcvtresultsline.c',
   'mcvtstate.c',
 )
