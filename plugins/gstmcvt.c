@@ -1,9 +1,16 @@
-/* The mcvt plugin: mcvttrack, mcvtoverlay, mcvtresults (docs/plugins.md). */
+/* The mcvt plugin: mcvttrack, mcvtoverlay, mcvtresults, and the stage by
+ * stage elements mcvtfeatures ... mcvtupdate (docs/plugins.md). */
 #include <gst/gst.h>
 
+#include "gstmcvtcftrack.h"
+#include "gstmcvtfeatures.h"
+#include "gstmcvtfusion.h"
+#include "gstmcvtgate.h"
 #include "gstmcvtoverlay.h"
 #include "gstmcvtresults.h"
 #include "gstmcvttrack.h"
+#include "gstmcvtupdate.h"
+#include "gstmcvtverify.h"
 
 static gboolean
 plugin_init (GstPlugin *plugin)
@@ -13,9 +20,15 @@ plugin_init (GstPlugin *plugin)
   ok |= GST_ELEMENT_REGISTER (mcvttrack, plugin);
   ok |= GST_ELEMENT_REGISTER (mcvtoverlay, plugin);
   ok |= GST_ELEMENT_REGISTER (mcvtresults, plugin);
+  ok |= GST_ELEMENT_REGISTER (mcvtfeatures, plugin);
+  ok |= GST_ELEMENT_REGISTER (mcvtcftrack, plugin);
+  ok |= GST_ELEMENT_REGISTER (mcvtfusion, plugin);
+  ok |= GST_ELEMENT_REGISTER (mcvtgate, plugin);
+  ok |= GST_ELEMENT_REGISTER (mcvtverify, plugin);
+  ok |= GST_ELEMENT_REGISTER (mcvtupdate, plugin);
   return ok;
 }
 
 GST_PLUGIN_DEFINE (GST_VERSION_MAJOR, GST_VERSION_MINOR, mcvt,
-    "MCVT single-object tracking (libmcvt): tracker, overlay, results writer",
+    "MCVT single-object tracking (libmcvt): tracker, its stages, overlay, results writer",
     plugin_init, VERSION, "LGPL", "mcvt", "Unknown package origin")

@@ -19,9 +19,16 @@ install_headers('gstmcvtmeta.h', subdir : 'mcvt')
 
 gstmcvt_sources = files(
   'gstmcvt.c',
+  'gstmcvtcftrack.c',
+  'gstmcvtfeatures.c',
+  'gstmcvtfusion.c',
+  'gstmcvtgate.c',
   'gstmcvtoverlay.c',
   'gstmcvtresults.c',
   'gstmcvttrack.c',
+  'gstmcvtupdate.c',
+  'gstmcvtverify.c',
+  'mcvtcontext.c',
   'mcvtdraw.c',
   'mcvtfont.c',
   'mcvtbox.c',

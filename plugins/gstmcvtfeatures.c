@@ -1,0 +1,492 @@
+/**
+ * SECTION:element-mcvtfeatures
+ * @title: mcvtfeatures
+ *
+ * The first of the MCVT stage elements (docs/architecture.md): it owns the
+ * track's shared context (the libmcvt tracker, made when the element starts)
+ * and, per frame, either starts the track or samples the search patch and
+ * computes the cues' features (mcvt_tracker_extract). Every buffer leaves
+ * with a stage meta that carries the context to mcvtcftrack, mcvtfusion,
+ * mcvtgate, mcvtverify and mcvtupdate, which must follow it in that order on
+ * the same thread (mcvtverify behind a tee and a queue). mcvtbin holds the
+ * whole chain.
+ *
+ * The track starts, or starts again, on the next frame exactly as with
+ * mcvttrack: the init-box property, a region-of-interest meta of roi_type
+ * init-roi-type, the "init" action signal, or a serialized custom downstream
+ * event "mcvt-init" (double fields x, y, w, h, optionally a uint track-id).
+ * A flush or a state change to READY drops the track.
+ *
+ * tau1 and tau2 are here because the tracker decides on the verifier's
+ * verdicts with them (mcvt_tracker_finish). The gate's thresholds are
+ * mcvtgate's properties: this element asks the stages downstream for them
+ * (a custom "mcvt-params" query) when it starts, before it makes the tracker.
+ *
+ * ## Example launch line
+ * |[
+ * gst-launch-1.0 videotestsrc num-buffers=60 pattern=ball ! video/x-raw,width=320,height=240,framerate=120/1 ! mcvtfeatures init-box=135,95,50,50 track-id=1 ! mcvtcftrack ! mcvtfusion ! mcvtgate ! tee name=t ! queue ! mcvtverify ! fakesink t. ! mcvtupdate mode=sync ! fakesink
+ * ]|
+ * Follows the test pattern's ball through the five stages, the verifier on
+ * its own branch, the main branch waiting for its verdicts.
+ */
+#include "gstmcvtfeatures.h"
+
+#include "mcvtimage.h"
+
+GST_DEBUG_CATEGORY_STATIC (gst_mcvt_features_debug);
+#define GST_CAT_DEFAULT gst_mcvt_features_debug
+
+/* init-box, track-id, cues, colornames-location, init-roi-type: specs and
+ * defaults shared with mcvttrack (mcvtinit.c); tau1 and tau2 default to the
+ * library's calibrated values (mcvt_params_init). */
+#define DEFAULT_PROP_TRACK_ID 0
+#define DEFAULT_PROP_CUES GST_MCVT_CUES_ALL
+
+enum {
+  PROP_0,
+  PROP_INIT_BOX,
+  PROP_TRACK_ID,
+  PROP_CUES,
+  PROP_COLORNAMES_LOCATION,
+  PROP_INIT_ROI_TYPE,
+  PROP_TAU1,
+  PROP_TAU2,
+};
+
+enum {
+  SIGNAL_INIT,
+  LAST_SIGNAL,
+};
+
+static guint gst_mcvt_features_signals[LAST_SIGNAL];
+
+#define CAPS GST_VIDEO_CAPS_MAKE (MCVT_VIDEO_FORMATS)
+
+static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE ("sink",
+    GST_PAD_SINK, GST_PAD_ALWAYS, GST_STATIC_CAPS (CAPS));
+static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE ("src",
+    GST_PAD_SRC, GST_PAD_ALWAYS, GST_STATIC_CAPS (CAPS));
+
+G_DEFINE_TYPE (GstMcvtFeatures, gst_mcvt_features, GST_TYPE_VIDEO_FILTER);
+GST_ELEMENT_REGISTER_DEFINE (mcvtfeatures, "mcvtfeatures", GST_RANK_NONE,
+    GST_TYPE_MCVT_FEATURES);
+
+/* ------------------------------------------------------- init routes */
+
+static gboolean
+gst_mcvt_features_init_action (GstMcvtFeatures *self, gdouble x, gdouble y, gdouble w,
+    gdouble h)
+{
+  return mcvt_init_routes_signal (GST_OBJECT (self), &self->routes, x, y, w, h);
+}
+
+/* Forgets the track; init-box, when set, starts it again on the next frame. */
+static void
+reset_track (GstMcvtFeatures *self)
+{
+  self->tracking = FALSE;
+  self->frame = 0;
+  if (self->ctx) {
+    g_mutex_lock (&self->ctx->lock);
+    gst_mcvt_context_reset (self->ctx);
+    g_mutex_unlock (&self->ctx->lock);
+  }
+  mcvt_init_routes_reset (GST_OBJECT (self), &self->routes);
+}
+
+/* --------------------------------------------------------------- frame */
+
+/* Call with the context locked. FALSE when the library refuses the box
+ * (warned; the frame passes untracked). */
+static gboolean
+start_track (GstMcvtFeatures *self, GstVideoFrame *frame, const McvtImage *image,
+    const McvtInitRequest *init)
+{
+  McvtBox box = { init->box.x, init->box.y, init->box.width, init->box.height };
+  McvtError error = { 0 };
+
+  if (!init->valid) {
+    GST_ELEMENT_WARNING (self, STREAM, FAILED, ("Cannot start the track"),
+        ("\"%s\" is not a box x,y,w,h with a positive size", init->text));
+    return FALSE;
+  }
+  if (mcvt_tracker_init (self->ctx->tracker, image, &box, &error) != MCVT_OK) {
+    GST_ELEMENT_WARNING (self, STREAM, FAILED, ("Cannot start the track on %s", init->text),
+        ("%s", error.message));
+    return FALSE;
+  }
+  GST_DEBUG_OBJECT (self, "track starts on %s", init->text);
+  self->ctx->result.box = self->ctx->result.predicted = box;
+  return TRUE;
+}
+
+/* Call with the context locked: what the frame is to the track, after
+ * starting it or extracting its features. */
+static GstFlowReturn
+run_frame (GstMcvtFeatures *self, GstVideoFrame *frame, const McvtImage *image,
+    const McvtInitRequest *init, gboolean restart, McvtFrameKind *kind)
+{
+  GstMcvtContext *ctx = self->ctx;
+  McvtError error = { 0 };
+
+  *kind = MCVT_FRAME_UNTRACKED;
+  if (restart) {
+    self->tracking = start_track (self, frame, image, init);
+    if (self->tracking)
+      *kind = MCVT_FRAME_INIT;
+  } else if (self->tracking) {
+    if (mcvt_tracker_extract (ctx->tracker, image, &ctx->result, &error) != MCVT_OK) {
+      GST_ELEMENT_ERROR (self, STREAM, FAILED, ("Tracking failed on frame %" G_GUINT64_FORMAT,
+              self->frame), ("%s", error.message));
+      return GST_FLOW_ERROR;
+    }
+    *kind = MCVT_FRAME_TRACKED;
+  }
+  ctx->stage = *kind == MCVT_FRAME_INIT ? MCVT_STAGE_INITIALISED
+      : *kind == MCVT_FRAME_TRACKED ? MCVT_STAGE_EXTRACTED : MCVT_STAGE_UNTRACKED;
+  if (*kind == MCVT_FRAME_INIT)
+    gst_mcvt_context_start_track (ctx, &frame->info, &ctx->result.box);
+  ctx->frame = self->frame;
+  return GST_FLOW_OK;
+}
+
+/* Call with the context locked: mcvtupdate must have finished the last
+ * frame before this one touches the tracker. */
+static gboolean
+check_idle (GstMcvtFeatures *self)
+{
+  if (self->ctx->stage == MCVT_STAGE_IDLE)
+    return TRUE;
+  GST_ELEMENT_ERROR (self, STREAM, FAILED, ("MCVT stages out of order"),
+      ("frame %" G_GUINT64_FORMAT " arrived while frame %" G_GUINT64_FORMAT " is at stage %s: "
+          "mcvtupdate must finish each frame before the next one reaches mcvtfeatures (all "
+          "stages on one thread, no queue between them)", self->frame, self->ctx->frame,
+          mcvt_stage_name (self->ctx->stage)));
+  return FALSE;
+}
+
+static gboolean
+take_request (GstMcvtFeatures *self, GstBuffer *buf, const McvtImage *image,
+    McvtInitRequest *init)
+{
+  GstMcvtBox last;
+
+  if (mcvt_init_routes_take (GST_OBJECT (self), &self->routes, buf, init))
+    return TRUE;
+  if (!self->tracking || (image->width == self->track_width
+          && image->height == self->track_height))
+    return FALSE;
+  g_mutex_lock (&self->ctx->lock);
+  last = (GstMcvtBox) { self->ctx->result.box.x, self->ctx->result.box.y,
+    self->ctx->result.box.width, self->ctx->result.box.height };
+  g_mutex_unlock (&self->ctx->lock);
+  mcvt_init_after_resize (GST_ELEMENT (self), &last, self->track_width, self->track_height,
+      image->width, image->height, init);
+  return TRUE;
+}
+
+static GstFlowReturn
+gst_mcvt_features_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame)
+{
+  GstMcvtFeatures *self = GST_MCVT_FEATURES (filter);
+  GstMcvtContext *ctx = self->ctx;
+  GstBuffer *buf = frame->buffer;
+  McvtInitRequest init;
+  McvtFrameKind kind;
+  GstMcvtStageMeta *meta;
+  McvtImage image;
+  GstFlowReturn ret;
+  gboolean restart;
+
+  if (!mcvt_image_from_video_frame (&image, frame)) {
+    GST_ELEMENT_ERROR (self, STREAM, FORMAT, (NULL), ("unexpected format %s",
+            gst_video_format_to_string (GST_VIDEO_FRAME_FORMAT (frame))));
+    return GST_FLOW_NOT_NEGOTIATED;
+  }
+  restart = take_request (self, buf, &image, &init);
+
+  g_mutex_lock (&ctx->lock);
+  ret = check_idle (self) ? run_frame (self, frame, &image, &init, restart, &kind)
+      : GST_FLOW_ERROR;
+  if (ret == GST_FLOW_OK) {
+    meta = gst_buffer_add_mcvt_stage_meta (buf, ctx);
+    meta->epoch = ctx->epoch;
+    meta->frame = self->frame;
+    GST_OBJECT_LOCK (self);
+    meta->track_id = self->track_id;
+    GST_OBJECT_UNLOCK (self);
+    meta->kind = kind;
+    meta->box = ctx->result.box;
+    /* The verifier takes its target from this frame when it sees it, or
+     * from the context when its queue dropped it. The reference is taken
+     * after the meta is added (a buffer someone else holds is read-only)
+     * and dropped when the track ends. */
+    if (kind == MCVT_FRAME_INIT)
+      gst_buffer_replace (&ctx->init_buffer, buf);
+  }
+  g_mutex_unlock (&ctx->lock);
+  mcvt_init_request_clear (&init);
+  if (ret != GST_FLOW_OK)
+    return ret;
+  if (self->tracking) {
+    self->track_width = image.width;
+    self->track_height = image.height;
+  }
+  self->frame++;
+  return GST_FLOW_OK;
+}
+
+/* ------------------------------------------------------ events, states */
+
+static gboolean
+gst_mcvt_features_sink_event (GstBaseTransform *trans, GstEvent *event)
+{
+  GstMcvtFeatures *self = GST_MCVT_FEATURES (trans);
+
+  switch (GST_EVENT_TYPE (event)) {
+    case GST_EVENT_CUSTOM_DOWNSTREAM:
+      if (gst_event_has_name (event, "mcvt-init"))
+        mcvt_init_routes_event (GST_OBJECT (self), &self->routes, &self->track_id,
+            gst_event_get_structure (event));
+      break;
+    case GST_EVENT_FLUSH_STOP:
+      reset_track (self);
+      break;
+    default:
+      break;
+  }
+  return GST_BASE_TRANSFORM_CLASS (gst_mcvt_features_parent_class)->sink_event (trans, event);
+}
+
+/* The gate's thresholds are mcvtgate's properties; the tracker reads them
+ * when it is made, so ask the stages downstream now (mcvtgate answers; the
+ * library's defaults stay when no stage does). */
+static void
+query_stage_params (GstMcvtFeatures *self, McvtParams *params)
+{
+  GstQuery *query = gst_query_new_custom (GST_QUERY_CUSTOM,
+      gst_structure_new_empty ("mcvt-params"));
+  const GstStructure *s;
+
+  if (gst_pad_peer_query (GST_BASE_TRANSFORM_SRC_PAD (self), query)) {
+    s = gst_query_get_structure (query);
+    gst_structure_get_double (s, "gate-g1", &params->gate_g1);
+    gst_structure_get_double (s, "gate-g2", &params->gate_g2);
+    gst_structure_get_double (s, "gate-g3", &params->gate_g3);
+    GST_DEBUG_OBJECT (self, "stage parameters %" GST_PTR_FORMAT, s);
+  } else {
+    GST_INFO_OBJECT (self, "no stage answered the mcvt-params query: the library's gate");
+  }
+  gst_query_unref (query);
+}
+
+static gboolean
+gst_mcvt_features_start (GstBaseTransform *trans)
+{
+  GstMcvtFeatures *self = GST_MCVT_FEATURES (trans);
+  McvtParams params;
+  McvtError error = { 0 };
+
+  mcvt_params_init (&params);
+  params.verify = MCVT_VERIFY_GATED;
+  params.external_verifier = 1;
+  query_stage_params (self, &params);
+  GST_OBJECT_LOCK (self);
+  params.cues = self->cues;
+  params.tau1 = self->tau1;
+  params.tau2 = self->tau2;
+  /* The tracker copies the path: the lock covers its only use. */
+  params.colornames_path = self->colornames_location;
+  self->ctx = gst_mcvt_context_new (&params, &error);
+  GST_OBJECT_UNLOCK (self);
+  if (!self->ctx) {
+    /* The library's message names the file it could not read. */
+    GST_ELEMENT_ERROR (self, RESOURCE, OPEN_READ, ("Cannot create the tracker: %s",
+            error.message), (NULL));
+    return FALSE;
+  }
+  reset_track (self);
+  return TRUE;
+}
+
+static gboolean
+gst_mcvt_features_stop (GstBaseTransform *trans)
+{
+  GstMcvtFeatures *self = GST_MCVT_FEATURES (trans);
+
+  /* The reset drops the context's reference to the init frame, whose stage
+   * meta refers back to the context. */
+  reset_track (self);
+  g_clear_pointer (&self->ctx, gst_mcvt_context_unref);
+  return TRUE;
+}
+
+/* ---------------------------------------------------------- properties */
+
+static void
+gst_mcvt_features_set_property (GObject *object, guint prop_id, const GValue *value,
+    GParamSpec *pspec)
+{
+  GstMcvtFeatures *self = GST_MCVT_FEATURES (object);
+
+  GST_OBJECT_LOCK (self);
+  switch (prop_id) {
+    case PROP_INIT_BOX:
+      mcvt_init_routes_set_box (&self->routes, g_value_get_string (value));
+      break;
+    case PROP_TRACK_ID:
+      self->track_id = g_value_get_uint (value);
+      break;
+    case PROP_CUES:
+      self->cues = g_value_get_flags (value);
+      break;
+    case PROP_COLORNAMES_LOCATION:
+      g_free (self->colornames_location);
+      self->colornames_location = g_value_dup_string (value);
+      break;
+    case PROP_INIT_ROI_TYPE:
+      g_free (self->routes.init_roi_type);
+      self->routes.init_roi_type = g_value_dup_string (value);
+      break;
+    case PROP_TAU1:
+      self->tau1 = g_value_get_double (value);
+      break;
+    case PROP_TAU2:
+      self->tau2 = g_value_get_double (value);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+      break;
+  }
+  GST_OBJECT_UNLOCK (self);
+}
+
+static void
+gst_mcvt_features_get_property (GObject *object, guint prop_id, GValue *value,
+    GParamSpec *pspec)
+{
+  GstMcvtFeatures *self = GST_MCVT_FEATURES (object);
+
+  GST_OBJECT_LOCK (self);
+  switch (prop_id) {
+    case PROP_INIT_BOX:
+      g_value_set_string (value, self->routes.init_box);
+      break;
+    case PROP_TRACK_ID:
+      g_value_set_uint (value, self->track_id);
+      break;
+    case PROP_CUES:
+      g_value_set_flags (value, self->cues);
+      break;
+    case PROP_COLORNAMES_LOCATION:
+      g_value_set_string (value, self->colornames_location);
+      break;
+    case PROP_INIT_ROI_TYPE:
+      g_value_set_string (value, self->routes.init_roi_type);
+      break;
+    case PROP_TAU1:
+      g_value_set_double (value, self->tau1);
+      break;
+    case PROP_TAU2:
+      g_value_set_double (value, self->tau2);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+      break;
+  }
+  GST_OBJECT_UNLOCK (self);
+}
+
+static void
+gst_mcvt_features_finalize (GObject *object)
+{
+  GstMcvtFeatures *self = GST_MCVT_FEATURES (object);
+
+  g_clear_pointer (&self->ctx, gst_mcvt_context_unref);
+  mcvt_init_routes_clear (&self->routes);
+  g_free (self->colornames_location);
+  G_OBJECT_CLASS (gst_mcvt_features_parent_class)->finalize (object);
+}
+
+static void
+gst_mcvt_features_class_init (GstMcvtFeaturesClass *klass)
+{
+  GObjectClass *gobject_class = G_OBJECT_CLASS (klass);
+  GstElementClass *element_class = GST_ELEMENT_CLASS (klass);
+  GstBaseTransformClass *trans_class = GST_BASE_TRANSFORM_CLASS (klass);
+  GstVideoFilterClass *filter_class = GST_VIDEO_FILTER_CLASS (klass);
+  const GParamFlags rw = G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY;
+  McvtParams defaults;
+
+  mcvt_params_init (&defaults);
+  gobject_class->set_property = gst_mcvt_features_set_property;
+  gobject_class->get_property = gst_mcvt_features_get_property;
+  gobject_class->finalize = gst_mcvt_features_finalize;
+
+  g_object_class_install_property (gobject_class, PROP_INIT_BOX, mcvt_init_param_init_box ());
+  g_object_class_install_property (gobject_class, PROP_TRACK_ID, mcvt_init_param_track_id ());
+  g_object_class_install_property (gobject_class, PROP_CUES, mcvt_init_param_cues ());
+  g_object_class_install_property (gobject_class, PROP_COLORNAMES_LOCATION,
+      mcvt_init_param_colornames_location ());
+  g_object_class_install_property (gobject_class, PROP_INIT_ROI_TYPE,
+      mcvt_init_param_init_roi_type ());
+  g_object_class_install_property (gobject_class, PROP_TAU1,
+      g_param_spec_double ("tau1", "Verification threshold",
+          "The prediction is kept when the verifier's score (NanoTrack head logit) is at "
+          "least this (read when the element starts)",
+          -100, 100, defaults.tau1, rw));
+  g_object_class_install_property (gobject_class, PROP_TAU2,
+      g_param_spec_double ("tau2", "Correction threshold",
+          "The verifier's best candidate may replace a rejected prediction when it scores "
+          "at least this (read when the element starts)",
+          -100, 100, defaults.tau2, rw));
+
+  /**
+   * GstMcvtFeatures::init:
+   * @self: the element
+   * @x, @y, @w, @h: the box in frame pixels
+   *
+   * Starts the track again on the box, on the next frame. Returns FALSE when
+   * the box has a non-finite coordinate or no area.
+   */
+  gst_mcvt_features_signals[SIGNAL_INIT] = mcvt_init_signal_new (G_TYPE_FROM_CLASS (klass),
+      G_CALLBACK (gst_mcvt_features_init_action));
+
+  gst_element_class_set_static_metadata (element_class, "MCVT features stage",
+      "Filter/Analyzer/Video",
+      "Starts the MCVT track and computes the fHOG, gray and Color-Names features of each "
+      "frame; owns the context the other MCVT stages share. Example: gst-launch-1.0 "
+      "videotestsrc num-buffers=60 pattern=ball ! video/x-raw,width=320,height=240,"
+      "framerate=120/1 ! mcvtfeatures init-box=135,95,50,50 track-id=1 ! mcvtcftrack ! "
+      "mcvtfusion ! mcvtgate ! tee name=t ! queue ! mcvtverify ! fakesink t. ! mcvtupdate "
+      "mode=sync ! fakesink",
+      "The mcvt project");
+  gst_element_class_add_static_pad_template (element_class, &sink_template);
+  gst_element_class_add_static_pad_template (element_class, &src_template);
+
+  trans_class->start = GST_DEBUG_FUNCPTR (gst_mcvt_features_start);
+  trans_class->stop = GST_DEBUG_FUNCPTR (gst_mcvt_features_stop);
+  trans_class->sink_event = GST_DEBUG_FUNCPTR (gst_mcvt_features_sink_event);
+  trans_class->prepare_output_buffer =
+      GST_DEBUG_FUNCPTR (gst_mcvt_stage_prepare_output_buffer);
+  filter_class->transform_frame_ip = GST_DEBUG_FUNCPTR (gst_mcvt_features_transform_frame_ip);
+
+  GST_DEBUG_CATEGORY_INIT (gst_mcvt_features_debug, "mcvtfeatures", 0,
+      "MCVT features stage");
+}
+
+static void
+gst_mcvt_features_init (GstMcvtFeatures *self)
+{
+  McvtParams defaults;
+
+  mcvt_params_init (&defaults);
+  /* Every frame belongs to the track and to the results: no QoS drops. */
+  gst_base_transform_set_qos_enabled (GST_BASE_TRANSFORM (self), FALSE);
+  /* Pixels are only read (see gst_mcvt_stage_prepare_output_buffer). */
+  gst_base_transform_set_passthrough (GST_BASE_TRANSFORM (self), TRUE);
+  self->track_id = DEFAULT_PROP_TRACK_ID;
+  self->cues = DEFAULT_PROP_CUES;
+  self->tau1 = defaults.tau1;
+  self->tau2 = defaults.tau2;
+}
