@@ -2,6 +2,7 @@
  * stage elements mcvtfeatures ... mcvtupdate (docs/plugins.md). */
 #include <gst/gst.h>
 
+#include "gstmcvtbin.h"
 #include "gstmcvtcftrack.h"
 #include "gstmcvtfeatures.h"
 #include "gstmcvtfusion.h"
@@ -26,6 +27,8 @@ plugin_init (GstPlugin *plugin)
   ok |= GST_ELEMENT_REGISTER (mcvtgate, plugin);
   ok |= GST_ELEMENT_REGISTER (mcvtverify, plugin);
   ok |= GST_ELEMENT_REGISTER (mcvtupdate, plugin);
+  /* After its children: its class looks their properties up. */
+  ok |= GST_ELEMENT_REGISTER (mcvtbin, plugin);
   return ok;
 }
 

@@ -143,14 +143,15 @@ verify (GstMcvtVerify *self, const GstMcvtStageMeta *meta, const McvtImage *imag
   GST_LOG_OBJECT (self, "frame %" G_GUINT64_FORMAT ": score %g, best %g", meta->frame,
       mail.verdict.score, mail.verdict.best_score);
 
+  /* Counted before the post: whoever sees the verdict sees the count. */
+  GST_OBJECT_LOCK (self);
+  self->verifications += mail.valid;
+  GST_OBJECT_UNLOCK (self);
   g_mutex_lock (&ctx->lock);
   ctx->in_flight = FALSE;
   /* An invalid verdict too: a waiting mcvtupdate goes on without one. */
   gst_mcvt_context_post (ctx, &mail);
   g_mutex_unlock (&ctx->lock);
-  GST_OBJECT_LOCK (self);
-  self->verifications += mail.valid;
-  GST_OBJECT_UNLOCK (self);
 }
 
 static void

@@ -19,6 +19,7 @@ install_headers('gstmcvtmeta.h', subdir : 'mcvt')
 
 gstmcvt_sources = files(
   'gstmcvt.c',
+  'gstmcvtbin.c',
   'gstmcvtcftrack.c',
   'gstmcvtfeatures.c',
   'gstmcvtfusion.c',

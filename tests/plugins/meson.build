@@ -16,7 +16,7 @@ plugins_test_vars = {
 }
 plugins_test_env = environment(plugins_test_vars)
 
-plugin_tests = ['mcvttrack', 'mcvtmeta', 'mcvtoverlay', 'mcvtresults']
+plugin_tests = ['mcvttrack', 'mcvtmeta', 'mcvtoverlay', 'mcvtresults', 'mcvtstages']
 
 foreach name : plugin_tests
   exe = executable('test-' + name, ['test-' + name + '.c', 'test-plugins-common.c'],

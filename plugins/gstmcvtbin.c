@@ -1,0 +1,281 @@
+/**
+ * SECTION:element-mcvtbin
+ * @title: mcvtbin
+ *
+ * MCVT stage by stage in one element (docs/architecture.md):
+ * |[
+ * mcvtfeatures ! mcvtcftrack ! mcvtfusion ! mcvtgate ! tee
+ *   tee. ! queue leaky=downstream max-size-buffers=1 ! mcvtverify ! fakesink sync=false async=false
+ *   tee. ! mcvtupdate
+ * ]|
+ * with a sink pad on mcvtfeatures and a source pad on mcvtupdate. The
+ * verifier's branch is the tee's first, so that in sync mode it has each
+ * frame before mcvtupdate waits for its verdict; its queue holds one frame
+ * and drops the older one when a newer comes, so in async mode at most one
+ * verification runs and the frames that come meanwhile are not verified.
+ *
+ * The children's main properties are the bin's own, under the same names:
+ * mcvtfeatures' init-box, track-id, cues, colornames-location,
+ * init-roi-type, tau1, tau2; mcvtgate's gate-g1, gate-g2, gate-g3;
+ * mcvtverify's backbone-location, head-location, dnn-threads and
+ * verifications; mcvtupdate's mode, verdict-timeout, lost-after,
+ * active-mode, waits, verdicts and late-corrections. The "init" action
+ * signal and the "mcvt-init" event reach mcvtfeatures.
+ *
+ * ## Example launch line
+ * |[
+ * gst-launch-1.0 videotestsrc num-buffers=60 pattern=ball ! video/x-raw,width=320,height=240,framerate=120/1 ! mcvtbin init-box=135,95,50,50 track-id=1 mode=sync ! mcvtresults location=ball-bin.txt ! fakesink
+ * ]|
+ * Follows the ball and writes its boxes, the main branch waiting for the
+ * verifier as mcvttrack's library would.
+ */
+#include "gstmcvtbin.h"
+
+#include "mcvtimage.h"
+
+GST_DEBUG_CATEGORY_STATIC (gst_mcvt_bin_debug);
+#define GST_CAT_DEFAULT gst_mcvt_bin_debug
+
+/* The bin's properties: the n-th is proxies[n - 1] of its child. */
+typedef struct {
+  const gchar *name;
+  GstMcvtBinChild child;
+} Proxy;
+
+static const Proxy proxies[] = {
+  {"init-box", GST_MCVT_BIN_FEATURES},
+  {"track-id", GST_MCVT_BIN_FEATURES},
+  {"cues", GST_MCVT_BIN_FEATURES},
+  {"colornames-location", GST_MCVT_BIN_FEATURES},
+  {"init-roi-type", GST_MCVT_BIN_FEATURES},
+  {"tau1", GST_MCVT_BIN_FEATURES},
+  {"tau2", GST_MCVT_BIN_FEATURES},
+  {"gate-g1", GST_MCVT_BIN_GATE},
+  {"gate-g2", GST_MCVT_BIN_GATE},
+  {"gate-g3", GST_MCVT_BIN_GATE},
+  {"backbone-location", GST_MCVT_BIN_VERIFY},
+  {"head-location", GST_MCVT_BIN_VERIFY},
+  {"dnn-threads", GST_MCVT_BIN_VERIFY},
+  {"verifications", GST_MCVT_BIN_VERIFY},
+  {"mode", GST_MCVT_BIN_UPDATE},
+  {"verdict-timeout", GST_MCVT_BIN_UPDATE},
+  {"lost-after", GST_MCVT_BIN_UPDATE},
+  {"active-mode", GST_MCVT_BIN_UPDATE},
+  {"waits", GST_MCVT_BIN_UPDATE},
+  {"verdicts", GST_MCVT_BIN_UPDATE},
+  {"late-corrections", GST_MCVT_BIN_UPDATE},
+};
+
+static const gchar *const child_factories[GST_MCVT_BIN_N_PROXIED] = {
+  "mcvtfeatures", "mcvtgate", "mcvtverify", "mcvtupdate",
+};
+
+enum {
+  SIGNAL_INIT,
+  LAST_SIGNAL,
+};
+
+static guint gst_mcvt_bin_signals[LAST_SIGNAL];
+
+#define CAPS GST_VIDEO_CAPS_MAKE (MCVT_VIDEO_FORMATS)
+
+static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE ("sink",
+    GST_PAD_SINK, GST_PAD_ALWAYS, GST_STATIC_CAPS (CAPS));
+static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE ("src",
+    GST_PAD_SRC, GST_PAD_ALWAYS, GST_STATIC_CAPS (CAPS));
+
+G_DEFINE_TYPE (GstMcvtBin, gst_mcvt_bin, GST_TYPE_BIN);
+GST_ELEMENT_REGISTER_DEFINE (mcvtbin, "mcvtbin", GST_RANK_NONE, GST_TYPE_MCVT_BIN);
+
+/* ---------------------------------------------------------- properties */
+
+/* A spec like @src under the same name, for the bin: a spec belongs to
+ * one class, so the child's cannot be installed again. */
+static GParamSpec *
+clone_spec (GParamSpec *src)
+{
+  const gchar *name = g_param_spec_get_name (src), *nick = g_param_spec_get_nick (src);
+  const gchar *blurb = g_param_spec_get_blurb (src);
+  GParamFlags flags = src->flags | G_PARAM_STATIC_STRINGS;
+  GType type = G_PARAM_SPEC_VALUE_TYPE (src);
+
+  if (G_IS_PARAM_SPEC_STRING (src))
+    return g_param_spec_string (name, nick, blurb, G_PARAM_SPEC_STRING (src)->default_value,
+        flags);
+  if (G_IS_PARAM_SPEC_UINT (src)) {
+    GParamSpecUInt *s = G_PARAM_SPEC_UINT (src);
+    return g_param_spec_uint (name, nick, blurb, s->minimum, s->maximum, s->default_value,
+        flags);
+  }
+  if (G_IS_PARAM_SPEC_INT (src)) {
+    GParamSpecInt *s = G_PARAM_SPEC_INT (src);
+    return g_param_spec_int (name, nick, blurb, s->minimum, s->maximum, s->default_value,
+        flags);
+  }
+  if (G_IS_PARAM_SPEC_UINT64 (src)) {
+    GParamSpecUInt64 *s = G_PARAM_SPEC_UINT64 (src);
+    return g_param_spec_uint64 (name, nick, blurb, s->minimum, s->maximum, s->default_value,
+        flags);
+  }
+  if (G_IS_PARAM_SPEC_DOUBLE (src)) {
+    GParamSpecDouble *s = G_PARAM_SPEC_DOUBLE (src);
+    return g_param_spec_double (name, nick, blurb, s->minimum, s->maximum, s->default_value,
+        flags);
+  }
+  if (G_IS_PARAM_SPEC_ENUM (src))
+    return g_param_spec_enum (name, nick, blurb, type,
+        G_PARAM_SPEC_ENUM (src)->default_value, flags);
+  if (G_IS_PARAM_SPEC_FLAGS (src))
+    return g_param_spec_flags (name, nick, blurb, type,
+        G_PARAM_SPEC_FLAGS (src)->default_value, flags);
+  g_error ("mcvtbin cannot proxy property %s of type %s", name, g_type_name (type));
+  return NULL;
+}
+
+static void
+install_proxies (GObjectClass *gobject_class)
+{
+  GObjectClass *child_class[GST_MCVT_BIN_N_PROXIED];
+
+  for (guint c = 0; c < GST_MCVT_BIN_N_PROXIED; c++) {
+    GstElementFactory *factory = gst_element_factory_find (child_factories[c]);
+    g_assert (factory != NULL);
+    child_class[c] = g_type_class_ref (gst_element_factory_get_element_type (factory));
+    gst_object_unref (factory);
+  }
+  for (guint i = 0; i < G_N_ELEMENTS (proxies); i++) {
+    GParamSpec *spec = g_object_class_find_property (child_class[proxies[i].child],
+        proxies[i].name);
+    g_assert (spec != NULL);
+    g_object_class_install_property (gobject_class, i + 1, clone_spec (spec));
+  }
+  for (guint c = 0; c < GST_MCVT_BIN_N_PROXIED; c++)
+    g_type_class_unref (child_class[c]);
+}
+
+static void
+gst_mcvt_bin_set_property (GObject *object, guint prop_id, const GValue *value,
+    GParamSpec *pspec)
+{
+  GstMcvtBin *self = GST_MCVT_BIN (object);
+
+  if (prop_id == 0 || prop_id > G_N_ELEMENTS (proxies)) {
+    G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+    return;
+  }
+  /* The child locks its own state. */
+  g_object_set_property (G_OBJECT (self->proxied[proxies[prop_id - 1].child]),
+      proxies[prop_id - 1].name, value);
+}
+
+static void
+gst_mcvt_bin_get_property (GObject *object, guint prop_id, GValue *value,
+    GParamSpec *pspec)
+{
+  GstMcvtBin *self = GST_MCVT_BIN (object);
+
+  if (prop_id == 0 || prop_id > G_N_ELEMENTS (proxies)) {
+    G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+    return;
+  }
+  g_object_get_property (G_OBJECT (self->proxied[proxies[prop_id - 1].child]),
+      proxies[prop_id - 1].name, value);
+}
+
+static gboolean
+gst_mcvt_bin_init_action (GstMcvtBin *self, gdouble x, gdouble y, gdouble w, gdouble h)
+{
+  gboolean ok = FALSE;
+
+  g_signal_emit_by_name (self->proxied[GST_MCVT_BIN_FEATURES], "init", x, y, w, h, &ok);
+  return ok;
+}
+
+/* ------------------------------------------------------------- class */
+
+static void
+gst_mcvt_bin_class_init (GstMcvtBinClass *klass)
+{
+  GObjectClass *gobject_class = G_OBJECT_CLASS (klass);
+  GstElementClass *element_class = GST_ELEMENT_CLASS (klass);
+
+  gobject_class->set_property = gst_mcvt_bin_set_property;
+  gobject_class->get_property = gst_mcvt_bin_get_property;
+  install_proxies (gobject_class);
+
+  /**
+   * GstMcvtBin::init:
+   * @self: the element
+   * @x, @y, @w, @h: the box in frame pixels
+   *
+   * mcvtfeatures' "init": starts the track again on the box, on the next frame.
+   */
+  gst_mcvt_bin_signals[SIGNAL_INIT] = g_signal_new_class_handler ("init",
+      G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST | G_SIGNAL_ACTION,
+      G_CALLBACK (gst_mcvt_bin_init_action), NULL, NULL, NULL, G_TYPE_BOOLEAN, 4,
+      G_TYPE_DOUBLE, G_TYPE_DOUBLE, G_TYPE_DOUBLE, G_TYPE_DOUBLE);
+
+  gst_element_class_set_static_metadata (element_class, "MCVT stage by stage",
+      "Filter/Analyzer/Video",
+      "The MCVT stage elements with the Siamese verifier on its own branch and thread, in "
+      "sync or async mode. Example: gst-launch-1.0 videotestsrc num-buffers=60 pattern=ball "
+      "! video/x-raw,width=320,height=240,framerate=120/1 ! mcvtbin init-box=135,95,50,50 "
+      "track-id=1 mode=sync ! mcvtresults location=ball-bin.txt ! fakesink",
+      "The mcvt project");
+  gst_element_class_add_static_pad_template (element_class, &sink_template);
+  gst_element_class_add_static_pad_template (element_class, &src_template);
+
+  GST_DEBUG_CATEGORY_INIT (gst_mcvt_bin_debug, "mcvtbin", 0, "MCVT stage by stage");
+}
+
+static GstElement *
+add_child (GstMcvtBin *self, const gchar *factory)
+{
+  GstElement *e = gst_element_factory_make (factory, NULL);
+
+  g_assert (e != NULL);
+  gst_bin_add (GST_BIN (self), e);
+  return e;
+}
+
+static void
+ghost (GstMcvtBin *self, GstElement *child, const gchar *name, GstStaticPadTemplate *templ)
+{
+  GstPad *target = gst_element_get_static_pad (child, name);
+  GstPadTemplate *t = gst_static_pad_template_get (templ);
+
+  gst_element_add_pad (GST_ELEMENT (self),
+      gst_ghost_pad_new_from_template (name, target, t));
+  gst_object_unref (t);
+  gst_object_unref (target);
+}
+
+static void
+gst_mcvt_bin_init (GstMcvtBin *self)
+{
+  GstElement *features = add_child (self, "mcvtfeatures");
+  GstElement *cftrack = add_child (self, "mcvtcftrack");
+  GstElement *fusion = add_child (self, "mcvtfusion");
+  GstElement *gate = add_child (self, "mcvtgate");
+  GstElement *tee = add_child (self, "tee");
+  GstElement *queue = add_child (self, "queue");
+  GstElement *verify = add_child (self, "mcvtverify");
+  GstElement *sink = add_child (self, "fakesink");
+  GstElement *update = add_child (self, "mcvtupdate");
+
+  /* One frame waits for the verifier, the older one is dropped for a newer. */
+  g_object_set (queue, "leaky", 2, "max-size-buffers", 1, "max-size-bytes", 0,
+      "max-size-time", (guint64) 0, NULL);
+  /* The last sample would keep a frame, and with it the context, alive. */
+  g_object_set (sink, "sync", FALSE, "async", FALSE, "enable-last-sample", FALSE, NULL);
+  /* The verifier's branch first: the tee pushes to its pads in this order. */
+  if (!gst_element_link_many (features, cftrack, fusion, gate, tee, queue, verify, sink, NULL)
+      || !gst_element_link (tee, update))
+    g_error ("mcvtbin: cannot link its children");
+  ghost (self, features, "sink", &sink_template);
+  ghost (self, update, "src", &src_template);
+  self->proxied[GST_MCVT_BIN_FEATURES] = features;
+  self->proxied[GST_MCVT_BIN_GATE] = gate;
+  self->proxied[GST_MCVT_BIN_VERIFY] = verify;
+  self->proxied[GST_MCVT_BIN_UPDATE] = update;
+}

@@ -1,0 +1,564 @@
+/* The MCVT stage elements and mcvtbin on real frames (decoded by jpegdec):
+ * sync mode gives the library's boxes byte for byte, async mode never
+ * blocks the streaming thread on the verifier, EOS loses no result, the
+ * six formats, missing files, re-initialisation, the gate's thresholds. */
+#include "test-plugins-common.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <glib/gstdio.h>
+
+#include "gstmcvtmeta.h"
+#include "mcvt.h"
+
+#define STAGES "mcvtfeatures name=features %s ! mcvtcftrack name=cftrack ! mcvtfusion " \
+  "name=fusion ! mcvtgate name=gate %s ! tee name=t ! queue ! mcvtverify name=verify ! " \
+  "fakesink sync=false async=false t. ! mcvtupdate name=update mode=sync"
+
+static gchar *
+gt_text (const gchar *sequence, guint index, gdouble gt[4])
+{
+  tp_groundtruth (sequence, index, gt);
+  return tp_box_text (gt[0], gt[1], gt[2], gt[3]);
+}
+
+static GstElement *
+child (GstHarness *h, const gchar *name)
+{
+  GstElement *e = gst_bin_get_by_name (GST_BIN (h->element), name);
+  gst_object_unref (e);         /* the bin keeps it */
+  return e;
+}
+
+static gchar *
+temp_path (const gchar *name)
+{
+  return g_build_filename (g_get_tmp_dir (), name, NULL);
+}
+
+static guint
+count_lines (const gchar *text, const gchar *needle)
+{
+  guint n = 0;
+  for (const gchar *p = text; (p = strstr (p, needle)); p += strlen (needle))
+    n++;
+  return n;
+}
+
+static gchar *
+read_file (const gchar *path)
+{
+  gchar *text;
+  fail_unless (g_file_get_contents (path, &text, NULL, NULL), "cannot read %s", path);
+  return text;
+}
+
+/* ------------------------------------------- sync: the library's boxes */
+
+/* @frame's own planes and strides as an McvtImage. */
+static void
+frame_image (GstVideoFrame *frame, McvtImage *image)
+{
+  static const struct { GstVideoFormat gst; McvtFormat mcvt; } formats[] = {
+    {GST_VIDEO_FORMAT_RGB, MCVT_FORMAT_RGB}, {GST_VIDEO_FORMAT_I420, MCVT_FORMAT_I420},
+  };
+
+  memset (image, 0, sizeof *image);
+  for (guint i = 0; i < G_N_ELEMENTS (formats); i++)
+    if (formats[i].gst == GST_VIDEO_FRAME_FORMAT (frame))
+      image->format = formats[i].mcvt;
+  image->width = GST_VIDEO_FRAME_WIDTH (frame);
+  image->height = GST_VIDEO_FRAME_HEIGHT (frame);
+  for (guint p = 0; p < GST_VIDEO_FRAME_N_PLANES (frame); p++) {
+    image->plane[p] = GST_VIDEO_FRAME_PLANE_DATA (frame, p);
+    image->stride[p] = GST_VIDEO_FRAME_PLANE_STRIDE (frame, p);
+  }
+}
+
+/* libmcvt run directly, its own verifier inside (mcvt_tracker_track): one
+ * box line per frame; *@verified counts the frames the network checked. */
+static GString *
+library_boxes (GPtrArray *frames, GstCaps *caps, const gdouble init[4], gdouble gate_g1,
+    guint *verified)
+{
+  GString *lines = g_string_new (NULL);
+  McvtParams params;
+  McvtError error = { 0 };
+  McvtTracker *t;
+  GstVideoInfo info;
+
+  mcvt_params_init (&params);
+  params.verify = MCVT_VERIFY_GATED;
+  if (!isnan (gate_g1))
+    params.gate_g1 = gate_g1;
+  t = mcvt_tracker_new (&params, &error);
+  fail_unless (t != NULL, "%s", error.message);
+  fail_unless (gst_video_info_from_caps (&info, caps));
+  *verified = 0;
+  for (guint i = 0; i < frames->len; i++) {
+    McvtBox box = { init[0], init[1], init[2], init[3] };
+    GstVideoFrame frame;
+    McvtImage image;
+    McvtResult r;
+    gchar *text;
+
+    fail_unless (gst_video_frame_map (&frame, &info, frames->pdata[i], GST_MAP_READ));
+    frame_image (&frame, &image);
+    if (i == 0) {
+      fail_unless (mcvt_tracker_init (t, &image, &box, &error) == MCVT_OK, "%s", error.message);
+      r.box = box;
+    } else {
+      fail_unless (mcvt_tracker_track (t, &image, &r, &error) == MCVT_OK, "%s", error.message);
+      *verified += r.verified;
+    }
+    text = tp_box_text (r.box.x, r.box.y, r.box.width, r.box.height);
+    g_string_append_printf (lines, "%s\n", text);
+    g_free (text);
+    gst_video_frame_unmap (&frame);
+  }
+  mcvt_tracker_free (t);
+  return lines;
+}
+
+/* @gate_g1: NAN for the library's gate. */
+static void
+check_sync_same_as_library (const gchar *sequence, guint n, const gchar *format,
+    gdouble gate_g1)
+{
+  gchar *txt = temp_path ("mcvt-test-sync.txt"), *jsonl = temp_path ("mcvt-test-sync.jsonl");
+  GstCaps *caps;
+  GPtrArray *frames = tp_decode (sequence, n, format, 0, 0, &caps);
+  gdouble gt[4];
+  gchar *init = gt_text (sequence, 1, gt), *gate, *desc, *boxes, *states;
+  GString *lib;
+  GstHarness *h;
+  guint verified, waits_expected;
+  guint64 waits, verdicts, verifications;
+  gint mode;
+
+  /* The init box as the element reads it: through its text. */
+  fail_unless_equals_int (sscanf (init, "%lf,%lf,%lf,%lf", &gt[0], &gt[1], &gt[2], &gt[3]), 4);
+  lib = library_boxes (frames, caps, gt, gate_g1, &verified);
+  fail_unless (verified > 0, "%s: no frame verified in %u: the test checks nothing", sequence, n);
+
+  /* mode=sync: the harness answers the latency query as live, so auto
+   * would be async. */
+  gate = isnan (gate_g1) ? g_strdup ("") : g_strdup_printf ("gate-g1=%g", gate_g1);
+  desc = g_strdup_printf ("mcvtbin name=bin mode=sync init-box=%s %s ! mcvtresults "
+      "location=%s json-location=%s", init, gate, txt, jsonl);
+  h = gst_harness_new_parse (desc);
+  gst_harness_set_src_caps (h, gst_caps_ref (caps));
+  for (guint i = 0; i < frames->len; i++) {
+    fail_unless_equals_int (gst_harness_push (h, gst_buffer_ref (frames->pdata[i])),
+        GST_FLOW_OK);
+    gst_buffer_unref (gst_harness_pull (h));
+  }
+  fail_unless (gst_harness_push_event (h, gst_event_new_eos ()));
+  g_object_get (child (h, "bin"), "waits", &waits, "verdicts", &verdicts, "verifications",
+      &verifications, "active-mode", &mode, NULL);
+  gst_harness_teardown (h);
+
+  boxes = read_file (txt);
+  states = read_file (jsonl);
+  fail_unless_equals_string (boxes, lib->str);
+  /* Every doubted frame waited for its verdict and got it. */
+  waits_expected = count_lines (states, "\"verified\":true");
+  fail_unless_equals_int (waits_expected, verified);
+  fail_unless_equals_uint64 (waits, verified);
+  fail_unless_equals_uint64 (verdicts, verified);
+  fail_unless_equals_uint64 (verifications, verified);
+  fail_unless_equals_int (mode, 1);
+  GST_INFO ("%s: %u frames, %u verified, same boxes", sequence, n, verified);
+
+  g_unlink (txt);
+  g_unlink (jsonl);
+  g_free (boxes);
+  g_free (states);
+  g_free (desc);
+  g_free (gate);
+  g_free (init);
+  g_string_free (lib, TRUE);
+  gst_caps_unref (caps);
+  g_ptr_array_unref (frames);
+  g_free (txt);
+  g_free (jsonl);
+}
+
+/* car14's gate first doubts frame 275 with the library's thresholds: g1
+ * raised to 0.5 dB (on both sides) makes it doubt frames from 67 on. */
+GST_START_TEST (test_sync_same_as_library_car14)
+{
+  check_sync_same_as_library ("data/UAV123_10fps/car14", 100, NULL, 0.5);  /* jpegdec's I420 */
+}
+GST_END_TEST;
+
+GST_START_TEST (test_sync_same_as_library_wakeboard7)
+{
+  /* The whole sequence, the library's gate: 14 frames verified. */
+  check_sync_same_as_library ("data/UAV123_10fps/wakeboard7", 67, "RGB", NAN);
+}
+GST_END_TEST;
+
+/* ------------------------------------------------ async: never blocks */
+
+typedef struct {
+  GMutex lock;
+  GThread *verify_thread, *update_thread;
+  gboolean verify_threads_differ, update_threads_differ;
+} Threads;
+
+static GstPadProbeReturn
+record_thread (GstPad *pad, GstPadProbeInfo *info, gpointer data)
+{
+  Threads *t = data;
+  gboolean is_verify = g_str_has_prefix (GST_OBJECT_NAME (GST_OBJECT_PARENT (pad)),
+      "mcvtverify");
+  GThread **slot = is_verify ? &t->verify_thread : &t->update_thread;
+  gboolean *differ = is_verify ? &t->verify_threads_differ : &t->update_threads_differ;
+
+  g_mutex_lock (&t->lock);
+  if (*slot && *slot != g_thread_self ())
+    *differ = TRUE;
+  *slot = g_thread_self ();
+  g_mutex_unlock (&t->lock);
+  return GST_PAD_PROBE_OK;
+}
+
+static GstElement *
+bin_child (GstElement *bin, const gchar *factory)
+{
+  GstIterator *it = gst_bin_iterate_elements (GST_BIN (bin));
+  GValue v = G_VALUE_INIT;
+  GstElement *found = NULL;
+
+  while (!found && gst_iterator_next (it, &v) == GST_ITERATOR_OK) {
+    GstElement *e = g_value_get_object (&v);
+    if (g_str_equal (GST_OBJECT_NAME (gst_element_get_factory (e)), factory))
+      found = e;
+    g_value_reset (&v);
+  }
+  g_value_unset (&v);
+  gst_iterator_free (it);
+  fail_unless (found != NULL, "no %s in the bin", factory);
+  return found;
+}
+
+static void
+probe (GstElement *e, Threads *t)
+{
+  GstPad *pad = gst_element_get_static_pad (e, "sink");
+  gst_pad_add_probe (pad, GST_PAD_PROBE_TYPE_BUFFER, record_thread, t, NULL);
+  gst_object_unref (pad);
+}
+
+/* Runs @desc (a pipeline with an mcvtbin named bin and an mcvtresults
+ * writing @txt) to EOS; returns the bin, with a reference. */
+static GstElement *
+run_to_eos (const gchar *desc, Threads *threads)
+{
+  GstElement *pipeline = gst_parse_launch (desc, NULL), *bin;
+  GstBus *bus = gst_element_get_bus (pipeline);
+  GstMessage *msg;
+
+  fail_unless (pipeline != NULL, "cannot build %s", desc);
+  bin = gst_bin_get_by_name (GST_BIN (pipeline), "bin");
+  if (threads) {
+    probe (bin_child (bin, "mcvtverify"), threads);
+    probe (bin_child (bin, "mcvtupdate"), threads);
+  }
+  fail_unless (gst_element_set_state (pipeline, GST_STATE_PLAYING) != GST_STATE_CHANGE_FAILURE);
+  msg = gst_bus_timed_pop_filtered (bus, GST_CLOCK_TIME_NONE, GST_MESSAGE_EOS | GST_MESSAGE_ERROR);
+  if (GST_MESSAGE_TYPE (msg) == GST_MESSAGE_ERROR) {
+    gchar *text = tp_message_text (msg);
+    fail ("%s", text);
+  }
+  gst_message_unref (msg);
+  gst_element_set_state (pipeline, GST_STATE_NULL);
+  gst_object_unref (bus);
+  gst_object_unref (pipeline);
+  return bin;
+}
+
+static guint
+file_lines (const gchar *path)
+{
+  gchar *text = read_file (path);
+  guint n = count_lines (text, "\n");
+  g_free (text);
+  return n;
+}
+
+/* A live camera-like source: the streaming thread never waits for the
+ * verifier (no wait counted), verdicts come from another thread, one
+ * verification at a time (mcvtverify checks that), and every frame has its
+ * result line. gate-g1=100 makes the gate doubt every frame. */
+GST_START_TEST (test_async_live_never_waits)
+{
+  gchar *txt = temp_path ("mcvt-test-live.txt");
+  gchar *desc = g_strdup_printf ("videotestsrc is-live=true pattern=ball num-buffers=90 ! "
+      "video/x-raw,format=I420,width=1280,height=720,framerate=30/1 ! mcvtbin name=bin "
+      "init-box=600,320,80,80 gate-g1=100 ! mcvtresults location=%s ! fakesink sync=false",
+      txt);
+  Threads threads = { 0 };
+  GstElement *bin;
+  guint64 waits, verdicts, verifications;
+  gint mode;
+
+  g_mutex_init (&threads.lock);
+  bin = run_to_eos (desc, &threads);
+  g_object_get (bin, "waits", &waits, "verdicts", &verdicts, "verifications", &verifications,
+      "active-mode", &mode, NULL);
+  GST_INFO ("live: %" G_GUINT64_FORMAT " verifications, %" G_GUINT64_FORMAT " verdicts applied",
+      verifications, verdicts);
+  fail_unless_equals_int (mode, 2);     /* auto, live: async */
+  fail_unless_equals_uint64 (waits, 0);
+  fail_unless (verifications > 0 && verdicts > 0);
+  fail_unless (verdicts <= verifications);
+  fail_unless (threads.verify_thread && threads.update_thread
+      && threads.verify_thread != threads.update_thread);
+  fail_unless_equals_int (file_lines (txt), 90);
+  gst_object_unref (bin);
+  g_unlink (txt);
+  g_free (txt);
+  g_free (desc);
+  g_mutex_clear (&threads.lock);
+}
+GST_END_TEST;
+
+/* Frames as fast as jpegdec decodes them, each doubted: at EOS a
+ * verification is in flight, and no result line is lost. */
+GST_START_TEST (test_eos_with_verification_in_flight)
+{
+  gchar *txt = temp_path ("mcvt-test-eos.txt"), *seq = tp_shared_path (TP_SEQUENCE);
+  gdouble gt[4];
+  gchar *init = gt_text (TP_SEQUENCE, 1, gt);
+  gchar *desc = g_strdup_printf ("multifilesrc location=%s/img/%%06d.jpg index=1 "
+      "stop-index=40 caps=image/jpeg,framerate=10/1 ! jpegdec ! mcvtbin name=bin mode=async "
+      "init-box=%s gate-g1=100 ! mcvtresults location=%s ! fakesink sync=false", seq, init, txt);
+  GstElement *bin = run_to_eos (desc, NULL);
+  guint64 waits, verifications;
+
+  g_object_get (bin, "waits", &waits, "verifications", &verifications, NULL);
+  fail_unless_equals_uint64 (waits, 0);
+  fail_unless (verifications > 0);
+  fail_unless_equals_int (file_lines (txt), 40);
+  gst_object_unref (bin);
+  g_unlink (txt);
+  g_free (txt);
+  g_free (desc);
+  g_free (init);
+  g_free (seq);
+}
+GST_END_TEST;
+
+/* ----------------------------------------------------------- the caps */
+
+GST_START_TEST (test_caps_six_formats)
+{
+  static const gchar *formats[] = { "I420", "NV12", "RGB", "BGR", "RGBx", "BGRx" };
+  static const gchar *elements[] = { "features", "cftrack", "fusion", "gate", "verify",
+    "update"
+  };
+
+  for (guint f = 0; f < G_N_ELEMENTS (formats); f++) {
+    GstCaps *caps;
+    GPtrArray *frames = tp_decode (TP_SEQUENCE, 3, formats[f], 0, 0, &caps);
+    gdouble gt[4];
+    gchar *init = gt_text (TP_SEQUENCE, 1, gt);
+    gchar *props = g_strdup_printf ("init-box=%s", init);
+    gchar *desc = g_strdup_printf (STAGES, props, "gate-g1=100");
+    GstHarness *h = gst_harness_new_parse (desc);
+
+    gst_harness_set_src_caps (h, gst_caps_ref (caps));
+    for (guint i = 0; i < frames->len; i++) {
+      GstBuffer *out;
+      GstMcvtMeta *m;
+      gdouble b[4];
+
+      fail_unless_equals_int (gst_harness_push (h, gst_buffer_ref (frames->pdata[i])),
+          GST_FLOW_OK);
+      out = gst_harness_pull (h);
+      m = gst_buffer_get_mcvt_meta (out);
+      fail_unless (m != NULL, "%s frame %u: no GstMcvtMeta", formats[f], i);
+      fail_unless (gst_buffer_get_video_region_of_interest_meta (out) != NULL);
+      fail_unless_equals_int (m->verified, i > 0);  /* the gate doubts every frame */
+      tp_groundtruth (TP_SEQUENCE, i + 1, gt);
+      b[0] = m->box.x, b[1] = m->box.y, b[2] = m->box.width, b[3] = m->box.height;
+      fail_unless (tp_iou (b, gt) > 0.7, "%s frame %u: IoU %g", formats[f], i, tp_iou (b, gt));
+      gst_buffer_unref (out);
+    }
+    for (guint e = 0; e < G_N_ELEMENTS (elements); e++) {
+      GstPad *pad = gst_element_get_static_pad (child (h, elements[e]), "sink");
+      GstCaps *current = gst_pad_get_current_caps (pad);
+
+      fail_unless (current != NULL, "%s: no caps", elements[e]);
+      fail_unless_equals_string (gst_structure_get_string (gst_caps_get_structure (current, 0),
+              "format"), formats[f]);
+      gst_caps_unref (current);
+      gst_object_unref (pad);
+    }
+    gst_harness_teardown (h);
+    g_free (desc);
+    g_free (props);
+    g_free (init);
+    gst_caps_unref (caps);
+    g_ptr_array_unref (frames);
+  }
+}
+GST_END_TEST;
+
+/* --------------------------------------------------- the gate's thresholds */
+
+/* mcvtgate's thresholds reach the tracker mcvtfeatures makes: a higher g1
+ * fails the gate on frames the default passes. */
+static guint
+gate_failures (GPtrArray *frames, GstCaps *caps, const gchar *init, const gchar *gate)
+{
+  gchar *props = g_strdup_printf ("init-box=%s", init);
+  gchar *desc = g_strdup_printf (STAGES, props, gate);
+  GstHarness *h = gst_harness_new_parse (desc);
+  guint failed = 0;
+
+  gst_harness_set_src_caps (h, gst_caps_ref (caps));
+  for (guint i = 0; i < frames->len; i++) {
+    GstBuffer *out;
+
+    fail_unless_equals_int (gst_harness_push (h, gst_buffer_ref (frames->pdata[i])),
+        GST_FLOW_OK);
+    out = gst_harness_pull (h);
+    failed += !gst_buffer_get_mcvt_meta (out)->gate_passed;
+    gst_buffer_unref (out);
+  }
+  gst_harness_teardown (h);
+  g_free (desc);
+  g_free (props);
+  return failed;
+}
+
+GST_START_TEST (test_gate_thresholds_reach_the_tracker)
+{
+  GstCaps *caps;
+  GPtrArray *frames = tp_decode (TP_SEQUENCE, 30, NULL, 0, 0, &caps);
+  gdouble gt[4];
+  gchar *init = gt_text (TP_SEQUENCE, 1, gt);
+  guint by_default = gate_failures (frames, caps, init, "");
+  guint raised = gate_failures (frames, caps, init, "gate-g1=-1");
+
+  fail_unless (raised > by_default, "g1=-1: %u failures, default: %u", raised, by_default);
+  g_free (init);
+  gst_caps_unref (caps);
+  g_ptr_array_unref (frames);
+}
+GST_END_TEST;
+
+/* ----------------------------------------------------------- re-init */
+
+GST_START_TEST (test_reinit_through_bin)
+{
+  static const gdouble new_box[4] = { 100, 500, 150, 100 };
+  GstCaps *caps;
+  GPtrArray *frames = tp_decode (TP_SEQUENCE, 7, NULL, 0, 0, &caps);
+  gdouble gt[4], b[4];
+  gchar *init = gt_text (TP_SEQUENCE, 1, gt);
+  gchar *desc = g_strdup_printf ("mcvtbin name=bin mode=sync init-box=%s track-id=5", init);
+  gchar *text = tp_box_text (new_box[0], new_box[1], new_box[2], new_box[3]);
+  GstHarness *h = gst_harness_new_parse (desc);
+  GstBuffer *out;
+  GstMcvtMeta *m;
+
+  gst_harness_set_src_caps (h, gst_caps_ref (caps));
+  for (guint i = 0; i < 7; i++) {
+    if (i == 5)
+      g_object_set (child (h, "bin"), "init-box", text, NULL);
+    fail_unless_equals_int (gst_harness_push (h, gst_buffer_ref (frames->pdata[i])),
+        GST_FLOW_OK);
+    out = gst_harness_pull (h);
+    m = gst_buffer_get_mcvt_meta (out);
+    fail_unless (m != NULL);
+    fail_unless_equals_int (m->track_id, 5);
+    fail_unless_equals_int (m->initialised, i == 0 || i == 5);
+    b[0] = m->box.x, b[1] = m->box.y, b[2] = m->box.width, b[3] = m->box.height;
+    if (i == 5)
+      fail_unless (memcmp (b, new_box, sizeof b) == 0, "frame 5 does not start on the new box");
+    if (i == 6)
+      fail_unless (tp_iou (b, new_box) > 0.7, "frame 6: IoU %g with the new box",
+          tp_iou (b, new_box));
+    gst_buffer_unref (out);
+  }
+  gst_harness_teardown (h);
+  g_free (text);
+  g_free (desc);
+  g_free (init);
+  gst_caps_unref (caps);
+  g_ptr_array_unref (frames);
+}
+GST_END_TEST;
+
+/* ------------------------------------------------------ missing files */
+
+static void
+check_start_fails (const gchar *properties, const gchar *path)
+{
+  gchar *desc = g_strdup_printf ("videotestsrc num-buffers=3 ! mcvtbin init-box=10,10,20,20 "
+      "%s ! fakesink", properties);
+  GstElement *pipeline = gst_parse_launch (desc, NULL);
+  GstBus *bus = gst_element_get_bus (pipeline);
+  GstMessage *msg;
+  gchar *text;
+
+  fail_unless_equals_int (gst_element_set_state (pipeline, GST_STATE_PLAYING),
+      GST_STATE_CHANGE_FAILURE);
+  msg = gst_bus_pop_filtered (bus, GST_MESSAGE_ERROR);
+  fail_unless (msg != NULL, "no error message");
+  text = tp_message_text (msg);
+  fail_unless (strstr (text, path) != NULL, "the error does not name %s: %s", path, text);
+  g_free (text);
+  gst_message_unref (msg);
+  gst_element_set_state (pipeline, GST_STATE_NULL);
+  gst_object_unref (bus);
+  gst_object_unref (pipeline);
+  g_free (desc);
+}
+
+GST_START_TEST (test_missing_backbone)
+{
+  check_start_fails ("backbone-location=/nonexistent/backbone.onnx", "/nonexistent/backbone.onnx");
+}
+GST_END_TEST;
+
+GST_START_TEST (test_missing_head)
+{
+  check_start_fails ("head-location=/nonexistent/head.onnx", "/nonexistent/head.onnx");
+}
+GST_END_TEST;
+
+GST_START_TEST (test_missing_colornames)
+{
+  check_start_fails ("colornames-location=/nonexistent/w2crs.f32", "/nonexistent/w2crs.f32");
+}
+GST_END_TEST;
+
+static Suite *
+mcvtstages_suite (void)
+{
+  Suite *s = suite_create ("mcvtstages");
+  TCase *tc = tcase_create ("general");
+
+  tcase_set_timeout (tc, 120);
+  suite_add_tcase (s, tc);
+  tcase_add_test (tc, test_sync_same_as_library_car14);
+  tcase_add_test (tc, test_sync_same_as_library_wakeboard7);
+  tcase_add_test (tc, test_async_live_never_waits);
+  tcase_add_test (tc, test_eos_with_verification_in_flight);
+  tcase_add_test (tc, test_caps_six_formats);
+  tcase_add_test (tc, test_gate_thresholds_reach_the_tracker);
+  tcase_add_test (tc, test_reinit_through_bin);
+  tcase_add_test (tc, test_missing_backbone);
+  tcase_add_test (tc, test_missing_head);
+  tcase_add_test (tc, test_missing_colornames);
+  return s;
+}
+
+GST_CHECK_MAIN (mcvtstages);
