@@ -9,7 +9,8 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-for element in mcvttrack mcvtoverlay mcvtresults; do
+for element in mcvttrack mcvtoverlay mcvtresults mcvtfeatures mcvtcftrack mcvtfusion mcvtgate \
+    mcvtverify mcvtupdate mcvtbin; do
   page=$(gst-inspect-1.0 "$element") || fail "gst-inspect-1.0 $element"
   klass=$(sed -n 's/^  Klass *//p' <<< "$page")
   description=$(sed -n 's/^  Description *//p' <<< "$page" | head -n 1)  # the element's, not the plugin's
@@ -28,6 +29,10 @@ done
 [ "$(wc -l < "$tmp/ball.txt")" -eq 60 ] || fail "ball.txt has $(wc -l < "$tmp/ball.txt") lines, not 60"
 [ "$(wc -l < "$tmp/ball.jsonl")" -eq 60 ] || fail "ball.jsonl does not have 60 lines"
 [ "$(head -n 1 "$tmp/ball.txt")" = "135,95,50,50" ] || fail "ball.txt does not start with the init box"
+[ "$(wc -l < "$tmp/ball-bin.txt")" -eq 60 ] || fail "ball-bin.txt does not have 60 lines"
+# The staged tracker in sync mode gives mcvttrack's boxes where no frame is
+# verified: the ball's gate passes on all 60 frames at these thresholds.
+cmp -s "$tmp/ball.txt" "$tmp/ball-bin.txt" || fail "mcvtbin's boxes differ from mcvttrack's"
 pngs=("$tmp"/ball-*.png)
 [ ${#pngs[@]} -eq 60 ] || fail "${#pngs[@]} PNG frames, not 60"
 echo "ok"
