@@ -81,7 +81,7 @@ frame_image (GstVideoFrame *frame, McvtImage *image)
  * box line per frame; *@verified counts the frames the network checked. */
 static GString *
 library_boxes (GPtrArray *frames, GstCaps *caps, const gdouble init[4], gdouble gate_g1,
-    guint *verified)
+    guint *verified, guint *corrected)
 {
   GString *lines = g_string_new (NULL);
   McvtParams params;
@@ -96,7 +96,7 @@ library_boxes (GPtrArray *frames, GstCaps *caps, const gdouble init[4], gdouble 
   t = mcvt_tracker_new (&params, &error);
   fail_unless (t != NULL, "%s", error.message);
   fail_unless (gst_video_info_from_caps (&info, caps));
-  *verified = 0;
+  *verified = *corrected = 0;
   for (guint i = 0; i < frames->len; i++) {
     McvtBox box = { init[0], init[1], init[2], init[3] };
     GstVideoFrame frame;
@@ -112,6 +112,7 @@ library_boxes (GPtrArray *frames, GstCaps *caps, const gdouble init[4], gdouble 
     } else {
       fail_unless (mcvt_tracker_track (t, &image, &r, &error) == MCVT_OK, "%s", error.message);
       *verified += r.verified;
+      *corrected += r.corrected;
     }
     text = tp_box_text (r.box.x, r.box.y, r.box.width, r.box.height);
     g_string_append_printf (lines, "%s\n", text);
@@ -134,13 +135,13 @@ check_sync_same_as_library (const gchar *sequence, guint n, const gchar *format,
   gchar *init = gt_text (sequence, 1, gt), *gate, *desc, *boxes, *states;
   GString *lib;
   GstHarness *h;
-  guint verified, waits_expected;
+  guint verified, corrected, waits_expected;
   guint64 waits, verdicts, verifications;
   gint mode;
 
   /* The init box as the element reads it: through its text. */
   fail_unless_equals_int (sscanf (init, "%lf,%lf,%lf,%lf", &gt[0], &gt[1], &gt[2], &gt[3]), 4);
-  lib = library_boxes (frames, caps, gt, gate_g1, &verified);
+  lib = library_boxes (frames, caps, gt, gate_g1, &verified, &corrected);
   fail_unless (verified > 0, "%s: no frame verified in %u: the test checks nothing", sequence, n);
 
   /* mode=sync: the harness answers the latency query as live, so auto
@@ -166,11 +167,13 @@ check_sync_same_as_library (const gchar *sequence, guint n, const gchar *format,
   /* Every doubted frame waited for its verdict and got it. */
   waits_expected = count_lines (states, "\"verified\":true");
   fail_unless_equals_int (waits_expected, verified);
+  fail_unless_equals_int (count_lines (states, "\"corrected\":true"), corrected);
   fail_unless_equals_uint64 (waits, verified);
   fail_unless_equals_uint64 (verdicts, verified);
   fail_unless_equals_uint64 (verifications, verified);
   fail_unless_equals_int (mode, 1);
-  GST_INFO ("%s: %u frames, %u verified, same boxes", sequence, n, verified);
+  GST_INFO ("%s: %u frames, %u verified, %u corrected, same boxes", sequence, n, verified,
+      corrected);
 
   g_unlink (txt);
   g_unlink (jsonl);
@@ -196,7 +199,7 @@ GST_END_TEST;
 
 GST_START_TEST (test_sync_same_as_library_wakeboard7)
 {
-  /* The whole sequence, the library's gate: 14 frames verified. */
+  /* The whole sequence, the library's gate: frames verified and corrected. */
   check_sync_same_as_library ("data/UAV123_10fps/wakeboard7", 67, "RGB", NAN);
 }
 GST_END_TEST;
