@@ -19,13 +19,22 @@ install_headers('gstmcvtmeta.h', subdir : 'mcvt')
 
 gstmcvt_sources = files(
   'gstmcvt.c',
+  'gstmcvtbin.c',
+  'gstmcvtcftrack.c',
+  'gstmcvtfeatures.c',
+  'gstmcvtfusion.c',
+  'gstmcvtgate.c',
   'gstmcvtoverlay.c',
   'gstmcvtresults.c',
   'gstmcvttrack.c',
+  'gstmcvtupdate.c',
+  'gstmcvtverify.c',
+  'mcvtcontext.c',
   'mcvtdraw.c',
   'mcvtfont.c',
   'mcvtbox.c',
   'mcvtimage.c',
+  'mcvtinit.c',
   'mcvtresultsline.c',
   'mcvtstate.c',
 )
