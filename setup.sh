@@ -8,7 +8,7 @@
 #                the files pinned in assets.sha256 and check their sha256
 #   3. build     meson setup build (only when not configured), ninja -C build
 #   4. main job  track a default sequence through the GStreamer pipeline
-#                (pipelines/track-sequence.sh: jpegdec ! mcvttrack ! mcvtresults
+#                (pipelines/track-sequence.sh: jpegdec ! mcvtbin ! mcvtresults
 #                ! mcvtoverlay), draw its boxes and the ground truth onto the
 #                frames and a contact sheet (mcvt-annotate) and
 #                print where all went

@@ -2,11 +2,13 @@
 """The pipeline throughput benchmark.
 
 Every 1280x720 sequence under DATA (default ../shared/data) goes through
-pipelines/track-sequence.sh with each tracker: mcvt (jpegdec ! mcvttrack),
-cvtracker-csrt (gst-plugins-bad's cvtracker algorithm=CSRT) and none
-(decoding only). Prints the wall time of each and the ratios the project's
-bars are written in: mcvt's frames per second against CSRT's, and mcvt's
-time against decoding alone. The three run one after the other on each
+pipelines/track-sequence.sh with each tracker: mcvt (jpegdec ! mcvtbin
+mode=sync, the whole MCVT with its verifier branch, the library's boxes),
+mcvt-cf (jpegdec ! mcvttrack, the correlation filters), cvtracker-csrt
+(gst-plugins-bad's cvtracker algorithm=CSRT) and none (decoding only).
+Prints the wall time of each and the ratios the project's bars are written
+in: mcvt's frames per second against CSRT's, and mcvt's time against
+decoding alone. The four run one after the other on each
 sequence, so a slow spell of the machine hits all three alike; still, run it
 on a quiet machine.
 
@@ -20,7 +22,7 @@ import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-TRACKERS = ["mcvt", "cvtracker-csrt", "none"]
+TRACKERS = ["mcvt", "mcvt-cf", "cvtracker-csrt", "none"]
 
 
 def jpeg_size(path):
@@ -61,8 +63,9 @@ def main():
             row = f"{os.path.basename(seq):14s} {n:7d}"
             for t in TRACKERS:
                 t0 = time.monotonic()
-                subprocess.run([os.path.join(HERE, "track-sequence.sh"), "--tracker", t, seq,
-                                os.path.join(out, t)], check=True, stdout=subprocess.DEVNULL)
+                mode = ["--mode", "sync"] if t == "mcvt" else []
+                subprocess.run([os.path.join(HERE, "track-sequence.sh"), "--tracker", t] + mode
+                               + [seq, os.path.join(out, t)], check=True, stdout=subprocess.DEVNULL)
                 s = time.monotonic() - t0
                 total[t] += s
                 row += f" {s:16.2f}"
@@ -74,6 +77,8 @@ def main():
         print(f"{t:16s} {frames / total[t]:6.1f} fps (JPEG decoding and pipeline start-up included)")
     print(f"mcvt / cvtracker-csrt fps: {total['cvtracker-csrt'] / total['mcvt']:.2f} (bar: at least 2)")
     print(f"mcvt / none time:          {total['mcvt'] / total['none']:.2f} (bar: at most 2)")
+    print(f"mcvt-cf / cvtracker-csrt fps: {total['cvtracker-csrt'] / total['mcvt-cf']:.2f}, "
+          f"mcvt-cf / none time: {total['mcvt-cf'] / total['none']:.2f}")
 
 
 if __name__ == "__main__":

@@ -2,14 +2,18 @@
 # Runs one sequence in the OTB layout through a GStreamer pipeline and
 # writes the tracker's boxes as an OTB results file.
 #
-#   pipelines/track-sequence.sh [--tracker mcvt|cvtracker-csrt|none] [--overlay FILE] SEQ_DIR OUT_DIR
+#   pipelines/track-sequence.sh [--tracker mcvt|mcvt-cf|cvtracker-csrt|none] [--mode auto|sync|async] [--overlay FILE] SEQ_DIR OUT_DIR
 #
 # SEQ_DIR holds img/ (JPEG frames numbered from any start, with any number
 # of digits and an optional prefix: 0001.jpg, 000001.jpg, img00001.jpg)
 # and groundtruth_rect.txt; its first line is the initial box.
 #
-# --tracker mcvt (default): jpegdec ! mcvttrack; the frames stay in
-#   jpegdec's format.
+# --tracker mcvt (default): jpegdec ! mcvtbin, the whole MCVT stage by stage
+#   with the Siamese verifier on its own branch and thread; --mode picks how
+#   the model update takes its verdicts (auto, the default: sync for these
+#   files, which are not a live source; sync gives the library's boxes byte
+#   for byte; async never waits). The frames stay in jpegdec's format.
+# --tracker mcvt-cf: jpegdec ! mcvttrack, the correlation filters only.
 # --tracker cvtracker-csrt: gst-plugins-bad's cvtracker algorithm=CSRT, which
 #   reads RGB only (videoconvert) and gives its boxes as region-of-interest
 #   meta; mcvtresults writes those.
@@ -28,11 +32,14 @@ die() { echo "track-sequence.sh: $*" >&2; exit 1; }
 usage() { sed -n '4p' "$0" | sed 's/^#   /usage: /'; }
 
 tracker=mcvt
+mode=auto
 overlay=
 while [ $# -gt 0 ]; do
   case "$1" in
     --tracker) [ $# -ge 2 ] || die "--tracker needs a value"; tracker=$2; shift 2 ;;
     --tracker=*) tracker=${1#*=}; shift ;;
+    --mode) [ $# -ge 2 ] || die "--mode needs a value"; mode=$2; shift 2 ;;
+    --mode=*) mode=${1#*=}; shift ;;
     --overlay) [ $# -ge 2 ] || die "--overlay needs a file"; overlay=$2; shift 2 ;;
     --overlay=*) overlay=${1#*=}; shift ;;
     -h|--help) usage; exit 0 ;;
@@ -44,7 +51,9 @@ done
 [ $# -eq 2 ] || { usage >&2; exit 2; }
 seq=${1%/}
 out=$2
-case "$tracker" in mcvt|cvtracker-csrt|none) ;; *) die "unknown tracker '$tracker' (mcvt, cvtracker-csrt or none)" ;; esac
+case "$tracker" in mcvt|mcvt-cf|cvtracker-csrt|none) ;; *) die "unknown tracker '$tracker' (mcvt, mcvt-cf, cvtracker-csrt or none)" ;; esac
+case "$mode" in auto|sync|async) ;; *) die "unknown mode '$mode' (auto, sync or async)" ;; esac
+[ "$mode" = auto ] || [ "$tracker" = mcvt ] || die "--mode is for --tracker mcvt (the verifier's branch)"
 
 # ------------------------------------------------------------ the sequence
 [ -d "$seq" ] || die "$seq: no such folder"
@@ -90,6 +99,8 @@ pipeline=(multifilesrc "location=$seq/img/$prefix%0${#digits}d.jpg" "index=$star
 round() { printf '%.0f' "$1"; }
 case "$tracker" in
   mcvt)
+    pipeline+=(! mcvtbin "init-box=$init_box" "mode=$mode") ;;
+  mcvt-cf)
     pipeline+=(! mcvttrack "init-box=$init_box") ;;
   cvtracker-csrt)
     gst-inspect-1.0 cvtracker >/dev/null 2>&1 \

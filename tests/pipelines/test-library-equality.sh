@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# The pipeline gives the library's boxes: every sequence under DATA through
-# pipelines/track-sequence.sh (multifilesrc ! jpegdec ! mcvttrack !
-# mcvtresults) against mcvt-bench --pixels i420 (the same decoded planes
-# through mcvt_tracker_track), result files compared byte for byte.
+# The pipelines give the library's boxes: every sequence under DATA through
+# pipelines/track-sequence.sh against mcvt-bench --pixels i420 (the planes
+# jpegdec gives, through mcvt_tracker_track on one thread), result files
+# compared byte for byte:
+#   --tracker mcvt --mode sync (jpegdec ! mcvtbin: the stage elements, the
+#     verifier on its tee branch)         against mcvt-bench's mcvt
+#   --tracker mcvt-cf (jpegdec ! mcvttrack) against mcvt-bench's mcvt-cf
 #
 #   test-library-equality.sh MCVT_BENCH TRACK_SEQUENCE_SH DATA
 set -euo pipefail
@@ -12,21 +15,33 @@ bench=$1 script=$2 data=$3
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 
-"$bench" --pixels i420 --trackers mcvt-cf --results "$out/bench" "$data" > "$out/bench.log"
+"$bench" --pixels i420 --trackers mcvt,mcvt-cf --json "$out/bench.json" --results "$out/bench" \
+  "$data" > "$out/bench.log"
 n=0
 while IFS= read -r img; do
   seq=$(dirname "$img")
   name=$(basename "$seq")
-  expected=$out/bench/mcvt-cf/$name.txt
-  [ -f "$expected" ] || { echo "mcvt-bench wrote no $expected"; exit 1; }
-  "$script" --tracker mcvt "$seq" "$out/pipeline/$name" > /dev/null
-  if ! cmp -s "$expected" "$out/pipeline/$name/results.txt"; then
-    echo "FAIL $name: the pipeline's boxes differ from the library's:"
-    diff "$expected" "$out/pipeline/$name/results.txt" | head -6
-    exit 1
-  fi
-  echo "$name: $(wc -l < "$expected") boxes, identical"
+  for tracker in mcvt mcvt-cf; do
+    expected=$out/bench/$tracker/$name.txt
+    [ -f "$expected" ] || { echo "mcvt-bench wrote no $expected"; exit 1; }
+    args=(--tracker "$tracker")
+    [ "$tracker" = mcvt ] && args+=(--mode sync)
+    "$script" "${args[@]}" "$seq" "$out/pipeline/$tracker/$name" > /dev/null
+    if ! cmp -s "$expected" "$out/pipeline/$tracker/$name/results.txt"; then
+      echo "FAIL $name, $tracker: the pipeline's boxes differ from the library's:"
+      diff "$expected" "$out/pipeline/$tracker/$name/results.txt" | head -6
+      exit 1
+    fi
+  done
+  verified=$(grep -c '"verified": *true' "$out/pipeline/mcvt/$name/results.jsonl" || true)
+  echo "$name: $(wc -l < "$expected") boxes, identical for mcvt ($verified frames verified) and mcvt-cf"
   n=$((n + 1))
 done < <(find "$data" -type d -name img | sort)
 [ "$n" -gt 0 ] || { echo "no sequence found under $data"; exit 1; }
-echo "$n sequences: the pipeline's boxes are the library's, byte for byte"
+python3 - "$out/bench.json" <<'PY'
+import json, sys
+o = json.load(open(sys.argv[1]))["trackers"]["mcvt"]["overall"]
+print(f"mcvt-bench's mcvt verified {o['verified']} and corrected {o['corrected']} of {o['frames']} frames")
+assert o["verified"] > 0, "no frame was verified: the comparison would not test the verifier's branch"
+PY
+echo "$n sequences: the pipelines' boxes are the library's, byte for byte"
