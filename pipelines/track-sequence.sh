@@ -80,13 +80,8 @@ done
 init_box="${box[0]},${box[1]},${box[2]},${box[3]}"
 
 # -------------------------------------------------------------- the plugin
-here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-build=${MCVT_BUILD_DIR:-$here/../build}
-if [ -f "$build/plugins/libgstmcvt.so" ]; then
-  export GST_PLUGIN_PATH="$(cd "$build/plugins" && pwd)${GST_PLUGIN_PATH:+:$GST_PLUGIN_PATH}"
-fi
-gst-inspect-1.0 mcvtresults >/dev/null 2>&1 \
-  || die "the mcvt GStreamer plugin is not found: build it (ninja -C build) or install it"
+. "$(dirname "${BASH_SOURCE[0]}")/find-plugin.sh"
+mcvt_find_plugin
 
 # ------------------------------------------------------------ the pipeline
 mkdir -p "$out"

@@ -5,3 +5,6 @@ test('library-equality', find_program('bash'),
       / 'pipelines' / 'track-sequence.sh', shared_dir / 'data'],
   suite : 'pipelines', env : track_sequence_env, depends : [gstmcvt, mcvt_bench],
   timeout : 600)
+test('live-scripts', find_program('bash'),
+  args : [files('test-live-scripts.sh'), meson.project_source_root() / 'pipelines'],
+  suite : 'pipelines', env : track_sequence_env, depends : gstmcvt, timeout : 300)
