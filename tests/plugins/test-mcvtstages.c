@@ -499,6 +499,54 @@ GST_START_TEST (test_reinit_through_bin)
 }
 GST_END_TEST;
 
+/* A change of frame size mid-stream restarts the track through the stages
+ * on its last box scaled to the new size, and the stages go on tracking. */
+GST_START_TEST (test_resolution_change_through_bin)
+{
+  GstCaps *caps, *small_caps;
+  GPtrArray *frames = tp_decode (TP_SEQUENCE, 6, NULL, 0, 0, &caps);
+  GPtrArray *small = tp_decode (TP_SEQUENCE, 6, NULL, 640, 360, &small_caps);
+  gdouble gt[4], b[4], last[4] = { 0 };
+  gchar *init = gt_text (TP_SEQUENCE, 1, gt);
+  gchar *desc = g_strdup_printf ("mcvtbin mode=sync init-box=%s", init);
+  GstHarness *h = gst_harness_new_parse (desc);
+  GstBuffer *out;
+  GstMcvtMeta *m;
+
+  gst_harness_set_src_caps (h, gst_caps_ref (caps));
+  for (guint i = 0; i < 6; i++) {
+    if (i == 3)
+      gst_harness_set_src_caps (h, gst_caps_ref (small_caps));
+    fail_unless_equals_int (gst_harness_push (h,
+            gst_buffer_ref ((i < 3 ? frames : small)->pdata[i])), GST_FLOW_OK);
+    out = gst_harness_pull (h);
+    m = gst_buffer_get_mcvt_meta (out);
+    fail_unless (m != NULL, "frame %u has no meta", i);
+    b[0] = m->box.x, b[1] = m->box.y, b[2] = m->box.width, b[3] = m->box.height;
+    fail_unless_equals_int (m->initialised, i == 0 || i == 3);
+    if (i == 3)
+      for (int k = 0; k < 4; k++)
+        fail_unless (fabs (b[k] - last[k] / 2) < 1e-9, "box not scaled: %g vs %g", b[k],
+            last[k] / 2);
+    if (i > 3) {
+      tp_groundtruth (TP_SEQUENCE, i + 1, gt);
+      for (int k = 0; k < 4; k++)
+        gt[k] /= 2;
+      fail_unless (tp_iou (b, gt) > 0.6, "frame %u at 640x360: IoU %g", i, tp_iou (b, gt));
+    }
+    memcpy (last, b, sizeof last);
+    gst_buffer_unref (out);
+  }
+  gst_harness_teardown (h);
+  g_free (desc);
+  g_free (init);
+  gst_caps_unref (caps);
+  gst_caps_unref (small_caps);
+  g_ptr_array_unref (frames);
+  g_ptr_array_unref (small);
+}
+GST_END_TEST;
+
 /* ------------------------------------------------------ missing files */
 
 static void
@@ -558,6 +606,7 @@ mcvtstages_suite (void)
   tcase_add_test (tc, test_caps_six_formats);
   tcase_add_test (tc, test_gate_thresholds_reach_the_tracker);
   tcase_add_test (tc, test_reinit_through_bin);
+  tcase_add_test (tc, test_resolution_change_through_bin);
   tcase_add_test (tc, test_missing_backbone);
   tcase_add_test (tc, test_missing_head);
   tcase_add_test (tc, test_missing_colornames);
