@@ -3,7 +3,8 @@
  * The public C API of libmcvt. One tracker object follows one target: create it
  * with a parameter struct, init it on the first frame and box, then call
  * mcvt_tracker_track() once per frame. Everything runs on the calling thread,
- * allocates only when the target size is set (init), and is deterministic.
+ * allocates only when the target size is set (init; the Siamese network, when
+ * on, allocates inside OpenCV as it runs), and is deterministic.
  *
  * Errors are returned as an McvtStatus; when an McvtError pointer is given it
  * receives the code and a message. The library never prints.
@@ -137,7 +138,7 @@ typedef struct {
   int cell_size;               /* pixels per feature cell; 4 */
   int hog_compressed_dims;     /* PCA dims of fHOG (31 -> 18) */
   int cn_compressed_dims;      /* PCA dims of Color Names (10 -> 2) */
-  double max_patch_area;       /* the search patch is sampled down to at most this many pixels */
+  double max_patch_area;       /* the search patch is sampled down to about this many pixels (its sides are then rounded up to FFT-friendly sizes of at least 8 cells) */
 
   /* fDSST scale filter */
   int n_scales;                /* 17 */
@@ -205,7 +206,7 @@ typedef struct {
   int corrected;                 /* verification failed and a correction replaced the prediction */
   double verify_score;           /* the prediction's score (NAN when not verified) */
   double correct_score;          /* the best correction's score (NAN when verification passed or did not run) */
-  McvtBox correction;            /* that best correction (the corrected box when corrected) */
+  McvtBox correction;            /* that best correction; when corrected, box takes its centre (the size is the scale filter's) */
   double dnn_ms;                 /* time spent in the network this frame */
 } McvtResult;
 
@@ -213,16 +214,18 @@ typedef struct {
 
 typedef struct _McvtTracker McvtTracker;
 
-/* Creates a tracker. Reads the Colour-Names table when the CN cue is enabled;
- * a missing or truncated table is an error naming the path. Returns NULL on
- * error. The parameters are copied. */
+/* Creates a tracker. Reads the Colour-Names table when the CN cue is enabled,
+ * and loads the Siamese networks when verify is not OFF and the verifier is
+ * not external; a missing or wrong file is an error naming its path. Returns
+ * NULL on error. The parameters are copied. */
 McvtTracker *mcvt_tracker_new (const McvtParams *params, McvtError *error);
 
 /* Frees the tracker; NULL is allowed. */
 void mcvt_tracker_free (McvtTracker *tracker);
 
 /* Starts (or restarts) the track on @box of @image. The box must overlap the
- * frame and have a size of at least 1 x 1 pixel. */
+ * frame, have a size of at least 1 x 1 pixel and be no larger than the
+ * image, which must be at least 8 x 8 pixels. */
 McvtStatus mcvt_tracker_init (McvtTracker *tracker, const McvtImage *image,
     const McvtBox *box, McvtError *error);
 

@@ -37,7 +37,7 @@ mcvt_params_init (McvtParams *p)
   p->fusion = MCVT_FUSION_RANGE_SOFTMAX;
   p->islr_form = MCVT_ISLR_2D;
   /* The reference's 0.8 / 0.5 / -2.5 dB were made for its row-column ISLR;
-   * on the 2-D form they fail 88 % of the frames. These fail 7 % on the 12
+   * on the 2-D form they fail 88 % of the frames. These fail 5 % on the 12
    * sequences of ../shared/data, the onset of half of the tracking failures
    * among them (docs/siamese.md, "Calibration"). */
   p->gate_g1 = -7.0;

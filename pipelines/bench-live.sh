@@ -12,6 +12,7 @@ set -euo pipefail
 die() { echo "bench-live.sh: $*" >&2; exit 1; }
 . "$(dirname "${BASH_SOURCE[0]}")/find-plugin.sh"
 mcvt_find_plugin
+case "${1:-}" in -h|--help) sed -n '10p' "$0" | sed 's/^#   /usage: /'; exit 0 ;; esac
 frames=${1:-300}
 [[ $frames =~ ^[1-9][0-9]*$ ]] || die "FRAMES '$frames' is not a positive number"
 log=$(mktemp)

@@ -9,7 +9,7 @@ mcvt-cf (jpegdec ! mcvttrack, the correlation filters), cvtracker-csrt
 Prints the wall time of each and the ratios the project's bars are written
 in: mcvt's frames per second against CSRT's, and mcvt's time against
 decoding alone. The four run one after the other on each
-sequence, so a slow spell of the machine hits all three alike; still, run it
+sequence, so a slow spell of the machine hits all four alike; still, run it
 on a quiet machine.
 
 usage: bench-pipelines.py [DATA]
@@ -51,6 +51,9 @@ def sequences(data):
 
 
 def main():
+    if len(sys.argv) > 2 or (len(sys.argv) == 2 and sys.argv[1] in ("-h", "--help")):
+        print(__doc__.strip())
+        sys.exit(0 if len(sys.argv) == 2 else 2)
     data = sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "..", "..", "shared", "data")
     if not os.path.isdir(data):
         sys.exit(f"bench-pipelines.py: no {data}")

@@ -25,7 +25,7 @@
 set -euo pipefail
 
 die() { echo "track-camera.sh: $*" >&2; exit 1; }
-usage() { sed -n '5,7p' "$0" | sed 's/^#   /usage: /; s/^#//'; }
+usage() { sed -n '5,7p' "$0" | sed '1s/^#   /usage: /; 2,$s/^#/ /'; }
 
 source_desc="v4l2src device=/dev/video0"
 caps=video/x-raw,width=1280,height=720,framerate=30/1

@@ -29,7 +29,7 @@
 set -euo pipefail
 
 die() { echo "track-sequence.sh: $*" >&2; exit 1; }
-usage() { sed -n '4p' "$0" | sed 's/^#   /usage: /'; }
+usage() { sed -n '5p' "$0" | sed 's/^#   /usage: /'; }
 
 tracker=mcvt
 mode=auto

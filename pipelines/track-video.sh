@@ -13,7 +13,7 @@
 set -euo pipefail
 
 die() { echo "track-video.sh: $*" >&2; exit 1; }
-usage() { sed -n '6,7p' "$0" | sed 's/^#   /usage: /; s/^#//'; }
+usage() { sed -n '6,7p' "$0" | sed '1s/^#   /usage: /; 2,$s/^#/ /'; }
 
 mode=auto sink=none init_box=
 while [ $# -gt 0 ]; do
