@@ -233,6 +233,24 @@ McvtStatus mcvt_tracker_track (McvtTracker *tracker, const McvtImage *image,
 /* The parameters the tracker runs with (after defaults were resolved). */
 const McvtParams *mcvt_tracker_get_params (const McvtTracker *tracker);
 
+/* The fused map (the softmax product of the cue responses) of the last
+ * frame mcvt_tracker_fuse() or mcvt_tracker_track() ran on: *@width x
+ * *@height floats (the search patch's pixels), row-major, positive, its
+ * maximum result->fused_peak. It is periodic and in wrapped (FFT) order, as
+ * the tracker reads it: index (0, 0) is zero displacement (the target where
+ * it was on the frame before), and column c (row r) a displacement of
+ * ((c + (width - 1) / 2) mod width) - (width - 1) / 2 patch pixels (integer
+ * division), indices past the middle standing for negative offsets. Its
+ * first maximum is where the target moved. To show it centred, move index i
+ * of each axis of n samples to (i + (n - 1) / 2) mod n: zero displacement
+ * lands at ((width - 1) / 2, (height - 1) / 2). The library does not shift
+ * it; the GStreamer elements do when they copy it into a frame's meta.
+ * Owned by the tracker, valid until the next mcvt_tracker_fuse(),
+ * mcvt_tracker_track(), mcvt_tracker_init() or mcvt_tracker_free(). NULL,
+ * with 0 x 0, before the first frame of a track is fused (after new() and
+ * after each init()). @width and @height may be NULL. */
+const float *mcvt_tracker_fused_map (const McvtTracker *tracker, int *width, int *height);
+
 /* ----------------------------------------------------------- the verifier */
 
 /* The Siamese network of stage 2 with its first-frame target T_obj, on its

@@ -34,6 +34,7 @@ struct _McvtTracker {
   McvtColorNames *colornames;
   McvtVerifier *verifier;          /* NULL when verification is off or external */
   int initialised;
+  int fused_valid;                 /* fused holds the track's last fused map (mcvt_tracker_fused_map) */
   int doubtful;                    /* the gate failed and no verification has passed since */
   double peak_history[MCVT_N_CUES][PEAK_HISTORY]; /* each cue's last response peaks ... */
   int n_peaks;                     /* ... how many were recorded since init */
@@ -61,7 +62,7 @@ struct _McvtTracker {
   float complex *label_spectrum;   /* rows x cols */
   float complex *cell_spectrum;    /* rows x cols */
   float complex *pixel_spectrum;   /* patch_height x patch_width */
-  float *fused;                    /* patch_height x patch_width */
+  float *fused;                    /* patch_height x patch_width; the label's scratch during init */
   float *patch;                    /* patch_height x patch_width x 3 */
   void *patch_scratch, *fhog_scratch;
 };
@@ -180,6 +181,7 @@ free_buffers (McvtTracker *t)
   t->label_spectrum = t->cell_spectrum = t->pixel_spectrum = NULL;
   t->patch_scratch = t->fhog_scratch = NULL;
   t->initialised = 0;
+  t->fused_valid = 0;
 }
 
 void
@@ -197,6 +199,21 @@ const McvtParams *
 mcvt_tracker_get_params (const McvtTracker *t)
 {
   return &t->params;
+}
+
+/* The map is the tracker's own buffer, not a copy: reading it costs nothing
+ * and allocates nothing per frame. Before a frame of the track is fused the
+ * buffer holds the Gaussian label (init's scratch), hence the flag. */
+const float *
+mcvt_tracker_fused_map (const McvtTracker *t, int *width, int *height)
+{
+  int valid = t && t->fused_valid;
+
+  if (width)
+    *width = valid ? t->patch_width : 0;
+  if (height)
+    *height = valid ? t->patch_height : 0;
+  return valid ? t->fused : NULL;
 }
 
 /* ---------------------------------------------------------------- checks */
@@ -442,6 +459,7 @@ fuse_and_move (McvtTracker *t, const McvtImage *im, McvtResult *result)
   double step = t->patch_step * t->scale;
 
   result->fused_peak = t->fused[best];
+  t->fused_valid = 1;
   t->cx = clamp (t->cx + mcvt_wrapped_offset (col, t->patch_width) * step, 0, im->width);
   t->cy = clamp (t->cy + mcvt_wrapped_offset (row, t->patch_height) * step, 0, im->height);
 }

@@ -367,6 +367,110 @@ test_stages_equal_track (void)
   mcvt_verifier_free (v);
 }
 
+/* The signed offset of periodic index @i on an axis of @n, as mcvt.h
+ * documents it for the fused map (the test's own code, not the library's). */
+static int
+wrapped (int i, int n)
+{
+  int half = (n - 1) / 2;
+  return i <= n - 1 - half ? i : i - n;
+}
+
+/* The first maximum of a row-major map. */
+static int
+argmax (const float *map, int n)
+{
+  int best = 0;
+  for (int i = 1; i < n; i++)
+    if (map[i] > map[best])
+      best = i;
+  return best;
+}
+
+/* mcvt_tracker_fused_map() on car14: NULL before a track's first fused
+ * frame, then the map whose first maximum is result.fused_peak, at the
+ * offset the box moved by: the shift is (column, row) offset times one
+ * patch pixel, the same pixel size on every frame up to the scale. */
+static void
+test_fused_map (void)
+{
+  char sequence[4096];
+  McvtTracker *t = new_tracker (MCVT_CUES_ALL);
+  McvtError error = { 0 };
+  McvtResult r;
+  McvtBox previous = { 0 };
+  double gt[4], previous_scale = 1.0, pixel = NAN;
+  int w = -1, h = -1, w0 = 0, h0 = 0, moved = 0;
+
+  snprintf (sequence, sizeof sequence, "%s", test_shared_path ("data/UAV123_10fps/car14"));
+  CHECK (t && test_groundtruth (sequence, 1, gt) == 0);
+  CHECK (mcvt_tracker_fused_map (t, &w, &h) == NULL && w == 0 && h == 0);
+  for (int i = 1; t && i <= 15; i++) {
+    int fw, fh;
+    uint8_t *rgb = test_load_rgb (test_frame_path (sequence, i), &fw, &fh);
+    McvtImage image;
+    if (!rgb)
+      break;
+    mcvt_image_init_packed (&image, MCVT_FORMAT_RGB, fw, fh, rgb, 3 * fw);
+    if (i == 1) {
+      previous = (McvtBox) { gt[0], gt[1], gt[2], gt[3] };
+      CHECK (mcvt_tracker_init (t, &image, &previous, &error) == MCVT_OK);
+      CHECK (mcvt_tracker_fused_map (t, &w, &h) == NULL && w == 0 && h == 0);
+      free (rgb);
+      continue;
+    }
+    CHECK (mcvt_tracker_extract (t, &image, &r, &error) == MCVT_OK);
+    mcvt_tracker_respond (t, &r);
+    if (i == 2)  /* the responses exist, their fusion not yet */
+      CHECK (mcvt_tracker_fused_map (t, NULL, NULL) == NULL);
+    mcvt_tracker_fuse (t, &image, &r);
+
+    const float *map = mcvt_tracker_fused_map (t, &w, &h);
+    CHECK (map != NULL && w > 0 && h > 0);
+    if (!map) {
+      free (rgb);
+      break;
+    }
+    if (i == 2)
+      w0 = w, h0 = h;
+    CHECK (w == w0 && h == h0);  /* sized once per track */
+    int best = argmax (map, w * h);
+    int dc = wrapped (best % w, w), dr = wrapped (best / w, h);
+    double dx = (r.predicted.x + r.predicted.width / 2) - (previous.x + previous.width / 2);
+    double dy = (r.predicted.y + r.predicted.height / 2) - (previous.y + previous.height / 2);
+    CHECK (map[best] == (float) r.fused_peak && map[best] > 0);
+    if (dc == 0)
+      CHECK_NEAR (dx, 0, 1e-9);
+    if (dr == 0)
+      CHECK_NEAR (dy, 0, 1e-9);
+    if (dc != 0 || dr != 0) {
+      /* one patch pixel in frame pixels at scale 1 */
+      double p = dc != 0 ? dx / dc / previous_scale : dy / dr / previous_scale;
+      CHECK (p >= 1.0 - 1e-9);  /* the patch is sampled at most at frame resolution */
+      CHECK_NEAR (dx, dc * p * previous_scale, 1e-6);
+      CHECK_NEAR (dy, dr * p * previous_scale, 1e-6);
+      if (!isnan (pixel))
+        CHECK_NEAR (p, pixel, 1e-6 * pixel);
+      pixel = p;
+      moved++;
+    }
+    mcvt_tracker_gate (t, &r);
+    CHECK (mcvt_tracker_finish (t, &image, NULL, &r, &error) == MCVT_OK);
+    CHECK (mcvt_tracker_fused_map (t, NULL, NULL) == map);  /* finish leaves it */
+    previous = r.box;
+    previous_scale = r.scale;
+    if (i == 15) {  /* a new track: nothing fused on it yet */
+      CHECK (mcvt_tracker_init (t, &image, &r.box, &error) == MCVT_OK);
+      CHECK (mcvt_tracker_fused_map (t, &w, &h) == NULL && w == 0 && h == 0);
+    }
+    free (rgb);
+  }
+  printf ("car14: the fused peak moved the box on %d of 14 frames, %.3f px per patch pixel\n",
+      moved, pixel);
+  CHECK (moved >= 5);  /* the car moves: the offsets were really checked */
+  mcvt_tracker_free (t);
+}
+
 static void
 test_missing_model (void)
 {
@@ -401,6 +505,7 @@ main (void)
   test_verifier_deterministic ();
   test_peak_ratio ();
   test_stages_equal_track ();
+  test_fused_map ();
   test_missing_model ();
   return test_finish ();
 }
