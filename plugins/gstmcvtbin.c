@@ -16,7 +16,7 @@
  *
  * The children's main properties are the bin's own, under the same names:
  * mcvtfeatures' init-box, track-id, cues, colornames-location,
- * init-roi-type, tau1, tau2; mcvtgate's gate-g1, gate-g2, gate-g3;
+ * init-roi-type, tau1, tau2; mcvtfusion's response-map; mcvtgate's gate-g1, gate-g2, gate-g3;
  * mcvtverify's backbone-location, head-location, dnn-threads and
  * verifications; mcvtupdate's mode, verdict-timeout, lost-after,
  * active-mode, waits, verdicts and late-corrections. The "init" action
@@ -50,6 +50,7 @@ static const Proxy proxies[] = {
   {"init-roi-type", GST_MCVT_BIN_FEATURES},
   {"tau1", GST_MCVT_BIN_FEATURES},
   {"tau2", GST_MCVT_BIN_FEATURES},
+  {"response-map", GST_MCVT_BIN_FUSION},
   {"gate-g1", GST_MCVT_BIN_GATE},
   {"gate-g2", GST_MCVT_BIN_GATE},
   {"gate-g3", GST_MCVT_BIN_GATE},
@@ -67,7 +68,7 @@ static const Proxy proxies[] = {
 };
 
 static const gchar *const child_factories[GST_MCVT_BIN_N_PROXIED] = {
-  "mcvtfeatures", "mcvtgate", "mcvtverify", "mcvtupdate",
+  "mcvtfeatures", "mcvtfusion", "mcvtgate", "mcvtverify", "mcvtupdate",
 };
 
 enum {
@@ -99,6 +100,9 @@ clone_spec (GParamSpec *src)
   GParamFlags flags = src->flags | G_PARAM_STATIC_STRINGS;
   GType type = G_PARAM_SPEC_VALUE_TYPE (src);
 
+  if (G_IS_PARAM_SPEC_BOOLEAN (src))
+    return g_param_spec_boolean (name, nick, blurb,
+        G_PARAM_SPEC_BOOLEAN (src)->default_value, flags);
   if (G_IS_PARAM_SPEC_STRING (src))
     return g_param_spec_string (name, nick, blurb, G_PARAM_SPEC_STRING (src)->default_value,
         flags);
@@ -275,6 +279,7 @@ gst_mcvt_bin_init (GstMcvtBin *self)
   ghost (self, features, "sink", &sink_template);
   ghost (self, update, "src", &src_template);
   self->proxied[GST_MCVT_BIN_FEATURES] = features;
+  self->proxied[GST_MCVT_BIN_FUSION] = fusion;
   self->proxied[GST_MCVT_BIN_GATE] = gate;
   self->proxied[GST_MCVT_BIN_VERIFY] = verify;
   self->proxied[GST_MCVT_BIN_UPDATE] = update;

@@ -12,6 +12,7 @@ G_DECLARE_FINAL_TYPE (GstMcvtBin, gst_mcvt_bin, GST, MCVT_BIN, GstBin)
 /* The children whose properties the bin shows as its own. */
 typedef enum {
   GST_MCVT_BIN_FEATURES,
+  GST_MCVT_BIN_FUSION,
   GST_MCVT_BIN_GATE,
   GST_MCVT_BIN_VERIFY,
   GST_MCVT_BIN_UPDATE,

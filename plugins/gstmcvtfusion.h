@@ -11,6 +11,8 @@ G_DECLARE_FINAL_TYPE (GstMcvtFusion, gst_mcvt_fusion, GST, MCVT_FUSION, GstVideo
 
 struct _GstMcvtFusion {
   GstVideoFilter parent;
+
+  gboolean response_map;        /* property, under the object lock */
 };
 
 GST_ELEMENT_REGISTER_DECLARE (mcvtfusion);

@@ -1,4 +1,5 @@
-/* GstMcvtMeta: registration, transforms and the ROI mirror. */
+/* GstMcvtMeta and GstMcvtResponseMeta: registration, transforms and the ROI
+ * mirror. */
 #include "gstmcvtmeta.h"
 
 #include <math.h>
@@ -54,19 +55,20 @@ gst_mcvt_cues_get_type (void)
 
 /* ------------------------------------------------------------------- meta */
 
+/* The tags of GstVideoRegionOfInterestMeta: the boxes depend on the
+ * frame's size and orientation, so elements that change either drop the
+ * meta or (videoscale) transform it. */
+static const gchar *meta_tags[] = { GST_META_TAG_VIDEO_STR,
+  GST_META_TAG_VIDEO_SIZE_STR, GST_META_TAG_VIDEO_ORIENTATION_STR, NULL
+};
+
 GType
 gst_mcvt_meta_api_get_type (void)
 {
-  /* The tags of GstVideoRegionOfInterestMeta: the boxes depend on the
-   * frame's size and orientation, so elements that change either drop the
-   * meta or (videoscale) transform it. */
-  static const gchar *tags[] = { GST_META_TAG_VIDEO_STR,
-    GST_META_TAG_VIDEO_SIZE_STR, GST_META_TAG_VIDEO_ORIENTATION_STR, NULL
-  };
   static GType type = 0;
 
   if (g_once_init_enter (&type))
-    g_once_init_leave (&type, gst_meta_api_type_register ("GstMcvtMetaAPI", tags));
+    g_once_init_leave (&type, gst_meta_api_type_register ("GstMcvtMetaAPI", meta_tags));
   return type;
 }
 
@@ -153,6 +155,99 @@ gst_buffer_add_mcvt_meta_from (GstBuffer *buffer, const GstMcvtMeta *src)
   if (m)
     memcpy (FIELDS (m), (const guint8 *) src + sizeof (GstMeta), FIELDS_SIZE);
   return m;
+}
+
+/* ------------------------------------------------------- response meta */
+
+GType
+gst_mcvt_response_meta_api_get_type (void)
+{
+  static GType type = 0;
+
+  /* GstMcvtMeta's tags, so that the map stays with the track's boxes. */
+  if (g_once_init_enter (&type))
+    g_once_init_leave (&type, gst_meta_api_type_register ("GstMcvtResponseMetaAPI",
+            meta_tags));
+  return type;
+}
+
+/* What gst_buffer_add_meta() hands the init function. */
+typedef struct {
+  guint track_id, width, height;
+} ResponseParams;
+
+static gboolean
+gst_mcvt_response_meta_init (GstMeta *meta, gpointer params, GstBuffer *buffer)
+{
+  GstMcvtResponseMeta *m = (GstMcvtResponseMeta *) meta;
+  const ResponseParams *p = params;
+
+  /* A meta added without our parameters (gst_buffer_add_meta() by hand)
+   * would have no map to give it: refuse it. */
+  if (!p)
+    return FALSE;
+  m->track_id = p->track_id;
+  m->width = p->width;
+  m->height = p->height;
+  m->centre_x = m->centre_y = 0;
+  m->map = g_new0 (gfloat, (gsize) p->width * p->height);
+  return TRUE;
+}
+
+static void
+gst_mcvt_response_meta_free (GstMeta *meta, GstBuffer *buffer)
+{
+  GstMcvtResponseMeta *m = (GstMcvtResponseMeta *) meta;
+
+  g_free (m->map);
+  m->map = NULL;
+}
+
+static gboolean
+gst_mcvt_response_meta_transform (GstBuffer *dest, GstMeta *meta, GstBuffer *buffer,
+    GQuark type, gpointer data)
+{
+  const GstMcvtResponseMeta *src = (const GstMcvtResponseMeta *) meta;
+  GstMcvtResponseMeta *out;
+
+  /* The map is in the search patch's pixels: a scaled frame leaves it as
+   * it is. Any other transform (a crop, a flip) drops it with the boxes. */
+  if (!GST_META_TRANSFORM_IS_COPY (type) && !GST_VIDEO_META_TRANSFORM_IS_SCALE (type))
+    return FALSE;
+  out = gst_buffer_add_mcvt_response_meta (dest, src->track_id, src->width, src->height);
+  if (!out)
+    return FALSE;
+  out->centre_x = src->centre_x;
+  out->centre_y = src->centre_y;
+  memcpy (out->map, src->map, sizeof (gfloat) * src->width * src->height);
+  return TRUE;
+}
+
+const GstMetaInfo *
+gst_mcvt_response_meta_get_info (void)
+{
+  static const GstMetaInfo *info = NULL;
+
+  if (g_once_init_enter ((GstMetaInfo **) & info)) {
+    const GstMetaInfo *i = gst_meta_register (GST_MCVT_RESPONSE_META_API_TYPE,
+        "GstMcvtResponseMeta", sizeof (GstMcvtResponseMeta), gst_mcvt_response_meta_init,
+        gst_mcvt_response_meta_free, gst_mcvt_response_meta_transform);
+    g_once_init_leave ((GstMetaInfo **) & info, (GstMetaInfo *) i);
+  }
+  return info;
+}
+
+GstMcvtResponseMeta *
+gst_buffer_add_mcvt_response_meta (GstBuffer *buffer, guint track_id, guint width,
+    guint height)
+{
+  ResponseParams params = { track_id, width, height };
+
+  g_return_val_if_fail (GST_IS_BUFFER (buffer), NULL);
+  g_return_val_if_fail (width >= 1 && width <= GST_MCVT_RESPONSE_MAX_SIDE, NULL);
+  g_return_val_if_fail (height >= 1 && height <= GST_MCVT_RESPONSE_MAX_SIDE, NULL);
+  return (GstMcvtResponseMeta *) gst_buffer_add_meta (buffer, GST_MCVT_RESPONSE_META_INFO,
+      &params);
 }
 
 /* ------------------------------------------------------------ ROI mirror */

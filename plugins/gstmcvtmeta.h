@@ -4,7 +4,10 @@
  * GstVideoRegionOfInterestMeta with the same box, for elements that know
  * nothing of MCVT). Boxes are in the pixels of the buffer they are attached
  * to: the meta follows videoscale (boxes scaled) and is copied by elements
- * that copy metadata. Fields are plain values, so readers need no libmcvt. */
+ * that copy metadata. Fields are plain values, so readers need no libmcvt.
+ *
+ * GstMcvtResponseMeta: a track's fused response map, small and centred,
+ * attached beside it on request (the response-map properties). */
 #ifndef GST_MCVT_META_H
 #define GST_MCVT_META_H
 
@@ -96,6 +99,53 @@ void gst_mcvt_meta_clear (GstMcvtMeta *meta);
 /* The first GstMcvtMeta on @buffer, or NULL. */
 #define gst_buffer_get_mcvt_meta(b) \
   ((GstMcvtMeta *) gst_buffer_get_meta ((b), GST_MCVT_META_API_TYPE))
+
+/* --------------------------------------------------- the response map */
+
+/* The longest side of the map a GstMcvtResponseMeta carries. */
+#define GST_MCVT_RESPONSE_MAX_SIDE 64
+
+typedef struct _GstMcvtResponseMeta GstMcvtResponseMeta;
+
+/* One track's fused response map on a frame, for display (mcvtoverlay's
+ * show-response): only attached when an element's response-map property
+ * asks for it. The map is centred (zero displacement, where the target was
+ * on the frame before, at (centre_x, centre_y), the target's move the
+ * offset of the peak from there), reduced from the search patch's pixels by
+ * an integer factor so that neither side exceeds GST_MCVT_RESPONSE_MAX_SIDE,
+ * and rescaled to 0 (its minimum) .. 1 (its peak). A separate meta rather
+ * than a field of GstMcvtMeta: that one is plain values, copied with
+ * memcpy, and is attached by the last stage, while the map comes from
+ * mcvtfusion, two stages earlier. It goes where GstMcvtMeta goes (same
+ * tags): copied by copies and by videoscale (the map does not depend on the
+ * frame size), dropped by crops and rotations. */
+struct _GstMcvtResponseMeta {
+  GstMeta meta;
+
+  guint track_id;
+  guint width, height;          /* 1..GST_MCVT_RESPONSE_MAX_SIDE */
+  guint centre_x, centre_y;     /* the map pixel of zero displacement */
+  gfloat *map;                  /* width x height, row-major, 0..1; owned by the meta */
+};
+
+GType gst_mcvt_response_meta_api_get_type (void);
+#define GST_MCVT_RESPONSE_META_API_TYPE (gst_mcvt_response_meta_api_get_type ())
+
+const GstMetaInfo *gst_mcvt_response_meta_get_info (void);
+#define GST_MCVT_RESPONSE_META_INFO (gst_mcvt_response_meta_get_info ())
+
+/* Adds a GstMcvtResponseMeta for @track_id with a zeroed @width x @height
+ * map (each 1..GST_MCVT_RESPONSE_MAX_SIDE) to the writable @buffer, for
+ * the caller to fill; the meta owns the map and frees it with itself.
+ * NULL when a size is out of range. */
+GstMcvtResponseMeta *gst_buffer_add_mcvt_response_meta (GstBuffer *buffer, guint track_id,
+    guint width, guint height);
+
+/* The first GstMcvtResponseMeta on @buffer, or NULL. */
+#define gst_buffer_get_mcvt_response_meta(b) \
+  ((GstMcvtResponseMeta *) gst_buffer_get_meta ((b), GST_MCVT_RESPONSE_META_API_TYPE))
+
+/* ------------------------------------------------------------ ROI mirror */
 
 /* Adds the GstVideoRegionOfInterestMeta that mirrors @meta to @buffer:
  * roi_type GST_MCVT_ROI_TYPE, id = the track id, the box rounded to whole

@@ -20,11 +20,20 @@
  * and the verifier's scores are written above the box. A buffer without
  * such metas passes untouched.
  *
+ * With show-response, each #GstMcvtResponseMeta (mcvttrack's or mcvtfusion's
+ * response-map) is drawn as a grey-level inset in the top-right corner,
+ * black to white from the map's minimum to its peak, centred on where the
+ * target was on the frame before: response-size pixels on its longer side,
+ * its 1-pixel white frame included, scaled with nearest neighbours, drawn
+ * over the boxes; several maps are stacked downwards. Frames without a map
+ * get no inset.
+ *
  * ## Example launch line
  * |[
- * gst-launch-1.0 videotestsrc num-buffers=60 pattern=ball ! video/x-raw,width=320,height=240,framerate=120/1 ! mcvttrack init-box=135,95,50,50 ! mcvtoverlay show-text=true ! videoconvert ! pngenc ! multifilesink location=ball-%02d.png
+ * gst-launch-1.0 videotestsrc num-buffers=60 pattern=ball ! video/x-raw,width=320,height=240,framerate=120/1 ! mcvttrack init-box=135,95,50,50 response-map=true ! mcvtoverlay show-text=true show-response=true response-size=96 ! videoconvert ! pngenc ! multifilesink location=ball-%02d.png
  * ]|
- * Draws the track of the test pattern's ball, with its numbers, into PNG frames.
+ * Draws the track of the test pattern's ball, with its numbers and the fused
+ * response map in the corner, into PNG frames.
  */
 #include "gstmcvtoverlay.h"
 
@@ -40,16 +49,27 @@ GST_DEBUG_CATEGORY_STATIC (gst_mcvt_overlay_debug);
 #define DEFAULT_PROP_LINE_WIDTH 2
 #define DEFAULT_PROP_SHOW_TEXT FALSE
 #define DEFAULT_PROP_ROI_COLOR 0x00ff00
+#define DEFAULT_PROP_SHOW_RESPONSE FALSE
+#define DEFAULT_PROP_RESPONSE_SIZE 128
+#define MIN_RESPONSE_SIZE 16
+#define MAX_RESPONSE_SIZE 1024
+
+/* Pixels between an inset and the frame's edges, or the next inset; even,
+ * so insets start on a 2x2 chroma block. */
+#define INSET_MARGIN 8
 
 /* The spec's two colours. */
 #define COLOUR_BLUE 0x2060ff
 #define COLOUR_RED 0xff2020
+#define COLOUR_WHITE 0xffffff
 
 enum {
   PROP_0,
   PROP_LINE_WIDTH,
   PROP_SHOW_TEXT,
   PROP_ROI_COLOR,
+  PROP_SHOW_RESPONSE,
+  PROP_RESPONSE_SIZE,
 };
 
 #define CAPS GST_VIDEO_CAPS_MAKE (MCVT_VIDEO_FORMATS)
@@ -68,6 +88,8 @@ typedef struct {
   gint line_width;
   gboolean show_text;
   McvtDrawColour blue, red, roi;
+  gboolean show_response;
+  gint response_size;
 } Style;
 
 /* ----------------------------------------------------------------- text */
@@ -158,30 +180,20 @@ draw_track (GstVideoFrame *frame, const Style *st, const GstMcvtMeta *m)
     draw_text (frame, st, text_colour, m);
 }
 
-static GstFlowReturn
-gst_mcvt_overlay_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame)
+/* Every track's boxes, then every plain ROI meta's. */
+static void
+draw_tracks (GstVideoFrame *frame, Style *st, guint roi_color)
 {
-  GstMcvtOverlay *self = GST_MCVT_OVERLAY (filter);
   GstBuffer *buf = frame->buffer;
   gpointer state = NULL;
   GstMeta *meta;
-  guint roi_color;
-  Style st;
 
-  if (!gst_buffer_get_mcvt_meta (buf) && !gst_buffer_get_video_region_of_interest_meta (buf))
-    return GST_FLOW_OK;
-
-  GST_OBJECT_LOCK (self);
-  st.line_width = (gint) self->line_width;
-  st.show_text = self->show_text;
-  roi_color = self->roi_color;
-  GST_OBJECT_UNLOCK (self);
-  mcvt_draw_colour (&st.blue, &frame->info, COLOUR_BLUE);
-  mcvt_draw_colour (&st.red, &frame->info, COLOUR_RED);
-  mcvt_draw_colour (&st.roi, &frame->info, roi_color);
+  mcvt_draw_colour (&st->blue, &frame->info, COLOUR_BLUE);
+  mcvt_draw_colour (&st->red, &frame->info, COLOUR_RED);
+  mcvt_draw_colour (&st->roi, &frame->info, roi_color);
 
   while ((meta = gst_buffer_iterate_meta_filtered (buf, &state, GST_MCVT_META_API_TYPE)))
-    draw_track (frame, &st, (GstMcvtMeta *) meta);
+    draw_track (frame, st, (GstMcvtMeta *) meta);
   state = NULL;
   while ((meta = gst_buffer_iterate_meta_filtered (buf, &state,
               GST_VIDEO_REGION_OF_INTEREST_META_API_TYPE))) {
@@ -189,8 +201,75 @@ gst_mcvt_overlay_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *fram
     GstMcvtBox box = { roi->x, roi->y, roi->w, roi->h };
 
     if (!gst_mcvt_meta_roi_is_mirror (buf, roi))
-      mcvt_draw_box (frame, &st.roi, &box, st.line_width, MCVT_LINE_SOLID);
+      mcvt_draw_box (frame, &st->roi, &box, st->line_width, MCVT_LINE_SOLID);
   }
+}
+
+/* ---------------------------------------------------------------- inset */
+
+/* The inset of @m at @top: the map's aspect, its longer side @size, both
+ * sides and the left edge even, so that in I420 and NV12 no chroma block
+ * is shared with the picture around it. */
+static GstMcvtBox
+inset_rect (const GstMcvtResponseMeta *m, gint size, gint frame_width, gint top)
+{
+  gint longer = (gint) MAX (m->width, m->height);
+  gint w = MAX (4, (size * (gint) m->width / longer) & ~1);
+  gint h = MAX (4, (size * (gint) m->height / longer) & ~1);
+  GstMcvtBox r = { (frame_width - INSET_MARGIN - w) & ~1, top, w, h };
+
+  return r;
+}
+
+/* One inset per GstMcvtResponseMeta, down the right edge, over the boxes. */
+static void
+draw_insets (GstVideoFrame *frame, const Style *st)
+{
+  McvtDrawColour levels[256], white;
+  gpointer state = NULL;
+  GstMeta *meta;
+  gint top = INSET_MARGIN;
+
+  mcvt_draw_grey_levels (levels, &frame->info);
+  mcvt_draw_colour (&white, &frame->info, COLOUR_WHITE);
+  while ((meta = gst_buffer_iterate_meta_filtered (frame->buffer, &state,
+              GST_MCVT_RESPONSE_META_API_TYPE))) {
+    const GstMcvtResponseMeta *m = (const GstMcvtResponseMeta *) meta;
+    GstMcvtBox r;
+
+    if (!m->map || m->width == 0 || m->height == 0)
+      continue;
+    r = inset_rect (m, st->response_size & ~1, GST_VIDEO_FRAME_WIDTH (frame), top);
+    mcvt_draw_box (frame, &white, &r, 1, MCVT_LINE_SOLID);
+    mcvt_draw_map (frame, levels, (gint) r.x + 1, (gint) r.y + 1, (gint) r.width - 2,
+        (gint) r.height - 2, m->map, (gint) m->width, (gint) m->height);
+    top += (gint) r.height + INSET_MARGIN;
+  }
+}
+
+static GstFlowReturn
+gst_mcvt_overlay_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame)
+{
+  GstMcvtOverlay *self = GST_MCVT_OVERLAY (filter);
+  GstBuffer *buf = frame->buffer;
+  gboolean tracks, maps;
+  guint roi_color;
+  Style st;
+
+  GST_OBJECT_LOCK (self);
+  st.line_width = (gint) self->line_width;
+  st.show_text = self->show_text;
+  st.show_response = self->show_response;
+  st.response_size = (gint) self->response_size;
+  roi_color = self->roi_color;
+  GST_OBJECT_UNLOCK (self);
+
+  tracks = gst_buffer_get_mcvt_meta (buf) || gst_buffer_get_video_region_of_interest_meta (buf);
+  maps = st.show_response && gst_buffer_get_mcvt_response_meta (buf);
+  if (tracks)
+    draw_tracks (frame, &st, roi_color);
+  if (maps)
+    draw_insets (frame, &st);
   return GST_FLOW_OK;
 }
 
@@ -212,6 +291,12 @@ gst_mcvt_overlay_set_property (GObject *object, guint prop_id, const GValue *val
       break;
     case PROP_ROI_COLOR:
       self->roi_color = g_value_get_uint (value);
+      break;
+    case PROP_SHOW_RESPONSE:
+      self->show_response = g_value_get_boolean (value);
+      break;
+    case PROP_RESPONSE_SIZE:
+      self->response_size = g_value_get_uint (value);
       break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
@@ -236,6 +321,12 @@ gst_mcvt_overlay_get_property (GObject *object, guint prop_id, GValue *value,
       break;
     case PROP_ROI_COLOR:
       g_value_set_uint (value, self->roi_color);
+      break;
+    case PROP_SHOW_RESPONSE:
+      g_value_set_boolean (value, self->show_response);
+      break;
+    case PROP_RESPONSE_SIZE:
+      g_value_set_uint (value, self->response_size);
       break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
@@ -268,15 +359,27 @@ gst_mcvt_overlay_class_init (GstMcvtOverlayClass *klass)
       g_param_spec_uint ("roi-color", "ROI colour",
           "Colour (0xRRGGBB) of the solid box drawn for a region-of-interest meta "
           "that no GstMcvtMeta describes", 0, 0xffffff, DEFAULT_PROP_ROI_COLOR, rw));
+  g_object_class_install_property (gobject_class, PROP_SHOW_RESPONSE,
+      g_param_spec_boolean ("show-response", "Show response",
+          "Draw each GstMcvtResponseMeta (response-map=true on mcvttrack, mcvtfusion or "
+          "mcvtbin) as a grey-level inset in the top-right corner, over the boxes",
+          DEFAULT_PROP_SHOW_RESPONSE, rw));
+  g_object_class_install_property (gobject_class, PROP_RESPONSE_SIZE,
+      g_param_spec_uint ("response-size", "Response inset size",
+          "Longer side of the response inset in pixels, its 1-pixel frame included "
+          "(rounded down to even; the map scaled with nearest neighbours)",
+          MIN_RESPONSE_SIZE, MAX_RESPONSE_SIZE, DEFAULT_PROP_RESPONSE_SIZE, rw));
 
   gst_element_class_set_static_metadata (element_class, "MCVT overlay",
       "Filter/Effect/Video",
       "Draws the boxes of GstMcvtMeta (blue dashed: gate passed, blue solid: verified, "
       "red dashed: correction candidate, red solid: corrected, blue dotted: doubtful) and "
-      "of other region-of-interest meta into the frame, in place. "
+      "of other region-of-interest meta into the frame, in place, and optionally an inset "
+      "of the fused response map. "
       "Example: gst-launch-1.0 videotestsrc num-buffers=60 pattern=ball ! "
       "video/x-raw,width=320,height=240,framerate=120/1 ! mcvttrack "
-      "init-box=135,95,50,50 ! mcvtoverlay show-text=true ! videoconvert ! "
+      "init-box=135,95,50,50 response-map=true ! mcvtoverlay show-text=true "
+      "show-response=true response-size=96 ! videoconvert ! "
       "pngenc ! multifilesink location=ball-%02d.png",
       "The mcvt project");
   gst_element_class_add_static_pad_template (element_class, &sink_template);
@@ -293,4 +396,6 @@ gst_mcvt_overlay_init (GstMcvtOverlay *self)
   self->line_width = DEFAULT_PROP_LINE_WIDTH;
   self->show_text = DEFAULT_PROP_SHOW_TEXT;
   self->roi_color = DEFAULT_PROP_ROI_COLOR;
+  self->show_response = DEFAULT_PROP_SHOW_RESPONSE;
+  self->response_size = DEFAULT_PROP_RESPONSE_SIZE;
 }

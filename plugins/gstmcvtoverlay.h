@@ -16,6 +16,8 @@ struct _GstMcvtOverlay {
   guint line_width;
   gboolean show_text;
   guint roi_color;
+  gboolean show_response;
+  guint response_size;
 };
 
 GST_ELEMENT_REGISTER_DECLARE (mcvtoverlay);

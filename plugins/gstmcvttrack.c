@@ -20,6 +20,10 @@
  * An element message "mcvt-state" (state, track-id, frame, pts, confidence,
  * box) is posted when the state changes, not on every frame.
  *
+ * With response-map, every frame tracked after the first of a track also
+ * carries a #GstMcvtResponseMeta: the fused response map, centred and at
+ * most 64 x 64, for mcvtoverlay's show-response.
+ *
  * ## Example launch line
  * |[
  * gst-launch-1.0 videotestsrc num-buffers=60 pattern=ball ! video/x-raw,width=320,height=240,framerate=120/1 ! mcvttrack init-box=135,95,50,50 track-id=1 ! fakesink
@@ -34,6 +38,7 @@
 #include "mcvtbox.h"
 #include "mcvtimage.h"
 #include "mcvtinit.h"
+#include "mcvtresponse.h"
 #include "mcvtstate.h"
 
 GST_DEBUG_CATEGORY_STATIC (gst_mcvt_track_debug);
@@ -48,6 +53,7 @@ GST_DEBUG_CATEGORY_STATIC (gst_mcvt_track_debug);
 #define DEFAULT_PROP_GATE_G1 -7.0
 #define DEFAULT_PROP_GATE_G2 -10.0
 #define DEFAULT_PROP_GATE_G3 -10.0
+#define DEFAULT_PROP_RESPONSE_MAP MCVT_RESPONSE_MAP_DEFAULT
 
 enum {
   PROP_0,
@@ -60,6 +66,7 @@ enum {
   PROP_GATE_G1,
   PROP_GATE_G2,
   PROP_GATE_G3,
+  PROP_RESPONSE_MAP,
 };
 
 enum {
@@ -162,7 +169,7 @@ gst_mcvt_track_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame)
   McvtImage image;
   GstFlowReturn ret = GST_FLOW_OK;
   guint track_id, lost_after;
-  gboolean restart;
+  gboolean restart, response_map;
 
   if (!mcvt_image_from_video_frame (&image, frame)) {
     GST_ELEMENT_ERROR (self, STREAM, FORMAT, (NULL), ("unexpected format %s",
@@ -172,6 +179,7 @@ gst_mcvt_track_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame)
   GST_OBJECT_LOCK (self);
   track_id = self->track_id;
   lost_after = self->lost_after;
+  response_map = self->response_map;
   GST_OBJECT_UNLOCK (self);
 
   restart = mcvt_init_routes_take (GST_OBJECT (self), &self->routes, buf, &init);
@@ -201,6 +209,9 @@ gst_mcvt_track_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame)
     tmp.frame = self->frame;
     gst_mcvt_meta_add_roi (buf, gst_buffer_add_mcvt_meta_from (buf, &tmp), image.width,
         image.height);
+    /* The frame a track starts on has no fused map: nothing attached. */
+    if (response_map && !restart)
+      mcvt_response_attach (buf, track_id, self->tracker);
   }
   mcvt_state_post (GST_ELEMENT (self), &self->posted_state,
       self->tracking ? tmp.state : GST_MCVT_STATE_NOT_INITIALISED, track_id, self->frame,
@@ -317,6 +328,9 @@ gst_mcvt_track_set_property (GObject *object, guint prop_id, const GValue *value
     case PROP_GATE_G3:
       self->gate[prop_id - PROP_GATE_G1] = g_value_get_double (value);
       break;
+    case PROP_RESPONSE_MAP:
+      self->response_map = g_value_get_boolean (value);
+      break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
       break;
@@ -354,6 +368,9 @@ gst_mcvt_track_get_property (GObject *object, guint prop_id, GValue *value,
     case PROP_GATE_G2:
     case PROP_GATE_G3:
       g_value_set_double (value, self->gate[prop_id - PROP_GATE_G1]);
+      break;
+    case PROP_RESPONSE_MAP:
+      g_value_set_boolean (value, self->response_map);
       break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
@@ -409,6 +426,8 @@ gst_mcvt_track_class_init (GstMcvtTrackClass *klass)
       g_param_spec_double ("gate-g3", "Gate G3",
           "... or when one cue's ISLR (dB) is below this",
           -100, 100, DEFAULT_PROP_GATE_G3, rw | GST_PARAM_MUTABLE_READY));
+  g_object_class_install_property (gobject_class, PROP_RESPONSE_MAP,
+      mcvt_response_param_response_map ());
 
   /**
    * GstMcvtTrack::init:
@@ -459,5 +478,6 @@ gst_mcvt_track_init (GstMcvtTrack *self)
   self->gate[0] = DEFAULT_PROP_GATE_G1;
   self->gate[1] = DEFAULT_PROP_GATE_G2;
   self->gate[2] = DEFAULT_PROP_GATE_G3;
+  self->response_map = DEFAULT_PROP_RESPONSE_MAP;
   self->posted_state = GST_MCVT_STATE_NOT_INITIALISED;
 }

@@ -23,6 +23,7 @@ struct _GstMcvtTrack {
   gchar *colornames_location;
   guint lost_after;
   gdouble gate[3];              /* ISLR gate thresholds g1, g2, g3 (dB) */
+  gboolean response_map;        /* attach GstMcvtResponseMeta */
 
   /* Streaming state: the streaming thread, or start/stop. */
   McvtTracker *tracker;

@@ -1,4 +1,4 @@
-/* Rectangles, outlines and text in the frame's own pixel format. */
+/* Rectangles, outlines, text and grey maps in the frame's own pixel format. */
 #include "mcvtdraw.h"
 
 #include <math.h>
@@ -118,6 +118,41 @@ mcvt_draw_box (GstVideoFrame *frame, const McvtDrawColour *colour,
   draw_line (frame, colour, TRUE, x0, x1, y1 - lw, lw, style);
   draw_line (frame, colour, FALSE, y0, y1, x0, lw, style);
   draw_line (frame, colour, FALSE, y0, y1, x1 - lw, lw, style);
+}
+
+void
+mcvt_draw_grey_levels (McvtDrawColour levels[256], const GstVideoInfo *info)
+{
+  for (guint v = 0; v < 256; v++)
+    mcvt_draw_colour (&levels[v], info, v * 0x010101u);
+}
+
+/* The first of @size output pixels whose nearest map sample (floor of
+ * pixel x map / size) is @i. */
+static gint
+first_pixel (gint i, gint size, gint map_size)
+{
+  return (gint) (((gint64) i * size + map_size - 1) / map_size);
+}
+
+void
+mcvt_draw_map (GstVideoFrame *frame, const McvtDrawColour levels[256], gint x0, gint y0,
+    gint width, gint height, const gfloat *map, gint map_width, gint map_height)
+{
+  /* One rectangle per map sample (the pixels that sample is nearest to),
+   * so chroma is written once per block, as for any fill. */
+  for (gint r = 0; r < map_height; r++) {
+    gint top = y0 + first_pixel (r, height, map_height);
+    gint bottom = y0 + first_pixel (r + 1, height, map_height);
+
+    for (gint c = 0; c < map_width; c++) {
+      gfloat v = map[(gsize) r * map_width + c];
+      gint level = isfinite (v) ? (gint) CLAMP (lroundf (v * 255.f), 0, 255) : 0;
+
+      mcvt_draw_fill (frame, &levels[level], x0 + first_pixel (c, width, map_width), top,
+          x0 + first_pixel (c + 1, width, map_width), bottom);
+    }
+  }
 }
 
 void

@@ -1,5 +1,6 @@
 /* Drawing into a mapped video frame in its own format: filled rectangles,
- * box outlines and 5x7 text, for the packed RGB formats, I420 and NV12. */
+ * box outlines, 5x7 text and grey-level maps, for the packed RGB formats,
+ * I420 and NV12. */
 #ifndef MCVT_DRAW_H
 #define MCVT_DRAW_H
 
@@ -39,6 +40,15 @@ void mcvt_draw_box (GstVideoFrame *frame, const McvtDrawColour *colour,
  * @scale x @scale square, glyphs one font pixel apart. */
 void mcvt_draw_text (GstVideoFrame *frame, const McvtDrawColour *colour,
     gint x, gint y, gint scale, const gchar *text);
+
+/* The 256 grey levels, black to white, in the components of @info's format. */
+void mcvt_draw_grey_levels (McvtDrawColour levels[256], const GstVideoInfo *info);
+
+/* Draws the @map_width x @map_height map of values in 0..1 (row-major)
+ * into [x0, x0 + width) x [y0, y0 + height), scaled with nearest
+ * neighbours, each value v in levels[round (255 v)]; clipped to the frame. */
+void mcvt_draw_map (GstVideoFrame *frame, const McvtDrawColour levels[256], gint x0,
+    gint y0, gint width, gint height, const gfloat *map, gint map_width, gint map_height);
 
 /* The height mcvt_draw_text() covers at @scale. */
 #define MCVT_DRAW_TEXT_HEIGHT(scale) (7 * (scale))

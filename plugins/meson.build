@@ -35,6 +35,7 @@ gstmcvt_sources = files(
   'mcvtbox.c',
   'mcvtimage.c',
   'mcvtinit.c',
+  'mcvtresponse.c',
   'mcvtresultsline.c',
   'mcvtstate.c',
 )
