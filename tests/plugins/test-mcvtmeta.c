@@ -1,5 +1,6 @@
 /* GstMcvtMeta: its defaults, its ROI mirror, and what happens to it in
- * videoscale (boxes scaled), videoconvert (copied) and videocrop (dropped). */
+ * videoscale (boxes scaled), videoconvert (copied) and videocrop (dropped);
+ * GstMcvtResponseMeta: its owned map, copied and kept alike. */
 #include "test-plugins-common.h"
 
 #include <math.h>
@@ -120,6 +121,101 @@ GST_START_TEST (test_dropped_by_videocrop)
 }
 GST_END_TEST;
 
+/* ------------------------------------------------------- response meta */
+
+/* A 3 x 2 map, 0, 0.2, 0.4, ... row by row, centre (1, 0). */
+static GstMcvtResponseMeta *
+add_response (GstBuffer *buf)
+{
+  GstMcvtResponseMeta *r = gst_buffer_add_mcvt_response_meta (buf, 5, 3, 2);
+
+  fail_unless (r != NULL);
+  for (guint i = 0; i < 6; i++)
+    r->map[i] = 0.2f * i;
+  r->centre_x = 1;
+  return r;
+}
+
+static void
+check_response (GstBuffer *buf, const GstMcvtResponseMeta *other)
+{
+  GstMcvtResponseMeta *r = gst_buffer_get_mcvt_response_meta (buf);
+
+  fail_unless (r != NULL, "the response meta was dropped");
+  fail_unless (r != other && r->map != other->map, "the map is shared, not copied");
+  fail_unless_equals_int (r->track_id, 5);
+  fail_unless_equals_int (r->width, 3);
+  fail_unless_equals_int (r->height, 2);
+  fail_unless_equals_int (r->centre_x, 1);
+  fail_unless_equals_int (r->centre_y, 0);
+  for (guint i = 0; i < 6; i++)
+    fail_unless_equals_float (r->map[i], 0.2f * i);
+}
+
+/* Zeroed when added, owned: a copied buffer has its own map, which
+ * outlives the original. Sizes out of range are refused. */
+GST_START_TEST (test_response_meta_copy_and_free)
+{
+  GstBuffer *buf = gst_buffer_new (), *copy;
+  GstMcvtResponseMeta *r, original;
+
+  r = gst_buffer_add_mcvt_response_meta (buf, 5, 3, 2);
+  for (guint i = 0; i < 6; i++)
+    fail_unless_equals_float (r->map[i], 0);
+  gst_buffer_remove_meta (buf, (GstMeta *) r);
+  r = add_response (buf);
+  original = *r;
+  copy = gst_buffer_copy (buf);
+  gst_buffer_unref (buf);       /* frees the original map */
+  check_response (copy, &original);
+  gst_buffer_unref (copy);
+
+  buf = gst_buffer_new ();
+  ASSERT_CRITICAL (gst_buffer_add_mcvt_response_meta (buf, 1, 0, 4));
+  ASSERT_CRITICAL (gst_buffer_add_mcvt_response_meta (buf, 1, 4, GST_MCVT_RESPONSE_MAX_SIDE + 1));
+  fail_unless (gst_buffer_get_mcvt_response_meta (buf) == NULL);
+  /* Added without its parameters it would have no map: refused. */
+  fail_unless (gst_buffer_add_meta (buf, GST_MCVT_RESPONSE_META_INFO, NULL) == NULL);
+  gst_buffer_unref (buf);
+}
+GST_END_TEST;
+
+/* It goes where GstMcvtMeta goes, unchanged: the map does not depend on
+ * the frame's size. */
+GST_START_TEST (test_response_meta_through_videoscale_videoconvert)
+{
+  static const gchar *pipelines[] = {
+    "videoscale ! capsfilter caps=video/x-raw,width=160,height=240",
+    "videoconvert ! capsfilter caps=video/x-raw,format=RGB",
+  };
+
+  for (guint p = 0; p < G_N_ELEMENTS (pipelines); p++) {
+    GstVideoInfo info;
+    GstBuffer *in = frame_with_meta (&info, "I420", 320, 240), *out;
+    GstMcvtResponseMeta original = *add_response (in);
+
+    gst_buffer_ref (in);
+    out = through (pipelines[p], &info, in);
+    check_response (out, &original);
+    fail_unless (gst_buffer_get_mcvt_meta (out) != NULL);
+    gst_buffer_unref (out);
+    gst_buffer_unref (in);
+  }
+}
+GST_END_TEST;
+
+GST_START_TEST (test_response_meta_dropped_by_videocrop)
+{
+  GstVideoInfo info;
+  GstBuffer *in = frame_with_meta (&info, "I420", 320, 240), *out;
+
+  add_response (in);
+  out = through ("videocrop left=16", &info, in);
+  fail_unless (gst_buffer_get_mcvt_response_meta (out) == NULL);
+  gst_buffer_unref (out);
+}
+GST_END_TEST;
+
 static Suite *
 mcvtmeta_suite (void)
 {
@@ -131,6 +227,9 @@ mcvtmeta_suite (void)
   tcase_add_test (tc, test_scaled_by_videoscale);
   tcase_add_test (tc, test_copied_by_videoconvert);
   tcase_add_test (tc, test_dropped_by_videocrop);
+  tcase_add_test (tc, test_response_meta_copy_and_free);
+  tcase_add_test (tc, test_response_meta_through_videoscale_videoconvert);
+  tcase_add_test (tc, test_response_meta_dropped_by_videocrop);
   return s;
 }
 

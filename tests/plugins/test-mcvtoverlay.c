@@ -1,8 +1,10 @@
 /* mcvtoverlay in each of its six formats: it changes the pixels of a box's
  * edges and nothing else, in the right colour, and nothing at all on a
- * buffer without metas. */
+ * buffer without metas; with show-response, the response inset in its
+ * corner, the map scaled with nearest neighbours, and nothing outside it. */
 #include "test-plugins-common.h"
 
+#include <math.h>
 #include <string.h>
 
 #include "gstmcvtmeta.h"
@@ -185,7 +187,7 @@ GST_START_TEST (test_no_meta_no_change)
   for (guint f = 0; f < G_N_ELEMENTS (formats); f++) {
     GstVideoInfo info;
     GstBuffer *in = grey_frame (&info, formats[f]);
-    GstBuffer *out = overlay ("line-width=4 show-text=true", &info, in);
+    GstBuffer *out = overlay ("line-width=4 show-text=true show-response=true", &info, in);
 
     fail_unless_equals_int (compare (in, out, &info).changed, 0);
     gst_buffer_unref (out);
@@ -248,6 +250,249 @@ GST_START_TEST (test_verifier_styles)
 }
 GST_END_TEST;
 
+/* ------------------------------------------------------ response inset */
+
+/* Where the inset of a @mw x @mh map goes, as docs/plugins.md says: the
+ * top-right corner, 8 pixels in, the longer side @size (even), the map's
+ * aspect with even sides, the left edge even. */
+typedef struct {
+  gint x, y, w, h;
+} Rect;
+
+static Rect
+expected_inset (gint size, guint mw, guint mh, gint frame_width)
+{
+  gint longer = MAX (mw, mh);
+  Rect r;
+
+  size &= ~1;
+  r.w = MAX (4, (size * (gint) mw / longer) & ~1);
+  r.h = MAX (4, (size * (gint) mh / longer) & ~1);
+  r.x = (frame_width - 8 - r.w) & ~1;
+  r.y = 8;
+  return r;
+}
+
+static gboolean
+inside (const Rect *r, gint x, gint y)
+{
+  return x >= r->x && x < r->x + r->w && y >= r->y && y < r->y + r->h;
+}
+
+/* The value a grey level has in component @c of @info's format. */
+static guint8
+grey (const GstVideoInfo *info, guint c, guint level)
+{
+  gint offset[GST_VIDEO_MAX_COMPONENTS], scale[GST_VIDEO_MAX_COMPONENTS];
+
+  if (GST_VIDEO_INFO_IS_RGB (info))
+    return (guint8) level;
+  gst_video_color_range_offsets (info->colorimetry.range, info->finfo, offset, scale);
+  return (guint8) (c == 0 ? lround (offset[0] + scale[0] * level / 255.0) : offset[c]);
+}
+
+typedef struct {
+  guint outside;      /* samples outside the inset that differ from the frame without it */
+  guint wrong;        /* samples inside it that are not what the map says */
+  guint inset;        /* samples inside it */
+  guint changed;      /* of those, the ones that differ from the frame without it */
+} InsetDiff;
+
+/* @on (show-response) against @off (the same frame without it) and against
+ * @m's map scaled into the inset: 1-pixel white frame, then each pixel the
+ * grey of its nearest map sample; chroma neutral over the whole inset. */
+static InsetDiff
+compare_inset (GstBuffer *on, GstBuffer *off, const GstVideoInfo *info,
+    const GstMcvtResponseMeta *m, gint size)
+{
+  Rect r = expected_inset (size, m->width, m->height, GST_VIDEO_INFO_WIDTH (info));
+  GstVideoFrame a, b;
+  InsetDiff d = { 0 };
+
+  fail_unless (gst_video_frame_map (&a, info, on, GST_MAP_READ));
+  fail_unless (gst_video_frame_map (&b, info, off, GST_MAP_READ));
+  for (guint c = 0; c < GST_VIDEO_FRAME_N_COMPONENTS (&a); c++) {
+    gint wsub = GST_VIDEO_FORMAT_INFO_W_SUB (info->finfo, c);
+    gint hsub = GST_VIDEO_FORMAT_INFO_H_SUB (info->finfo, c);
+    for (gint sy = 0; sy < GST_VIDEO_FRAME_COMP_HEIGHT (&a, c); sy++)
+      for (gint sx = 0; sx < GST_VIDEO_FRAME_COMP_WIDTH (&a, c); sx++) {
+        gsize off_ = (gsize) sy * GST_VIDEO_FRAME_COMP_STRIDE (&a, c)
+            + (gsize) sx * GST_VIDEO_FRAME_COMP_PSTRIDE (&a, c);
+        guint8 va = ((guint8 *) GST_VIDEO_FRAME_COMP_DATA (&a, c))[off_];
+        guint8 vb = ((guint8 *) GST_VIDEO_FRAME_COMP_DATA (&b, c))[off_];
+        gint x = sx << wsub, y = sy << hsub;  /* the sample's first pixel */
+        guint level;
+
+        if (!inside (&r, x, y)) {
+          d.outside += va != vb;
+          continue;
+        }
+        d.inset++;
+        d.changed += va != vb;
+        if (x == r.x || y == r.y || x >= r.x + r.w - (1 << wsub) || y >= r.y + r.h - (1 << hsub))
+          level = 255;        /* the frame (or, for chroma, a block it touches) */
+        else
+          level = (guint) lroundf (255 * m->map[((y - r.y - 1) * (gint) m->height / (r.h - 2))
+                  * m->width + (x - r.x - 1) * (gint) m->width / (r.w - 2)]);
+        if (c > 0 && !GST_VIDEO_INFO_IS_RGB (info))
+          level = 0;          /* chroma: neutral for any grey */
+        d.wrong += va != grey (info, c, level);
+      }
+  }
+  gst_video_frame_unmap (&a);
+  gst_video_frame_unmap (&b);
+  return d;
+}
+
+/* A 4 x 2 map: 0, 1/7, 2/7, ... 1, row by row. */
+static GstMcvtResponseMeta *
+add_map (GstBuffer *buf)
+{
+  GstMcvtResponseMeta *r = gst_buffer_add_mcvt_response_meta (buf, 1, 4, 2);
+
+  for (guint i = 0; i < 8; i++)
+    r->map[i] = i / 7.f;
+  r->centre_x = 1;
+  return r;
+}
+
+/* On a grey frame with a track: the inset in the corner is the map, to the
+ * pixel, and outside it the frame is the one drawn without it. */
+GST_START_TEST (test_response_inset_six_formats)
+{
+  for (guint f = 0; f < G_N_ELEMENTS (formats); f++) {
+    GstVideoInfo info;
+    GstBuffer *in = grey_frame (&info, formats[f]), *on, *off;
+    GstMcvtResponseMeta *m;
+    InsetDiff d;
+
+    add_track (in);
+    m = add_map (in);
+    off = overlay ("line-width=2", &info, in);
+    on = overlay ("line-width=2 show-response=true response-size=40", &info, in);
+    d = compare_inset (on, off, &info, m, 40);
+    fail_unless_equals_int (d.outside, 0);
+    fail_unless_equals_int (d.wrong, 0);
+    fail_unless (d.inset > 0 && d.changed > d.inset / 2, "%s: %u of %u inset samples changed",
+        formats[f], d.changed, d.inset);
+    /* and without show-response the map is not drawn: only the box */
+    fail_unless_equals_int (compare (in, off, &info).changed_outside, 0);
+    gst_buffer_unref (on);
+    gst_buffer_unref (off);
+    gst_buffer_unref (in);
+  }
+}
+GST_END_TEST;
+
+/* An odd response-size is rounded down to even; the map's aspect is kept
+ * (a 2 x 4 map: a tall inset). */
+GST_START_TEST (test_response_inset_odd_size_tall_map)
+{
+  for (guint f = 0; f < G_N_ELEMENTS (formats); f++) {
+    GstVideoInfo info;
+    GstBuffer *in = grey_frame (&info, formats[f]), *on, *off;
+    GstMcvtResponseMeta *m = gst_buffer_add_mcvt_response_meta (in, 1, 2, 4);
+    InsetDiff d;
+
+    for (guint i = 0; i < 8; i++)
+      m->map[i] = (i % 3) / 2.f;
+    off = overlay ("", &info, in);
+    on = overlay ("show-response=true response-size=51", &info, in);
+    d = compare_inset (on, off, &info, m, 51);
+    fail_unless_equals_int (d.outside, 0);
+    fail_unless_equals_int (d.wrong, 0);
+    fail_unless (d.changed > 0);
+    gst_buffer_unref (on);
+    gst_buffer_unref (off);
+    gst_buffer_unref (in);
+  }
+}
+GST_END_TEST;
+
+static gboolean
+same_bytes (GstBuffer *a, GstBuffer *b)
+{
+  GstMapInfo ma, mb;
+  gboolean same;
+
+  fail_unless (gst_buffer_map (a, &ma, GST_MAP_READ));
+  fail_unless (gst_buffer_map (b, &mb, GST_MAP_READ));
+  same = ma.size == mb.size && memcmp (ma.data, mb.data, ma.size) == 0;
+  gst_buffer_unmap (a, &ma);
+  gst_buffer_unmap (b, &mb);
+  return same;
+}
+
+/* Real frames of Deer, tracked by mcvttrack with response-map=true, in each
+ * format: the first frame (no map yet) is left as without show-response,
+ * the second gets the inset of its own map and nothing else changes. */
+GST_START_TEST (test_response_inset_real_frames)
+{
+  gdouble gt[4];
+  gchar *init;
+
+  tp_groundtruth ("data/OTB100/Deer", 1, gt);
+  init = tp_box_text (gt[0], gt[1], gt[2], gt[3]);
+  for (guint f = 0; f < G_N_ELEMENTS (formats); f++) {
+    GstCaps *caps;
+    GPtrArray *frames = tp_decode ("data/OTB100/Deer", 2, formats[f], 0, 0, &caps);
+    GstBuffer *out[2][2];
+    GstVideoInfo info;
+    InsetDiff d;
+
+    fail_unless (gst_video_info_from_caps (&info, caps));
+    for (gint on = 0; on <= 1; on++) {
+      gchar *desc = g_strdup_printf ("mcvttrack init-box=%s response-map=true ! mcvtoverlay "
+          "show-text=true show-response=%s", init, on ? "true" : "false");
+      GstHarness *h = gst_harness_new_parse (desc);
+
+      gst_harness_set_src_caps (h, gst_caps_ref (caps));
+      for (guint i = 0; i < 2; i++) {
+        fail_unless_equals_int (gst_harness_push (h, gst_buffer_ref (frames->pdata[i])),
+            GST_FLOW_OK);
+        out[on][i] = gst_harness_pull (h);
+      }
+      gst_harness_teardown (h);
+      g_free (desc);
+    }
+    fail_unless (gst_buffer_get_mcvt_response_meta (out[1][0]) == NULL);
+    fail_unless (same_bytes (out[0][0], out[1][0]), "%s: frame 1 changed without a map",
+        formats[f]);
+    d = compare_inset (out[1][1], out[0][1], &info,
+        gst_buffer_get_mcvt_response_meta (out[1][1]), 128);
+    fail_unless_equals_int (d.outside, 0);
+    fail_unless_equals_int (d.wrong, 0);
+    fail_unless (d.changed > d.inset / 2, "%s: %u of %u inset samples changed", formats[f],
+        d.changed, d.inset);
+    for (gint on = 0; on <= 1; on++)
+      for (guint i = 0; i < 2; i++)
+        gst_buffer_unref (out[on][i]);
+    gst_caps_unref (caps);
+    g_ptr_array_unref (frames);
+  }
+  g_free (init);
+}
+GST_END_TEST;
+
+/* What gst-inspect shows. */
+GST_START_TEST (test_response_properties)
+{
+  GstElement *e = gst_element_factory_make ("mcvtoverlay", NULL);
+  GObjectClass *klass = G_OBJECT_GET_CLASS (e);
+  GParamSpec *show = g_object_class_find_property (klass, "show-response");
+  GParamSpec *size = g_object_class_find_property (klass, "response-size");
+
+  fail_unless (show != NULL && G_IS_PARAM_SPEC_BOOLEAN (show));
+  fail_unless_equals_int (G_PARAM_SPEC_BOOLEAN (show)->default_value, FALSE);
+  fail_unless (size != NULL && G_IS_PARAM_SPEC_UINT (size));
+  fail_unless_equals_int (G_PARAM_SPEC_UINT (size)->default_value, 128);
+  fail_unless_equals_int (G_PARAM_SPEC_UINT (size)->minimum, 16);
+  fail_unless_equals_int (G_PARAM_SPEC_UINT (size)->maximum, 1024);
+  fail_unless ((show->flags & GST_PARAM_MUTABLE_PLAYING) && (size->flags & GST_PARAM_MUTABLE_PLAYING));
+  gst_object_unref (e);
+}
+GST_END_TEST;
+
 static Suite *
 mcvtoverlay_suite (void)
 {
@@ -260,6 +505,10 @@ mcvtoverlay_suite (void)
   tcase_add_test (tc, test_no_meta_no_change);
   tcase_add_test (tc, test_show_text);
   tcase_add_test (tc, test_verifier_styles);
+  tcase_add_test (tc, test_response_inset_six_formats);
+  tcase_add_test (tc, test_response_inset_odd_size_tall_map);
+  tcase_add_test (tc, test_response_inset_real_frames);
+  tcase_add_test (tc, test_response_properties);
   return s;
 }
 

@@ -591,6 +591,90 @@ GST_START_TEST (test_missing_colornames)
 }
 GST_END_TEST;
 
+/* ------------------------------------------------------- response map */
+
+/* The maps of @n frames of @sequence through @desc (frame 0 has none). */
+static GPtrArray *
+response_maps (const gchar *desc, GPtrArray *frames, GstCaps *caps, guint *corrected)
+{
+  GstHarness *h = gst_harness_new_parse (desc);
+  GPtrArray *maps = g_ptr_array_new_with_free_func ((GDestroyNotify) gst_buffer_unref);
+
+  gst_harness_set_src_caps (h, gst_caps_ref (caps));
+  for (guint i = 0; i < frames->len; i++) {
+    GstBuffer *out;
+
+    fail_unless_equals_int (gst_harness_push (h, gst_buffer_ref (frames->pdata[i])),
+        GST_FLOW_OK);
+    out = gst_harness_pull (h);
+    fail_unless_equals_int (gst_buffer_get_mcvt_response_meta (out) != NULL, i > 0);
+    *corrected += gst_buffer_get_mcvt_meta (out)->corrected;
+    g_ptr_array_add (maps, out);
+  }
+  gst_harness_teardown (h);
+  return maps;
+}
+
+/* mcvtbin response-map=true (mcvtfusion's, through the tee and mcvtupdate)
+ * gives the maps mcvttrack gives on the same frames, value for value: the
+ * same tracker up to the verifier, which corrects nothing here. */
+GST_START_TEST (test_response_map_through_bin)
+{
+  GstCaps *caps;
+  GPtrArray *frames = tp_decode ("data/OTB100/Deer", 8, NULL, 0, 0, &caps), *bin, *track;
+  gdouble gt[4];
+  gchar *init = gt_text ("data/OTB100/Deer", 1, gt);
+  gchar *bin_desc = g_strdup_printf ("mcvtbin mode=sync init-box=%s track-id=3 "
+      "response-map=true", init);
+  gchar *track_desc = g_strdup_printf ("mcvttrack init-box=%s track-id=3 response-map=true",
+      init);
+  guint corrected = 0;
+
+  bin = response_maps (bin_desc, frames, caps, &corrected);
+  track = response_maps (track_desc, frames, caps, &corrected);
+  fail_unless_equals_int (corrected, 0);
+  for (guint i = 1; i < frames->len; i++) {
+    GstMcvtResponseMeta *a = gst_buffer_get_mcvt_response_meta (bin->pdata[i]);
+    GstMcvtResponseMeta *b = gst_buffer_get_mcvt_response_meta (track->pdata[i]);
+
+    fail_unless_equals_int (a->track_id, 3);
+    fail_unless (a->width == b->width && a->height == b->height);
+    fail_unless (a->centre_x == b->centre_x && a->centre_y == b->centre_y);
+    fail_unless (memcmp (a->map, b->map, sizeof (gfloat) * a->width * a->height) == 0,
+        "frame %u: mcvtbin's map differs from mcvttrack's", i);
+  }
+  g_ptr_array_unref (bin);
+  g_ptr_array_unref (track);
+  g_free (bin_desc);
+  g_free (track_desc);
+  g_free (init);
+  gst_caps_unref (caps);
+  g_ptr_array_unref (frames);
+}
+GST_END_TEST;
+
+/* Off by default, on mcvtfusion and on the bin, which shows it as its own. */
+GST_START_TEST (test_response_map_property)
+{
+  static const gchar *factories[] = { "mcvtfusion", "mcvtbin" };
+
+  for (guint f = 0; f < G_N_ELEMENTS (factories); f++) {
+    GstElement *e = gst_element_factory_make (factories[f], NULL);
+    GParamSpec *spec = g_object_class_find_property (G_OBJECT_GET_CLASS (e), "response-map");
+    gboolean on = TRUE;
+
+    fail_unless (spec != NULL && G_IS_PARAM_SPEC_BOOLEAN (spec), "%s", factories[f]);
+    fail_unless_equals_int (G_PARAM_SPEC_BOOLEAN (spec)->default_value, FALSE);
+    g_object_get (e, "response-map", &on, NULL);
+    fail_unless_equals_int (on, FALSE);
+    g_object_set (e, "response-map", TRUE, NULL);
+    g_object_get (e, "response-map", &on, NULL);
+    fail_unless_equals_int (on, TRUE);
+    gst_object_unref (e);
+  }
+}
+GST_END_TEST;
+
 static Suite *
 mcvtstages_suite (void)
 {
@@ -610,6 +694,8 @@ mcvtstages_suite (void)
   tcase_add_test (tc, test_missing_backbone);
   tcase_add_test (tc, test_missing_head);
   tcase_add_test (tc, test_missing_colornames);
+  tcase_add_test (tc, test_response_map_through_bin);
+  tcase_add_test (tc, test_response_map_property);
   return s;
 }
 

@@ -737,6 +737,120 @@ GST_START_TEST (test_lost_after)
 }
 GST_END_TEST;
 
+/* ------------------------------------------------------- response map */
+
+/* The first maximum of @m's map, as (x, y). */
+static void
+map_peak (const GstMcvtResponseMeta *m, guint *x, guint *y)
+{
+  guint best = 0;
+
+  for (guint i = 1; i < m->width * m->height; i++)
+    if (m->map[i] > m->map[best])
+      best = i;
+  *x = best % m->width;
+  *y = best / m->width;
+}
+
+static gdouble
+centre_shift (const GstMcvtMeta *m, const gdouble previous[4], gboolean horizontal)
+{
+  return horizontal ? (m->predicted.x + m->predicted.width / 2) - (previous[0] + previous[2] / 2)
+      : (m->predicted.y + m->predicted.height / 2) - (previous[1] + previous[3] / 2);
+}
+
+/* response-map=true: every frame after the first of the track carries the
+ * fused map, at most 64 x 64, 0..1, its peak near the centre and never on
+ * the side opposite to the box's move. Without it, no frame carries one.
+ * On Deer, whose head moves several patch pixels a frame: boat5 and car14
+ * move one at most, and a reduction by 2 puts an offset of -1 in the centre
+ * pixel. */
+GST_START_TEST (test_response_map_on_real_sequence)
+{
+  const gchar *sequence = "data/OTB100/Deer";
+  GstCaps *caps;
+  GPtrArray *frames = tp_decode (sequence, 15, NULL, 0, 0, &caps);
+  gdouble gt[4];
+  gchar *init;
+  guint off_centre = 0;
+
+  tp_groundtruth (sequence, 1, gt);
+  init = tp_box_text (gt[0], gt[1], gt[2], gt[3]);
+
+  for (gint on = 0; on <= 1; on++) {
+    gchar *props = g_strdup_printf ("init-box=%s track-id=7%s", init,
+        on ? " response-map=true" : "");
+    GstHarness *h = harness (props, caps);
+    gdouble previous[4] = { 0 };
+
+    for (guint i = 0; i < frames->len; i++) {
+      GstBuffer *out = push_pull (h, frames->pdata[i]);
+      GstMcvtMeta *m = gst_buffer_get_mcvt_meta (out);
+      GstMcvtResponseMeta *r = gst_buffer_get_mcvt_response_meta (out);
+      gfloat lo = G_MAXFLOAT, hi = -G_MAXFLOAT;
+      guint px, py;
+
+      fail_unless (m != NULL);
+      if (!on || i == 0) {  /* off, or the init frame: nothing fused */
+        fail_unless (r == NULL, "frame %u: a response meta (response-map=%d)", i, on);
+        box_of (m, previous);
+        gst_buffer_unref (out);
+        continue;
+      }
+      fail_unless (r != NULL, "frame %u: no response meta", i);
+      fail_unless_equals_int (r->track_id, 7);
+      fail_unless (r->width >= 8 && r->width <= GST_MCVT_RESPONSE_MAX_SIDE);
+      fail_unless (r->height >= 8 && r->height <= GST_MCVT_RESPONSE_MAX_SIDE);
+      fail_unless (MAX (r->width, r->height) > GST_MCVT_RESPONSE_MAX_SIDE / 2);
+      fail_unless_equals_int (r->centre_x, (r->width - 1) / 2);
+      fail_unless_equals_int (r->centre_y, (r->height - 1) / 2);
+      for (guint k = 0; k < r->width * r->height; k++) {
+        lo = MIN (lo, r->map[k]);
+        hi = MAX (hi, r->map[k]);
+      }
+      fail_unless (lo == 0.f && hi == 1.f, "frame %u: map in %g..%g", i, lo, hi);
+      map_peak (r, &px, &py);
+      GST_INFO ("frame %u: %ux%u map, peak (%u, %u), centre (%u, %u), box moved (%.1f, %.1f)",
+          i, r->width, r->height, px, py, r->centre_x, r->centre_y,
+          centre_shift (m, previous, TRUE), centre_shift (m, previous, FALSE));
+      /* The search patch is three targets wide; the head moves less than
+       * half its size from frame to frame. */
+      fail_unless (ABS ((gint) px - (gint) r->centre_x) <= (gint) r->width / 4
+          && ABS ((gint) py - (gint) r->centre_y) <= (gint) r->height / 4, "frame %u: peak (%u, %u) far from "
+          "the centre (%u, %u)", i, px, py, r->centre_x, r->centre_y);
+      fail_unless (((gint) px - (gint) r->centre_x) * centre_shift (m, previous, TRUE) >= 0);
+      fail_unless (((gint) py - (gint) r->centre_y) * centre_shift (m, previous, FALSE) >= 0);
+      off_centre += px != r->centre_x || py != r->centre_y;
+      box_of (m, previous);
+      gst_buffer_unref (out);
+    }
+    gst_harness_teardown (h);
+    g_free (props);
+  }
+  GST_INFO ("peak off the centre on %u of %u frames", off_centre, frames->len - 1);
+  fail_unless (off_centre > 0, "the peak never left the centre: the direction is not checked");
+  g_free (init);
+  gst_caps_unref (caps);
+  g_ptr_array_unref (frames);
+}
+GST_END_TEST;
+
+/* What gst-inspect shows. */
+GST_START_TEST (test_response_map_property)
+{
+  GstElement *e = gst_element_factory_make ("mcvttrack", NULL);
+  GParamSpec *spec = g_object_class_find_property (G_OBJECT_GET_CLASS (e), "response-map");
+  gboolean on = TRUE;
+
+  fail_unless (spec != NULL && G_IS_PARAM_SPEC_BOOLEAN (spec));
+  fail_unless_equals_int (G_PARAM_SPEC_BOOLEAN (spec)->default_value, FALSE);
+  fail_unless (spec->flags & GST_PARAM_MUTABLE_PLAYING);
+  g_object_get (e, "response-map", &on, NULL);
+  fail_unless_equals_int (on, FALSE);
+  gst_object_unref (e);
+}
+GST_END_TEST;
+
 static Suite *
 mcvttrack_suite (void)
 {
@@ -762,6 +876,8 @@ mcvttrack_suite (void)
   tcase_add_test (tc, test_init_box_outside_frame);
   tcase_add_test (tc, test_init_box_not_a_box);
   tcase_add_test (tc, test_lost_after);
+  tcase_add_test (tc, test_response_map_on_real_sequence);
+  tcase_add_test (tc, test_response_map_property);
   return s;
 }
 
