@@ -241,7 +241,7 @@ const McvtParams *mcvt_tracker_get_params (const McvtTracker *tracker);
  * it was on the frame before), and column c (row r) a displacement of
  * ((c + (width - 1) / 2) mod width) - (width - 1) / 2 patch pixels (integer
  * division), indices past the middle standing for negative offsets. Its
- * first maximum is where the target moved. To show it centred, move index i
+ * maximum is where the target moved. To show it centred, move index i
  * of each axis of n samples to (i + (n - 1) / 2) mod n: zero displacement
  * lands at ((width - 1) / 2, (height - 1) / 2). The library does not shift
  * it; the GStreamer elements do when they copy it into a frame's meta.

@@ -209,8 +209,9 @@ gst_mcvt_track_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame)
     tmp.frame = self->frame;
     gst_mcvt_meta_add_roi (buf, gst_buffer_add_mcvt_meta_from (buf, &tmp), image.width,
         image.height);
-    /* The frame a track starts on has no fused map: nothing attached. */
-    if (response_map && !restart)
+    /* On the frame a track starts on the tracker has no fused map yet, and
+     * nothing is attached. */
+    if (response_map)
       mcvt_response_attach (buf, track_id, self->tracker);
   }
   mcvt_state_post (GST_ELEMENT (self), &self->posted_state,
