@@ -18,7 +18,8 @@
 #   reads RGB only (videoconvert) and gives its boxes as region-of-interest
 #   meta; mcvtresults writes those.
 # --tracker none: decodes and sinks, nothing else (no results file).
-# --overlay FILE: draws the boxes (mcvtoverlay) and writes FILE: an .mp4 when
+# --overlay FILE: draws the boxes and an inset of the fused response map
+#   (mcvtoverlay) and writes FILE: an .mp4 when
 #   x264enc is installed, otherwise PNG frames into the folder FILE (with
 #   .mp4 stripped), one per frame.
 #
@@ -92,11 +93,13 @@ pipeline=(multifilesrc "location=$seq/img/$prefix%0${#digits}d.jpg" "index=$star
   "stop-index=$stop" caps=image/jpeg,framerate=10/1 ! jpegdec)
 
 round() { printf '%.0f' "$1"; }
+# The overlay shows the fused response map too; without one nobody looks.
+with_map=$([ -n "$overlay" ] && echo true || echo false)
 case "$tracker" in
   mcvt)
-    pipeline+=(! mcvtbin "init-box=$init_box" "mode=$mode") ;;
+    pipeline+=(! mcvtbin "init-box=$init_box" "mode=$mode" "response-map=$with_map") ;;
   mcvt-cf)
-    pipeline+=(! mcvttrack "init-box=$init_box") ;;
+    pipeline+=(! mcvttrack "init-box=$init_box" "response-map=$with_map") ;;
   cvtracker-csrt)
     gst-inspect-1.0 cvtracker >/dev/null 2>&1 \
       || die "cvtracker is not installed (Debian: gstreamer1.0-opencv)"
@@ -110,7 +113,7 @@ fi
 
 wrote=()
 if [ -n "$overlay" ]; then
-  pipeline+=(! mcvtoverlay show-text=true ! videoconvert)
+  pipeline+=(! mcvtoverlay show-text=true show-response=true ! videoconvert)
   if gst-inspect-1.0 x264enc >/dev/null 2>&1 && [[ $overlay == *.mp4 ]]; then
     pipeline+=(! x264enc ! mp4mux ! filesink "location=$overlay")
     wrote+=("$overlay (H.264 video of the drawn frames)")
