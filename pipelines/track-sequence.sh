@@ -89,8 +89,10 @@ mkdir -p "$out"
 results=$out/results.txt
 json=$out/results.jsonl
 log=$out/gst-launch.log
+# The queue puts decoding on a thread of its own: the next frame is decoded
+# while the tracker works on this one (a board has more than one core).
 pipeline=(multifilesrc "location=$seq/img/$prefix%0${#digits}d.jpg" "index=$start"
-  "stop-index=$stop" caps=image/jpeg,framerate=10/1 ! jpegdec)
+  "stop-index=$stop" caps=image/jpeg,framerate=10/1 ! jpegdec ! queue max-size-buffers=4)
 
 round() { printf '%.0f' "$1"; }
 # The overlay shows the fused response map too; without one nobody looks.
