@@ -45,15 +45,9 @@ respond (GstMcvtContext *ctx, GstMcvtStageMeta *meta, const McvtImage *image, gp
 static GstFlowReturn
 gst_mcvt_cf_track_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame)
 {
-  McvtImage image;
-
-  if (!mcvt_image_from_video_frame (&image, frame)) {
-    GST_ELEMENT_ERROR (filter, STREAM, FORMAT, (NULL), ("unexpected format %s",
-            gst_video_format_to_string (GST_VIDEO_FRAME_FORMAT (frame))));
-    return GST_FLOW_NOT_NEGOTIATED;
-  }
+  /* The filters respond on the features mcvtfeatures extracted: no pixels. */
   return gst_mcvt_stage_run (GST_ELEMENT (filter),
-      gst_buffer_get_mcvt_stage_meta (frame->buffer), &image, MCVT_STAGE_EXTRACTED,
+      gst_buffer_get_mcvt_stage_meta (frame->buffer), NULL, MCVT_STAGE_EXTRACTED,
       MCVT_STAGE_RESPONDED, respond, NULL);
 }
 
@@ -78,7 +72,7 @@ gst_mcvt_cf_track_class_init (GstMcvtCfTrackClass *klass)
   gst_element_class_add_static_pad_template (element_class, &src_template);
 
   trans_class->prepare_output_buffer =
-      GST_DEBUG_FUNCPTR (gst_mcvt_stage_prepare_output_buffer);
+      GST_DEBUG_FUNCPTR (mcvt_image_prepare_output_buffer);
   filter_class->transform_frame_ip = GST_DEBUG_FUNCPTR (gst_mcvt_cf_track_transform_frame_ip);
 
   GST_DEBUG_CATEGORY_INIT (gst_mcvt_cf_track_debug, "mcvtcftrack", 0, "MCVT correlation filters stage");

@@ -198,11 +198,8 @@ gst_mcvt_features_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *fra
   GstFlowReturn ret;
   gboolean restart;
 
-  if (!mcvt_image_from_video_frame (&image, frame)) {
-    GST_ELEMENT_ERROR (self, STREAM, FORMAT, (NULL), ("unexpected format %s",
-            gst_video_format_to_string (GST_VIDEO_FRAME_FORMAT (frame))));
+  if (!mcvt_image_from_video_frame_or_error (GST_ELEMENT (self), &image, frame))
     return GST_FLOW_NOT_NEGOTIATED;
-  }
   restart = take_request (self, buf, &image, &init);
 
   g_mutex_lock (&ctx->lock);
@@ -468,7 +465,7 @@ gst_mcvt_features_class_init (GstMcvtFeaturesClass *klass)
   trans_class->stop = GST_DEBUG_FUNCPTR (gst_mcvt_features_stop);
   trans_class->sink_event = GST_DEBUG_FUNCPTR (gst_mcvt_features_sink_event);
   trans_class->prepare_output_buffer =
-      GST_DEBUG_FUNCPTR (gst_mcvt_stage_prepare_output_buffer);
+      GST_DEBUG_FUNCPTR (mcvt_image_prepare_output_buffer);
   filter_class->transform_frame_ip = GST_DEBUG_FUNCPTR (gst_mcvt_features_transform_frame_ip);
 
   GST_DEBUG_CATEGORY_INIT (gst_mcvt_features_debug, "mcvtfeatures", 0,
@@ -483,7 +480,7 @@ gst_mcvt_features_init (GstMcvtFeatures *self)
   mcvt_params_init (&defaults);
   /* Every frame belongs to the track and to the results: no QoS drops. */
   gst_base_transform_set_qos_enabled (GST_BASE_TRANSFORM (self), FALSE);
-  /* Pixels are only read (see gst_mcvt_stage_prepare_output_buffer). */
+  /* Pixels are only read (see mcvt_image_prepare_output_buffer). */
   gst_base_transform_set_passthrough (GST_BASE_TRANSFORM (self), TRUE);
   self->track_id = DEFAULT_PROP_TRACK_ID;
   self->cues = DEFAULT_PROP_CUES;

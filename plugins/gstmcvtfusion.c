@@ -69,11 +69,8 @@ gst_mcvt_fusion_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame
   GST_OBJECT_LOCK (self);
   response_map = self->response_map;
   GST_OBJECT_UNLOCK (self);
-  if (!mcvt_image_from_video_frame (&image, frame)) {
-    GST_ELEMENT_ERROR (filter, STREAM, FORMAT, (NULL), ("unexpected format %s",
-            gst_video_format_to_string (GST_VIDEO_FRAME_FORMAT (frame))));
+  if (!mcvt_image_from_video_frame_or_error (GST_ELEMENT (filter), &image, frame))
     return GST_FLOW_NOT_NEGOTIATED;
-  }
   return gst_mcvt_stage_run (GST_ELEMENT (filter),
       gst_buffer_get_mcvt_stage_meta (frame->buffer), &image, MCVT_STAGE_RESPONDED,
       MCVT_STAGE_FUSED, fuse, response_map ? frame->buffer : NULL);
@@ -144,7 +141,7 @@ gst_mcvt_fusion_class_init (GstMcvtFusionClass *klass)
   gst_element_class_add_static_pad_template (element_class, &src_template);
 
   trans_class->prepare_output_buffer =
-      GST_DEBUG_FUNCPTR (gst_mcvt_stage_prepare_output_buffer);
+      GST_DEBUG_FUNCPTR (mcvt_image_prepare_output_buffer);
   filter_class->transform_frame_ip = GST_DEBUG_FUNCPTR (gst_mcvt_fusion_transform_frame_ip);
 
   GST_DEBUG_CATEGORY_INIT (gst_mcvt_fusion_debug, "mcvtfusion", 0, "MCVT fusion stage");

@@ -62,15 +62,9 @@ gate (GstMcvtContext *ctx, GstMcvtStageMeta *meta, const McvtImage *image, gpoin
 static GstFlowReturn
 gst_mcvt_gate_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame)
 {
-  McvtImage image;
-
-  if (!mcvt_image_from_video_frame (&image, frame)) {
-    GST_ELEMENT_ERROR (filter, STREAM, FORMAT, (NULL), ("unexpected format %s",
-            gst_video_format_to_string (GST_VIDEO_FRAME_FORMAT (frame))));
-    return GST_FLOW_NOT_NEGOTIATED;
-  }
+  /* The gate judges the responses' ISLRs: no pixels. */
   return gst_mcvt_stage_run (GST_ELEMENT (filter),
-      gst_buffer_get_mcvt_stage_meta (frame->buffer), &image, MCVT_STAGE_FUSED,
+      gst_buffer_get_mcvt_stage_meta (frame->buffer), NULL, MCVT_STAGE_FUSED,
       MCVT_STAGE_GATED, gate, NULL);
 }
 
@@ -175,7 +169,7 @@ gst_mcvt_gate_class_init (GstMcvtGateClass *klass)
 
   trans_class->query = GST_DEBUG_FUNCPTR (gst_mcvt_gate_query);
   trans_class->prepare_output_buffer =
-      GST_DEBUG_FUNCPTR (gst_mcvt_stage_prepare_output_buffer);
+      GST_DEBUG_FUNCPTR (mcvt_image_prepare_output_buffer);
   filter_class->transform_frame_ip = GST_DEBUG_FUNCPTR (gst_mcvt_gate_transform_frame_ip);
 
   GST_DEBUG_CATEGORY_INIT (gst_mcvt_gate_debug, "mcvtgate", 0, "MCVT gate stage");

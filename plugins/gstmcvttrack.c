@@ -171,11 +171,8 @@ gst_mcvt_track_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame)
   guint track_id, lost_after;
   gboolean restart, response_map;
 
-  if (!mcvt_image_from_video_frame (&image, frame)) {
-    GST_ELEMENT_ERROR (self, STREAM, FORMAT, (NULL), ("unexpected format %s",
-            gst_video_format_to_string (GST_VIDEO_FRAME_FORMAT (frame))));
+  if (!mcvt_image_from_video_frame_or_error (GST_ELEMENT (self), &image, frame))
     return GST_FLOW_NOT_NEGOTIATED;
-  }
   GST_OBJECT_LOCK (self);
   track_id = self->track_id;
   lost_after = self->lost_after;
@@ -222,18 +219,6 @@ gst_mcvt_track_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame)
 }
 
 /* ------------------------------------------------------ events, states */
-
-/* The element is a passthrough, so GstVideoFilter maps frames read-only
- * and upstream memory is never copied: only the metadata needs a writable
- * buffer, and a buffer copy shares the memory. (A write mapping of memory
- * another element holds, after a tee say, would copy every frame.) */
-static GstFlowReturn
-gst_mcvt_track_prepare_output_buffer (GstBaseTransform *trans, GstBuffer *input,
-    GstBuffer **outbuf)
-{
-  *outbuf = gst_buffer_is_writable (input) ? input : gst_buffer_copy (input);
-  return GST_FLOW_OK;
-}
 
 static gboolean
 gst_mcvt_track_sink_event (GstBaseTransform *trans, GstEvent *event)
@@ -457,7 +442,7 @@ gst_mcvt_track_class_init (GstMcvtTrackClass *klass)
   trans_class->stop = GST_DEBUG_FUNCPTR (gst_mcvt_track_stop);
   trans_class->sink_event = GST_DEBUG_FUNCPTR (gst_mcvt_track_sink_event);
   trans_class->prepare_output_buffer =
-      GST_DEBUG_FUNCPTR (gst_mcvt_track_prepare_output_buffer);
+      GST_DEBUG_FUNCPTR (mcvt_image_prepare_output_buffer);
   filter_class->transform_frame_ip = GST_DEBUG_FUNCPTR (gst_mcvt_track_transform_frame_ip);
 
   gst_type_mark_as_plugin_api (GST_TYPE_MCVT_CUES, 0);
@@ -471,7 +456,7 @@ gst_mcvt_track_init (GstMcvtTrack *self)
   /* A dropped frame would be a frame missing from the track and from the
    * results: keep them all, late or not. */
   gst_base_transform_set_qos_enabled (GST_BASE_TRANSFORM (self), FALSE);
-  /* Pixels are only read (see prepare_output_buffer). */
+  /* Pixels are only read (see mcvt_image_prepare_output_buffer). */
   gst_base_transform_set_passthrough (GST_BASE_TRANSFORM (self), TRUE);
   self->track_id = DEFAULT_PROP_TRACK_ID;
   self->cues = DEFAULT_PROP_CUES;

@@ -290,11 +290,8 @@ gst_mcvt_update_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame
 
   if (!meta)
     return GST_FLOW_OK;         /* not from mcvtfeatures: nothing to finish */
-  if (!mcvt_image_from_video_frame (&image, frame)) {
-    GST_ELEMENT_ERROR (self, STREAM, FORMAT, (NULL), ("unexpected format %s",
-            gst_video_format_to_string (GST_VIDEO_FRAME_FORMAT (frame))));
+  if (!mcvt_image_from_video_frame_or_error (GST_ELEMENT (self), &image, frame))
     return GST_FLOW_NOT_NEGOTIATED;
-  }
   /* Resolved before the context is locked: it may query upstream. */
   mode = active_mode (self);
   ctx = gst_mcvt_context_ref (meta->ctx);
@@ -531,7 +528,7 @@ gst_mcvt_update_class_init (GstMcvtUpdateClass *klass)
   trans_class->stop = GST_DEBUG_FUNCPTR (gst_mcvt_update_stop);
   trans_class->sink_event = GST_DEBUG_FUNCPTR (gst_mcvt_update_sink_event);
   trans_class->prepare_output_buffer =
-      GST_DEBUG_FUNCPTR (gst_mcvt_stage_prepare_output_buffer);
+      GST_DEBUG_FUNCPTR (mcvt_image_prepare_output_buffer);
   filter_class->transform_frame_ip = GST_DEBUG_FUNCPTR (gst_mcvt_update_transform_frame_ip);
 
   gst_type_mark_as_plugin_api (GST_TYPE_MCVT_UPDATE_MODE, 0);

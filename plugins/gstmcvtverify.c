@@ -176,11 +176,8 @@ gst_mcvt_verify_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame
 
   if (!meta || meta->kind == MCVT_FRAME_UNTRACKED)
     return GST_FLOW_OK;
-  if (!mcvt_image_from_video_frame (&image, frame)) {
-    GST_ELEMENT_ERROR (self, STREAM, FORMAT, (NULL), ("unexpected format %s",
-            gst_video_format_to_string (GST_VIDEO_FRAME_FORMAT (frame))));
+  if (!mcvt_image_from_video_frame_or_error (GST_ELEMENT (self), &image, frame))
     return GST_FLOW_NOT_NEGOTIATED;
-  }
   follow_context (self, meta->ctx);
   have_target = ensure_target (self, meta, &image);
   if (meta->kind == MCVT_FRAME_TRACKED && meta->needs_verification)

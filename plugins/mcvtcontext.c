@@ -257,10 +257,3 @@ gst_mcvt_stage_run (GstElement *element, GstMcvtStageMeta *meta, const McvtImage
   return GST_FLOW_OK;
 }
 
-GstFlowReturn
-gst_mcvt_stage_prepare_output_buffer (GstBaseTransform *trans, GstBuffer *input,
-    GstBuffer **outbuf)
-{
-  *outbuf = gst_buffer_is_writable (input) ? input : gst_buffer_copy (input);
-  return GST_FLOW_OK;
-}

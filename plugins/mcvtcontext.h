@@ -157,7 +157,7 @@ GstMcvtStageMeta *gst_buffer_add_mcvt_stage_meta (GstBuffer *buffer, GstMcvtCont
 /* For mcvtcftrack, mcvtfusion and mcvtgate: checks that @meta's frame is
  * the context's and at @before (an element error on @element otherwise),
  * then runs @run on it under the lock and moves it to @after. Frames that
- * are not tracked pass. */
+ * are not tracked pass. @image is NULL for the stages that read no pixels. */
 typedef void (*McvtStageFunc) (GstMcvtContext *ctx, GstMcvtStageMeta *meta,
     const McvtImage *image, gpointer data);
 
@@ -169,11 +169,6 @@ GstFlowReturn gst_mcvt_stage_run (GstElement *element, GstMcvtStageMeta *meta,
  * and at @before; posts an element error on @element when not. */
 gboolean gst_mcvt_stage_check (GstElement *element, GstMcvtContext *ctx,
     const GstMcvtStageMeta *meta, McvtStage before);
-
-/* For in-place stages: the metadata needs a writable buffer, the pixels do
- * not; a shallow copy shares the memory (prepare_output_buffer). */
-GstFlowReturn gst_mcvt_stage_prepare_output_buffer (GstBaseTransform *trans,
-    GstBuffer *input, GstBuffer **outbuf);
 
 G_END_DECLS
 

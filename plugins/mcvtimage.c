@@ -31,3 +31,22 @@ mcvt_image_from_video_frame (McvtImage *image, const GstVideoFrame *frame)
   }
   return TRUE;
 }
+
+gboolean
+mcvt_image_from_video_frame_or_error (GstElement *element, McvtImage *image,
+    const GstVideoFrame *frame)
+{
+  if (mcvt_image_from_video_frame (image, frame))
+    return TRUE;
+  GST_ELEMENT_ERROR (element, STREAM, FORMAT, (NULL), ("unexpected format %s",
+          gst_video_format_to_string (GST_VIDEO_FRAME_FORMAT (frame))));
+  return FALSE;
+}
+
+GstFlowReturn
+mcvt_image_prepare_output_buffer (GstBaseTransform *trans, GstBuffer *input,
+    GstBuffer **outbuf)
+{
+  *outbuf = gst_buffer_is_writable (input) ? input : gst_buffer_copy (input);
+  return GST_FLOW_OK;
+}

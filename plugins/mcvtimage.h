@@ -2,6 +2,7 @@
 #ifndef MCVT_IMAGE_H
 #define MCVT_IMAGE_H
 
+#include <gst/base/gstbasetransform.h>
 #include <gst/video/video.h>
 
 #include "mcvt.h"
@@ -15,6 +16,18 @@ G_BEGIN_DECLS
  * mapped while @image is used). Returns FALSE for a format libmcvt does not
  * read. */
 gboolean mcvt_image_from_video_frame (McvtImage *image, const GstVideoFrame *frame);
+
+/* The same, posting a stream error on @element for a format libmcvt does
+ * not read (the caps exclude it; an element that skipped negotiation). */
+gboolean mcvt_image_from_video_frame_or_error (GstElement *element, McvtImage *image,
+    const GstVideoFrame *frame);
+
+/* prepare_output_buffer of the elements that only read pixels: the
+ * metadata needs a writable buffer, the pixels do not, and a shallow copy
+ * shares the memory. (A write mapping of memory another element holds,
+ * after a tee say, would copy every frame.) */
+GstFlowReturn mcvt_image_prepare_output_buffer (GstBaseTransform *trans, GstBuffer *input,
+    GstBuffer **outbuf);
 
 G_END_DECLS
 
