@@ -32,6 +32,7 @@
 #include "gstmcvtbin.h"
 
 #include "mcvtimage.h"
+#include "mcvtinit.h"
 
 GST_DEBUG_CATEGORY_STATIC (gst_mcvt_bin_debug);
 #define GST_CAT_DEFAULT gst_mcvt_bin_debug
@@ -214,10 +215,8 @@ gst_mcvt_bin_class_init (GstMcvtBinClass *klass)
    *
    * mcvtfeatures' "init": starts the track again on the box, on the next frame.
    */
-  gst_mcvt_bin_signals[SIGNAL_INIT] = g_signal_new_class_handler ("init",
-      G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST | G_SIGNAL_ACTION,
-      G_CALLBACK (gst_mcvt_bin_init_action), NULL, NULL, NULL, G_TYPE_BOOLEAN, 4,
-      G_TYPE_DOUBLE, G_TYPE_DOUBLE, G_TYPE_DOUBLE, G_TYPE_DOUBLE);
+  gst_mcvt_bin_signals[SIGNAL_INIT] = mcvt_init_signal_new (G_TYPE_FROM_CLASS (klass),
+      G_CALLBACK (gst_mcvt_bin_init_action));
 
   gst_element_class_set_static_metadata (element_class, "MCVT stage by stage",
       "Filter/Analyzer/Video",

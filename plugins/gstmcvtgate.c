@@ -24,6 +24,7 @@
 #include "gstmcvtgate.h"
 
 #include "mcvtcontext.h"
+#include "mcvtstate.h"
 #include "mcvtimage.h"
 
 GST_DEBUG_CATEGORY_STATIC (gst_mcvt_gate_debug);
@@ -138,23 +139,11 @@ gst_mcvt_gate_class_init (GstMcvtGateClass *klass)
   GstElementClass *element_class = GST_ELEMENT_CLASS (klass);
   GstBaseTransformClass *trans_class = GST_BASE_TRANSFORM_CLASS (klass);
   GstVideoFilterClass *filter_class = GST_VIDEO_FILTER_CLASS (klass);
-  const GParamFlags rw = G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY;
-  McvtParams defaults;
-
-  mcvt_params_init (&defaults);
   gobject_class->set_property = gst_mcvt_gate_set_property;
   gobject_class->get_property = gst_mcvt_gate_get_property;
 
-  g_object_class_install_property (gobject_class, PROP_GATE_G1,
-      g_param_spec_double ("gate-g1", "Gate G1",
-          "The ISLR gate fails when all cues' ISLRs (dB, 2-D form) are below this "
-          "(read when the pipeline starts)", -100, 100, defaults.gate_g1, rw));
-  g_object_class_install_property (gobject_class, PROP_GATE_G2,
-      g_param_spec_double ("gate-g2", "Gate G2",
-          "... or when two cues' ISLRs (dB) are below this", -100, 100, defaults.gate_g2, rw));
-  g_object_class_install_property (gobject_class, PROP_GATE_G3,
-      g_param_spec_double ("gate-g3", "Gate G3",
-          "... or when one cue's ISLR (dB) is below this", -100, 100, defaults.gate_g3, rw));
+  for (guint i = 0; i < 3; i++)
+    g_object_class_install_property (gobject_class, PROP_GATE_G1 + i, mcvt_state_param_gate (i));
 
   gst_element_class_set_static_metadata (element_class, "MCVT gate stage",
       "Filter/Analyzer/Video",
@@ -178,12 +167,7 @@ gst_mcvt_gate_class_init (GstMcvtGateClass *klass)
 static void
 gst_mcvt_gate_init (GstMcvtGate *self)
 {
-  McvtParams defaults;
-
-  mcvt_params_init (&defaults);
   gst_base_transform_set_qos_enabled (GST_BASE_TRANSFORM (self), FALSE);
   gst_base_transform_set_passthrough (GST_BASE_TRANSFORM (self), TRUE);
-  self->gate[0] = defaults.gate_g1;
-  self->gate[1] = defaults.gate_g2;
-  self->gate[2] = defaults.gate_g3;
+  mcvt_state_default_gate (self->gate);
 }

@@ -49,10 +49,6 @@ GST_DEBUG_CATEGORY_STATIC (gst_mcvt_track_debug);
 #define DEFAULT_PROP_TRACK_ID 0
 #define DEFAULT_PROP_CUES GST_MCVT_CUES_ALL
 #define DEFAULT_PROP_LOST_AFTER 10
-/* the library's calibrated gate, see mcvt_params_init() */
-#define DEFAULT_PROP_GATE_G1 -7.0
-#define DEFAULT_PROP_GATE_G2 -10.0
-#define DEFAULT_PROP_GATE_G3 -10.0
 #define DEFAULT_PROP_RESPONSE_MAP MCVT_RESPONSE_MAP_DEFAULT
 
 enum {
@@ -400,18 +396,8 @@ gst_mcvt_track_class_init (GstMcvtTrackClass *klass)
       g_param_spec_uint ("lost-after", "Lost after",
           "The state becomes lost on this many doubtful frames in a row (0: never)",
           0, G_MAXUINT, DEFAULT_PROP_LOST_AFTER, rw | GST_PARAM_MUTABLE_PLAYING));
-  g_object_class_install_property (gobject_class, PROP_GATE_G1,
-      g_param_spec_double ("gate-g1", "Gate G1",
-          "The ISLR gate fails when all cues' ISLRs (dB, 2-D form) are below this",
-          -100, 100, DEFAULT_PROP_GATE_G1, rw | GST_PARAM_MUTABLE_READY));
-  g_object_class_install_property (gobject_class, PROP_GATE_G2,
-      g_param_spec_double ("gate-g2", "Gate G2",
-          "... or when two cues' ISLRs (dB) are below this",
-          -100, 100, DEFAULT_PROP_GATE_G2, rw | GST_PARAM_MUTABLE_READY));
-  g_object_class_install_property (gobject_class, PROP_GATE_G3,
-      g_param_spec_double ("gate-g3", "Gate G3",
-          "... or when one cue's ISLR (dB) is below this",
-          -100, 100, DEFAULT_PROP_GATE_G3, rw | GST_PARAM_MUTABLE_READY));
+  for (guint i = 0; i < 3; i++)
+    g_object_class_install_property (gobject_class, PROP_GATE_G1 + i, mcvt_state_param_gate (i));
   g_object_class_install_property (gobject_class, PROP_RESPONSE_MAP,
       mcvt_response_param_response_map ());
 
@@ -461,9 +447,7 @@ gst_mcvt_track_init (GstMcvtTrack *self)
   self->track_id = DEFAULT_PROP_TRACK_ID;
   self->cues = DEFAULT_PROP_CUES;
   self->lost_after = DEFAULT_PROP_LOST_AFTER;
-  self->gate[0] = DEFAULT_PROP_GATE_G1;
-  self->gate[1] = DEFAULT_PROP_GATE_G2;
-  self->gate[2] = DEFAULT_PROP_GATE_G3;
+  mcvt_state_default_gate (self->gate);
   self->response_map = DEFAULT_PROP_RESPONSE_MAP;
   self->posted_state = GST_MCVT_STATE_NOT_INITIALISED;
 }

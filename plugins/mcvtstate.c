@@ -110,3 +110,33 @@ mcvt_state_post (GstElement *element, GstMcvtState *posted, GstMcvtState state,
   g_value_unset (&v);
   gst_element_post_message (element, gst_message_new_element (GST_OBJECT (element), s));
 }
+
+GParamSpec *
+mcvt_state_param_gate (guint index)
+{
+  static const gchar *const names[3] = { "gate-g1", "gate-g2", "gate-g3" };
+  static const gchar *const nicks[3] = { "Gate G1", "Gate G2", "Gate G3" };
+  static const gchar *const blurbs[3] = {
+    "The ISLR gate fails when all cues' ISLRs (dB, 2-D form) are below this "
+        "(read when the pipeline starts)",
+    "... or when two cues' ISLRs (dB) are below this",
+    "... or when one cue's ISLR (dB) is below this",
+  };
+  gdouble defaults[3];
+
+  g_return_val_if_fail (index < 3, NULL);
+  mcvt_state_default_gate (defaults);
+  return g_param_spec_double (names[index], nicks[index], blurbs[index], -100, 100,
+      defaults[index], G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY);
+}
+
+void
+mcvt_state_default_gate (gdouble gate[3])
+{
+  McvtParams defaults;
+
+  mcvt_params_init (&defaults);
+  gate[0] = defaults.gate_g1;
+  gate[1] = defaults.gate_g2;
+  gate[2] = defaults.gate_g3;
+}

@@ -17,6 +17,14 @@ gdouble mcvt_state_confidence (const McvtResult *result, const McvtParams *param
  * or doubtful. Never lost or not-initialised. */
 GstMcvtState mcvt_state_of_result (const McvtResult *result, const McvtParams *params);
 
+/* The property "gate-g1", "gate-g2" or "gate-g3" (@index 0, 1, 2) of the
+ * elements that set the ISLR gate, the library's calibrated value as its
+ * default. */
+GParamSpec *mcvt_state_param_gate (guint index);
+
+/* The library's gate thresholds into @gate[3]: an element's initial values. */
+void mcvt_state_default_gate (gdouble gate[3]);
+
 /* Turns a frame's state into the reported one: the @lost_after-th
  * doubtful frame in a row and those after it are lost (0: never lost).
  * @doubtful_run counts the run and is reset by any other state. */
