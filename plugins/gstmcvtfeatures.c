@@ -342,8 +342,7 @@ gst_mcvt_features_set_property (GObject *object, guint prop_id, const GValue *va
       self->colornames_location = g_value_dup_string (value);
       break;
     case PROP_INIT_ROI_TYPE:
-      g_free (self->routes.init_roi_type);
-      self->routes.init_roi_type = g_value_dup_string (value);
+      mcvt_init_routes_set_roi_type (&self->routes, g_value_get_string (value));
       break;
     case PROP_TAU1:
       self->tau1 = g_value_get_double (value);

@@ -299,8 +299,7 @@ gst_mcvt_track_set_property (GObject *object, guint prop_id, const GValue *value
       self->colornames_location = g_value_dup_string (value);
       break;
     case PROP_INIT_ROI_TYPE:
-      g_free (self->routes.init_roi_type);
-      self->routes.init_roi_type = g_value_dup_string (value);
+      mcvt_init_routes_set_roi_type (&self->routes, g_value_get_string (value));
       break;
     case PROP_LOST_AFTER:
       self->lost_after = g_value_get_uint (value);

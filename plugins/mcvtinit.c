@@ -110,17 +110,25 @@ take_roi (GstBuffer *buf, GQuark roi_type, McvtInitRequest *out)
   return TRUE;
 }
 
+void
+mcvt_init_routes_set_roi_type (McvtInitRoutes *routes, const gchar *roi_type)
+{
+  g_free (routes->init_roi_type);
+  routes->init_roi_type = g_strdup (roi_type);
+  /* Made once here, not per frame: a quark costs a global lock. */
+  routes->init_roi_quark = roi_type ? g_quark_from_string (roi_type) : 0;
+}
+
 gboolean
 mcvt_init_routes_take (GstObject *owner, McvtInitRoutes *routes, GstBuffer *buffer,
     McvtInitRequest *out)
 {
-  GQuark roi_type = 0;
+  GQuark roi_type;
 
   GST_OBJECT_LOCK (owner);
   *out = routes->pending;
   routes->pending = (McvtInitRequest) { 0 };
-  if (routes->init_roi_type)
-    roi_type = g_quark_from_string (routes->init_roi_type);
+  roi_type = routes->init_roi_quark;
   GST_OBJECT_UNLOCK (owner);
   if (out->pending || !roi_type)
     return out->pending;

@@ -21,13 +21,17 @@ typedef struct {
 /* The requests an element holds, under its object lock. */
 typedef struct {
   gchar *init_box;         /* the init-box property */
-  gchar *init_roi_type;    /* the init-roi-type property */
+  gchar *init_roi_type;    /* the init-roi-type property ... */
+  GQuark init_roi_quark;   /* ... as the quark ROI metas carry (0: none) */
   McvtInitRequest pending;
 } McvtInitRoutes;
 
 /* The init-box property was set (object lock held): a non-empty box is
  * requested for the next frame. */
 void mcvt_init_routes_set_box (McvtInitRoutes *routes, const gchar *text);
+
+/* The init-roi-type property was set (object lock held). */
+void mcvt_init_routes_set_roi_type (McvtInitRoutes *routes, const gchar *roi_type);
 
 /* The "init" action signal: requests the box; FALSE when it has a
  * non-finite coordinate or no area. Takes @owner's object lock. */
