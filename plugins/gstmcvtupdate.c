@@ -265,17 +265,6 @@ update_frame (GstMcvtUpdate *self, GstMcvtContext *ctx, const GstMcvtStageMeta *
   return GST_FLOW_OK;
 }
 
-static void
-follow_context (GstMcvtUpdate *self, GstMcvtContext *ctx)
-{
-  GST_OBJECT_LOCK (self);
-  if (self->ctx != ctx) {
-    g_clear_pointer (&self->ctx, gst_mcvt_context_unref);
-    self->ctx = gst_mcvt_context_ref (ctx);
-  }
-  GST_OBJECT_UNLOCK (self);
-}
-
 static GstFlowReturn
 gst_mcvt_update_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame)
 {
@@ -294,12 +283,12 @@ gst_mcvt_update_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame
     return GST_FLOW_NOT_NEGOTIATED;
   /* Resolved before the context is locked: it may query upstream. */
   mode = active_mode (self);
-  ctx = gst_mcvt_context_ref (meta->ctx);
-  follow_context (self, ctx);
+  /* The stage meta holds the context until it is removed below. */
+  ctx = meta->ctx;
+  gst_mcvt_context_follow (GST_OBJECT (self), &self->ctx, ctx);
   g_mutex_lock (&ctx->lock);
   ret = update_frame (self, ctx, meta, &image, mode, &out);
   g_mutex_unlock (&ctx->lock);
-  gst_mcvt_context_unref (ctx);
   if (ret != GST_FLOW_OK)
     return ret;
 
@@ -320,16 +309,8 @@ gst_mcvt_update_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame
 static void
 set_waking (GstMcvtUpdate *self, gboolean waking)
 {
-  GstMcvtContext *ctx = NULL;
-
-  GST_OBJECT_LOCK (self);
-  if (self->ctx)
-    ctx = gst_mcvt_context_ref (self->ctx);
-  GST_OBJECT_UNLOCK (self);
-  if (!ctx)
-    return;
-  gst_mcvt_context_set_flag (ctx, &ctx->waking, waking);
-  gst_mcvt_context_unref (ctx);
+  gst_mcvt_context_set_flag_of (GST_OBJECT (self), &self->ctx,
+      G_STRUCT_OFFSET (GstMcvtContext, waking), waking);
 }
 
 static gboolean

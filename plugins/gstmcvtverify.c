@@ -157,13 +157,8 @@ verify (GstMcvtVerify *self, const GstMcvtStageMeta *meta, const McvtImage *imag
 static void
 follow_context (GstMcvtVerify *self, GstMcvtContext *ctx)
 {
-  if (self->ctx == ctx)
-    return;
-  GST_OBJECT_LOCK (self);
-  g_clear_pointer (&self->ctx, gst_mcvt_context_unref);
-  self->ctx = gst_mcvt_context_ref (ctx);
-  GST_OBJECT_UNLOCK (self);
-  self->has_target = FALSE;
+  if (gst_mcvt_context_follow (GST_OBJECT (self), &self->ctx, ctx))
+    self->has_target = FALSE;
 }
 
 static GstFlowReturn
@@ -190,16 +185,8 @@ gst_mcvt_verify_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame
 static void
 set_gone (GstMcvtVerify *self, gboolean gone)
 {
-  GstMcvtContext *ctx = NULL;
-
-  GST_OBJECT_LOCK (self);
-  if (self->ctx)
-    ctx = gst_mcvt_context_ref (self->ctx);
-  GST_OBJECT_UNLOCK (self);
-  if (!ctx)
-    return;
-  gst_mcvt_context_set_flag (ctx, &ctx->verifier_gone, gone);
-  gst_mcvt_context_unref (ctx);
+  gst_mcvt_context_set_flag_of (GST_OBJECT (self), &self->ctx,
+      G_STRUCT_OFFSET (GstMcvtContext, verifier_gone), gone);
 }
 
 static gboolean

@@ -128,13 +128,43 @@ gst_mcvt_context_take (GstMcvtContext *ctx, McvtMail *mail)
   return TRUE;
 }
 
-void
-gst_mcvt_context_set_flag (GstMcvtContext *ctx, gboolean *flag, gboolean value)
+static void
+set_flag (GstMcvtContext *ctx, gboolean *flag, gboolean value)
 {
   g_mutex_lock (&ctx->lock);
   *flag = value;
   g_cond_broadcast (&ctx->cond);
   g_mutex_unlock (&ctx->lock);
+}
+
+gboolean
+gst_mcvt_context_follow (GstObject *owner, GstMcvtContext **slot, GstMcvtContext *ctx)
+{
+  /* The streaming thread is the only writer: reading without the lock is
+   * safe here, and most frames change nothing. */
+  if (*slot == ctx)
+    return FALSE;
+  GST_OBJECT_LOCK (owner);
+  g_clear_pointer (slot, gst_mcvt_context_unref);
+  *slot = gst_mcvt_context_ref (ctx);
+  GST_OBJECT_UNLOCK (owner);
+  return TRUE;
+}
+
+void
+gst_mcvt_context_set_flag_of (GstObject *owner, GstMcvtContext *const *slot,
+    glong flag_offset, gboolean value)
+{
+  GstMcvtContext *ctx = NULL;
+
+  GST_OBJECT_LOCK (owner);
+  if (*slot)
+    ctx = gst_mcvt_context_ref (*slot);
+  GST_OBJECT_UNLOCK (owner);
+  if (!ctx)
+    return;
+  set_flag (ctx, G_STRUCT_MEMBER_P (ctx, flag_offset), value);
+  gst_mcvt_context_unref (ctx);
 }
 
 /* ------------------------------------------------------- the stage meta */

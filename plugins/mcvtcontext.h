@@ -115,9 +115,17 @@ void gst_mcvt_context_post (GstMcvtContext *ctx, const McvtMail *mail);
  * when there is none for the current track. */
 gboolean gst_mcvt_context_take (GstMcvtContext *ctx, McvtMail *mail);
 
-/* Set @flag (&ctx->waking or &ctx->verifier_gone) under the lock and wake
- * the waiters. */
-void gst_mcvt_context_set_flag (GstMcvtContext *ctx, gboolean *flag, gboolean value);
+/* An element's reference to the context of the frames it sees: makes
+ * *@slot (written by the streaming thread only, read elsewhere under
+ * @owner's object lock) refer to @ctx. Returns TRUE when it changed. */
+gboolean gst_mcvt_context_follow (GstObject *owner, GstMcvtContext **slot,
+    GstMcvtContext *ctx);
+
+/* Sets a flag of the context in *@slot, if there is one (from any thread),
+ * under the context's lock, and wakes the waiters; @flag_offset is
+ * G_STRUCT_OFFSET (GstMcvtContext, waking) or (..., verifier_gone). */
+void gst_mcvt_context_set_flag_of (GstObject *owner, GstMcvtContext *const *slot,
+    glong flag_offset, gboolean value);
 
 /* ------------------------------------------------------- the stage meta */
 
