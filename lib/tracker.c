@@ -596,6 +596,8 @@ mcvt_tracker_gate (McvtTracker *t, McvtResult *result)
   for (int k = 0; k < t->n_cues; k++)
     islr[k] = result->islr[t->cues[k]];
   result->gate = mcvt_gate (islr, t->n_cues, p->gate_g1, p->gate_g2, p->gate_g3);
+  result->gate_margin = mcvt_gate_margin (islr, t->n_cues, p->gate_g1, p->gate_g2,
+      p->gate_g3);
   result->needs_verification = needs_verification (t, result);
 }
 

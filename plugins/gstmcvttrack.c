@@ -149,7 +149,7 @@ continue_track (GstMcvtTrack *self, const McvtImage *image, guint lost_after,
     return GST_FLOW_ERROR;
   }
   mcvt_state_fill_meta (meta, &result);
-  meta->confidence = mcvt_state_confidence (&result, params);
+  meta->confidence = mcvt_state_confidence (&result);
   meta->state = mcvt_state_follow (mcvt_state_of_result (&result, params),
       &self->doubtful_run, lost_after);
   return GST_FLOW_OK;

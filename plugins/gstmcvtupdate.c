@@ -257,7 +257,7 @@ update_frame (GstMcvtUpdate *self, GstMcvtContext *ctx, const GstMcvtStageMeta *
     lost_after = self->lost_after;
     GST_OBJECT_UNLOCK (self);
     mcvt_state_fill_meta (out, &ctx->result);
-    out->confidence = mcvt_state_confidence (&ctx->result, params);
+    out->confidence = mcvt_state_confidence (&ctx->result);
     out->state = mcvt_state_follow (mcvt_state_of_result (&ctx->result, params),
         &self->doubtful_run, lost_after);
   }

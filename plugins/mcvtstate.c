@@ -2,7 +2,6 @@
 #include "mcvtstate.h"
 
 #include <math.h>
-#include <stdlib.h>
 
 /* The meta's cue flags and index order are the library's. */
 G_STATIC_ASSERT (GST_MCVT_CUE_HOG == MCVT_CUE_BIT (MCVT_CUE_HOG));
@@ -10,33 +9,13 @@ G_STATIC_ASSERT (GST_MCVT_CUE_GRAY == MCVT_CUE_BIT (MCVT_CUE_GRAY));
 G_STATIC_ASSERT (GST_MCVT_CUE_CN == MCVT_CUE_BIT (MCVT_CUE_CN));
 G_STATIC_ASSERT (GST_MCVT_N_CUES == MCVT_N_CUES);
 
-static int
-compare_doubles (const void *a, const void *b)
-{
-  double x = *(const double *) a, y = *(const double *) b;
-  return (x > y) - (x < y);
-}
-
 gdouble
-mcvt_state_confidence (const McvtResult *result, const McvtParams *p)
+mcvt_state_confidence (const McvtResult *result)
 {
-  double v[MCVT_N_CUES];
-  int n = 0;
-  double margin;
-
-  for (int c = 0; c < MCVT_N_CUES; c++)
-    if ((result->cues & MCVT_CUE_BIT (c)) && isfinite (result->islr[c]))
-      v[n++] = result->islr[c];
-  if (n == 0)
+  /* The library measures how far the gate is from its verdict. */
+  if (isnan (result->gate_margin))
     return result->gate == MCVT_GATE_PASS ? 0.5 : 0.0;
-  qsort (v, n, sizeof v[0], compare_doubles);
-  /* The gate (lib/gate.c) fails when all ISLRs are below g1 (the largest
-   * is), two are below g2 (the second smallest is) or one is below g3 (the
-   * smallest is): its margin is the least of those three distances. */
-  margin = fmin (v[n - 1] - p->gate_g1, v[0] - p->gate_g3);
-  if (n >= 2)
-    margin = fmin (margin, v[1] - p->gate_g2);
-  return 1.0 / (1.0 + exp (-margin));
+  return 1.0 / (1.0 + exp (-result->gate_margin));
 }
 
 GstMcvtState

@@ -8,10 +8,9 @@
 G_BEGIN_DECLS
 
 /* How sure the correlation filters are, from 0 to 1: the logistic of the
- * ISLR gate's margin in dB, the smallest distance of the ISLRs of
- * @result's cues to the thresholds of @params that decide the verdict.
- * 0.5 on the threshold; above 0.5 exactly when the gate passes. */
-gdouble mcvt_state_confidence (const McvtResult *result, const McvtParams *params);
+ * ISLR gate's margin in dB (McvtResult.gate_margin, the library's), 0.5 on
+ * the threshold; above 0.5 exactly when the gate passes. */
+gdouble mcvt_state_confidence (const McvtResult *result);
 
 /* The state @result alone gives: corrected, verified, tracking (gate passed)
  * or doubtful. Never lost or not-initialised. */

@@ -96,8 +96,17 @@ test_gate_truth_table (void)
     { { -2.4, 5.0, 5.0 }, MCVT_GATE_PASS },  /* one below g2, above g3 */
     { { 0.8, 0.8, 0.8 }, MCVT_GATE_PASS },   /* thresholds are strict */
   };
-  for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++)
+  for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
     CHECK (mcvt_gate (rows[i].islr, 3, g1, g2, g3) == rows[i].verdict);
+    /* the margin's sign is the verdict */
+    CHECK ((mcvt_gate_margin (rows[i].islr, 3, g1, g2, g3) >= 0)
+        == (rows[i].verdict == MCVT_GATE_PASS));
+  }
+  /* the least distance: the second smallest, 0.45, is 0.05 below g2 */
+  double close[3] = { 5.0, 0.4, 0.45 };
+  CHECK (fabs (mcvt_gate_margin (close, 3, g1, g2, g3) - (0.45 - g2)) < 1e-12);
+  double none[2] = { NAN, INFINITY };
+  CHECK (isnan (mcvt_gate_margin (none, 2, g1, g2, g3)));
 
   /* Fewer cues: one cue fails below g1 ("all" of one), two need both below
    * g1 or both below g2. */
