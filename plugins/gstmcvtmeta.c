@@ -5,36 +5,35 @@
 #include <math.h>
 #include <string.h>
 
+/* In the enum's order, so that a state indexes its own entry. */
+static const GEnumValue state_values[] = {
+  {GST_MCVT_STATE_NOT_INITIALISED, "No track", "not-initialised"},
+  {GST_MCVT_STATE_TRACKING, "Tracking: the ISLR gate passed", "tracking"},
+  {GST_MCVT_STATE_DOUBTFUL, "Doubtful: the gate failed, nothing confirmed the box",
+      "doubtful"},
+  {GST_MCVT_STATE_VERIFIED, "Verified by the Siamese network", "verified"},
+  {GST_MCVT_STATE_CORRECTED, "Corrected by the Siamese network", "corrected"},
+  {GST_MCVT_STATE_LOST, "Lost: doubtful for lost-after frames in a row", "lost"},
+  {0, NULL, NULL},
+};
+
 GType
 gst_mcvt_state_get_type (void)
 {
-  static const GEnumValue values[] = {
-    {GST_MCVT_STATE_NOT_INITIALISED, "No track", "not-initialised"},
-    {GST_MCVT_STATE_TRACKING, "Tracking: the ISLR gate passed", "tracking"},
-    {GST_MCVT_STATE_DOUBTFUL, "Doubtful: the gate failed, nothing confirmed the box",
-        "doubtful"},
-    {GST_MCVT_STATE_VERIFIED, "Verified by the Siamese network", "verified"},
-    {GST_MCVT_STATE_CORRECTED, "Corrected by the Siamese network", "corrected"},
-    {GST_MCVT_STATE_LOST, "Lost: doubtful for lost-after frames in a row", "lost"},
-    {0, NULL, NULL},
-  };
   static GType type = 0;
 
   if (g_once_init_enter (&type))
-    g_once_init_leave (&type, g_enum_register_static ("GstMcvtState", values));
+    g_once_init_leave (&type, g_enum_register_static ("GstMcvtState", state_values));
   return type;
 }
 
+/* Per frame (results, overlay text): a table lookup, not the enum class. */
 const gchar *
 gst_mcvt_state_get_name (GstMcvtState state)
 {
-  GEnumClass *klass = g_type_class_ref (GST_TYPE_MCVT_STATE);
-  GEnumValue *value = g_enum_get_value (klass, state);
-  const gchar *name = value ? value->value_nick : "unknown";
-
-  /* Nicks are static strings: they outlive the class reference. */
-  g_type_class_unref (klass);
-  return name;
+  if ((guint) state < G_N_ELEMENTS (state_values) - 1 && state_values[state].value == (gint) state)
+    return state_values[state].value_nick;
+  return "unknown";
 }
 
 GType
