@@ -126,12 +126,7 @@ start_track (GstMcvtTrack *self, GstBuffer *buf, const McvtImage *image,
   }
   GST_DEBUG_OBJECT (self, "track starts on %s", init->text);
   self->tracking = TRUE;
-  self->doubtful_run = 0;
-  meta->initialised = TRUE;
-  meta->state = GST_MCVT_STATE_TRACKING;
-  meta->confidence = 1.0;
-  meta->gate_passed = TRUE;
-  meta->box = meta->predicted = init->box;
+  mcvt_state_fill_init (meta, &init->box, &self->doubtful_run);
   return GST_FLOW_OK;
 }
 
@@ -139,7 +134,6 @@ static GstFlowReturn
 continue_track (GstMcvtTrack *self, const McvtImage *image, guint lost_after,
     GstMcvtMeta *meta)
 {
-  const McvtParams *params = mcvt_tracker_get_params (self->tracker);
   McvtError error = { 0 };
   McvtResult result;
 
@@ -148,9 +142,7 @@ continue_track (GstMcvtTrack *self, const McvtImage *image, guint lost_after,
             self->frame), ("%s", error.message));
     return GST_FLOW_ERROR;
   }
-  mcvt_state_fill_meta (meta, &result);
-  meta->confidence = mcvt_state_confidence (&result);
-  meta->state = mcvt_state_follow (mcvt_state_of_result (&result, params),
+  mcvt_state_fill_tracked (meta, &result, mcvt_tracker_get_params (self->tracker),
       &self->doubtful_run, lost_after);
   return GST_FLOW_OK;
 }

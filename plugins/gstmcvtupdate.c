@@ -243,23 +243,15 @@ update_frame (GstMcvtUpdate *self, GstMcvtContext *ctx, const GstMcvtStageMeta *
   out->track_id = meta->track_id;
   out->frame = meta->frame;
   if (meta->kind == MCVT_FRAME_INIT) {
-    self->doubtful_run = 0;
-    out->initialised = TRUE;
-    out->state = GST_MCVT_STATE_TRACKING;
-    out->confidence = 1.0;
-    out->gate_passed = TRUE;
-    out->box = out->predicted = (GstMcvtBox) { meta->box.x, meta->box.y, meta->box.width,
-      meta->box.height };
+    GstMcvtBox box = { meta->box.x, meta->box.y, meta->box.width, meta->box.height };
+    mcvt_state_fill_init (out, &box, &self->doubtful_run);
   } else if (meta->kind == MCVT_FRAME_TRACKED) {
     if ((ret = finish (self, ctx, meta, image, mode)) != GST_FLOW_OK)
       return ret;
     GST_OBJECT_LOCK (self);
     lost_after = self->lost_after;
     GST_OBJECT_UNLOCK (self);
-    mcvt_state_fill_meta (out, &ctx->result);
-    out->confidence = mcvt_state_confidence (&ctx->result);
-    out->state = mcvt_state_follow (mcvt_state_of_result (&ctx->result, params),
-        &self->doubtful_run, lost_after);
+    mcvt_state_fill_tracked (out, &ctx->result, params, &self->doubtful_run, lost_after);
   }
   ctx->stage = MCVT_STAGE_IDLE;
   return GST_FLOW_OK;

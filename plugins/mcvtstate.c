@@ -119,3 +119,24 @@ mcvt_state_default_gate (gdouble gate[3])
   gate[1] = defaults.gate_g2;
   gate[2] = defaults.gate_g3;
 }
+
+void
+mcvt_state_fill_init (GstMcvtMeta *meta, const GstMcvtBox *box, guint *doubtful_run)
+{
+  *doubtful_run = 0;
+  meta->initialised = TRUE;
+  meta->state = GST_MCVT_STATE_TRACKING;
+  meta->confidence = 1.0;
+  meta->gate_passed = TRUE;
+  meta->box = meta->predicted = *box;
+}
+
+void
+mcvt_state_fill_tracked (GstMcvtMeta *meta, const McvtResult *result,
+    const McvtParams *params, guint *doubtful_run, guint lost_after)
+{
+  mcvt_state_fill_meta (meta, result);
+  meta->confidence = mcvt_state_confidence (result);
+  meta->state = mcvt_state_follow (mcvt_state_of_result (result, params), doubtful_run,
+      lost_after);
+}

@@ -33,6 +33,15 @@ GstMcvtState mcvt_state_follow (GstMcvtState state, guint *doubtful_run, guint l
  * from @result. */
 void mcvt_state_fill_meta (GstMcvtMeta *meta, const McvtResult *result);
 
+/* The frame a track starts on: the init @box, state tracking, confidence 1;
+ * the doubtful run starts again. */
+void mcvt_state_fill_init (GstMcvtMeta *meta, const GstMcvtBox *box, guint *doubtful_run);
+
+/* A tracked frame: the result fields, the confidence and the state as
+ * mcvt_state_follow() reports it. */
+void mcvt_state_fill_tracked (GstMcvtMeta *meta, const McvtResult *result,
+    const McvtParams *params, guint *doubtful_run, guint lost_after);
+
 /* Posts the element message "mcvt-state" (state, track-id, frame, pts,
  * confidence, box) from @element when @state differs from *@posted, the
  * state of the last message, which it updates: a message per change, never
