@@ -167,6 +167,10 @@ typedef struct {
   double tau2;                 /* the best correction replaces it when its score >= tau2 */
   double correct_margin;       /* ... and beats the prediction's score by at least this much */
   double correct_peak_ratio;   /* ... and the filters' peak_ratio (McvtResult) is below this */
+  /* The target is taken as hidden (occluded, out of view) when the prediction
+   * scores below this and no candidate reaches tau2: the box stays where it
+   * was and the filters learn nothing from the frame. */
+  double hidden_score;
   /* 1: the tracker decides when to verify and takes verdicts from the
    * caller (mcvt_tracker_finish(), a McvtVerifier on another thread, as the
    * GStreamer elements do) and loads no network itself; 0: it runs its own
@@ -205,6 +209,7 @@ typedef struct {
   McvtBox predicted;             /* the fused prediction, before any correction */
   int verified;                  /* the network scored the prediction this frame */
   int corrected;                 /* verification failed and a correction replaced the prediction */
+  int hidden;                    /* the network saw the target nowhere (params.hidden_score): box and filters kept as they were */
   double verify_score;           /* the prediction's score (NAN when not verified) */
   double correct_score;          /* the best correction's score (NAN when verification passed or did not run) */
   McvtBox correction;            /* that best correction; when corrected, box takes its centre (the size is the scale filter's) */
@@ -315,7 +320,9 @@ void mcvt_tracker_gate (McvtTracker *tracker, McvtResult *result);
 /* Steps 6 to 9: takes the network's @verdict on result->predicted (NULL when
  * none was asked for or none came in time), corrects the box when the
  * verdict says so, estimates the scale at the final position and updates
- * the filters there; result->box is the frame's output. With an internal
+ * the filters there; result->box is the frame's output. A verdict that finds
+ * the target hidden (McvtParams.hidden_score) leaves the track where the
+ * frame's search started, its scale and its filters as they were. With an internal
  * verifier (external_verifier = 0) and @verdict NULL, runs it itself when
  * result->needs_verification. */
 McvtStatus mcvt_tracker_finish (McvtTracker *tracker, const McvtImage *image,
@@ -325,8 +332,9 @@ McvtStatus mcvt_tracker_finish (McvtTracker *tracker, const McvtImage *image,
  * asynchronously; @frame is that frame's result as finish left it): when it
  * would have corrected that frame, the track is moved now by the same offset
  * (the filters keep what they learnt meanwhile: the cheap rule of
- * docs/architecture.md) and 1 is returned; otherwise 0. A passed
- * verification clears the doubt. @image is the current frame. */
+ * docs/architecture.md) and 1 is returned; otherwise 0 (a late verdict that
+ * finds the target hidden changes nothing: the frames since were learnt
+ * already). A passed verification clears the doubt. @image is the current frame. */
 int mcvt_tracker_apply_late_verdict (McvtTracker *tracker, const McvtImage *image,
     const McvtResult *frame, const McvtVerdict *verdict);
 

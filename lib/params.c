@@ -61,11 +61,16 @@ mcvt_params_init (McvtParams *p)
   p->tau2 = 4.0;
   p->correct_margin = 2.0;
   p->correct_peak_ratio = 0.95;
+  /* Logit 0: the network finds the prediction more likely background than
+   * the target. Holding the track there instead of following the filters
+   * onto the occluder keeps wakeboard7 and S0601 (0.38 -> 0.83 P@20) and
+   * changes no other sequence by more than 0.013 (docs/siamese.md). */
+  p->hidden_score = 0.0;
   p->external_verifier = 0;
   /* The reference keeps verifying after a failed gate until a verification
-   * passes; on ../shared/data that gives the same boxes as verifying the
-   * gated frames only, with 14.4 instead of 5.3 network runs per 100 frames
-   * (docs/siamese.md). */
+   * passes; on ../shared/data that scores no better than verifying the
+   * gated frames only (0.759 / 0.496 against 0.760 / 0.498) with 12.5
+   * instead of 7.4 network runs per 100 frames (docs/siamese.md). */
   p->sticky_doubt = 0;
   p->dnn_threads = 1;
 }

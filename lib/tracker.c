@@ -41,6 +41,7 @@ struct _McvtTracker {
 
   /* where the target is: centre and size in frame pixels */
   double cx, cy;
+  double search_cx, search_cy;     /* the centre this frame's search started from */
   double base_width, base_height;  /* size at init */
   double scale;                    /* current size / base size */
   double min_scale, max_scale;
@@ -458,6 +459,8 @@ fuse_and_move (McvtTracker *t, const McvtImage *im, McvtResult *result)
   int row = (int) (best / t->patch_width), col = (int) (best % t->patch_width);
   double step = t->patch_step * t->scale;
 
+  t->search_cx = t->cx;
+  t->search_cy = t->cy;
   result->fused_peak = t->fused[best];
   t->fused_valid = 1;
   t->cx = clamp (t->cx + mcvt_wrapped_offset (col, t->patch_width) * step, 0, im->width);
@@ -491,23 +494,36 @@ needs_verification (McvtTracker *t, const McvtResult *result)
       || (p->sticky_doubt && t->doubtful);
 }
 
+typedef enum {
+  DECISION_KEEP,     /* the prediction stands */
+  DECISION_CORRECT,  /* the best candidate replaces it */
+  DECISION_HIDE      /* the target is nowhere: stay, learn nothing */
+} Decision;
+
 /* Stage 2 (spec steps 6 and 7) on a verdict: a score of tau1 keeps the
  * prediction and ends the doubt; below it, the best candidate replaces the
  * prediction when it scores at least tau2, beats the prediction by
  * correct_margin, and the filters' peaks have dropped (peak_ratio below
  * correct_peak_ratio): on its own the network moves the box to look-alikes
- * (docs/siamese.md). Returns whether to correct. */
-static int
+ * (docs/siamese.md). When the prediction scores below hidden_score and no
+ * candidate reaches tau2, the spec keeps the prediction; here the track
+ * stays where it was instead, so that the filters neither follow nor learn
+ * the occluder. */
+static Decision
 decide (McvtTracker *t, const McvtResult *frame, const McvtVerdict *v)
 {
   const McvtParams *p = &t->params;
 
   if (v->score >= p->tau1) {
     t->doubtful = 0;
-    return 0;
+    return DECISION_KEEP;
   }
-  return frame->peak_ratio < p->correct_peak_ratio && v->best_score >= p->tau2
-      && v->best_score - v->score >= p->correct_margin;
+  if (frame->peak_ratio < p->correct_peak_ratio && v->best_score >= p->tau2
+      && v->best_score - v->score >= p->correct_margin)
+    return DECISION_CORRECT;
+  if (v->score < p->hidden_score && v->best_score < p->tau2)
+    return DECISION_HIDE;
+  return DECISION_KEEP;
 }
 
 static void
@@ -626,10 +642,19 @@ mcvt_tracker_finish (McvtTracker *t, const McvtImage *im, const McvtVerdict *ver
   }
   if (verdict) {
     record_verdict (result, verdict, p->tau1);
-    if (decide (t, result, verdict)) {
-      move_to (t, im, verdict->best_box.x + verdict->best_box.width / 2,
-          verdict->best_box.y + verdict->best_box.height / 2);
-      result->corrected = 1;
+    switch (decide (t, result, verdict)) {
+      case DECISION_CORRECT:
+        move_to (t, im, verdict->best_box.x + verdict->best_box.width / 2,
+            verdict->best_box.y + verdict->best_box.height / 2);
+        result->corrected = 1;
+        break;
+      case DECISION_HIDE:
+        move_to (t, im, t->search_cx, t->search_cy);
+        result->hidden = 1;
+        fill_box (t, result);
+        return MCVT_OK;
+      case DECISION_KEEP:
+        break;
     }
   }
   t->scale = clamp (t->scale * mcvt_scale_filter_detect (&t->scale_filter, im,
@@ -644,7 +669,8 @@ int
 mcvt_tracker_apply_late_verdict (McvtTracker *t, const McvtImage *im,
     const McvtResult *frame, const McvtVerdict *verdict)
 {
-  if (!t || !t->initialised || !frame || !verdict || !decide (t, frame, verdict))
+  if (!t || !t->initialised || !frame || !verdict
+      || decide (t, frame, verdict) != DECISION_CORRECT)
     return 0;
   move_to (t, im, t->cx + (verdict->best_box.x + verdict->best_box.width / 2)
       - (verdict->predicted.x + verdict->predicted.width / 2),

@@ -243,6 +243,18 @@ test_verifier_deterministic (void)
 /* peak_ratio, which guards the corrections: near 1 while the filters follow
  * car14, well below once the frame under them is another scene (the frame
  * turned upside down: same size and colours, the target elsewhere). */
+/* Turns an RGB frame upside down: the target is gone from where it was. */
+static void
+flip_rows (uint8_t *rgb, int w, int h)
+{
+  for (int r = 0; r < h / 2; r++)
+    for (int c = 0; c < 3 * w; c++) {
+      uint8_t v = rgb[(size_t) r * 3 * w + c];
+      rgb[(size_t) r * 3 * w + c] = rgb[(size_t) (h - 1 - r) * 3 * w + c];
+      rgb[(size_t) (h - 1 - r) * 3 * w + c] = v;
+    }
+}
+
 static void
 test_peak_ratio (void)
 {
@@ -260,13 +272,8 @@ test_peak_ratio (void)
     McvtImage image;
     if (!rgb)
       break;
-    if (i == 13)  /* rows in reverse order */
-      for (int r = 0; r < h / 2; r++)
-        for (int c = 0; c < 3 * w; c++) {
-          uint8_t v = rgb[(size_t) r * 3 * w + c];
-          rgb[(size_t) r * 3 * w + c] = rgb[(size_t) (h - 1 - r) * 3 * w + c];
-          rgb[(size_t) (h - 1 - r) * 3 * w + c] = v;
-        }
+    if (i == 13)
+      flip_rows (rgb, w, h);
     mcvt_image_init_packed (&image, MCVT_FORMAT_RGB, w, h, rgb, 3 * w);
     if (i == 1) {
       McvtBox box = { gt[0], gt[1], gt[2], gt[3] };
@@ -365,6 +372,150 @@ test_stages_equal_track (void)
   CHECK (memcmp (boxes, staged, sizeof boxes) == 0);
   mcvt_tracker_free (t);
   mcvt_verifier_free (v);
+}
+
+/* One frame through the stages, with @verdict (NULL: none) given to finish. */
+static McvtResult
+staged_frame (McvtTracker *t, const McvtImage *image, const McvtVerdict *verdict)
+{
+  McvtError error = { 0 };
+  McvtResult r;
+
+  CHECK (mcvt_tracker_extract (t, image, &r, &error) == MCVT_OK);
+  mcvt_tracker_respond (t, &r);
+  mcvt_tracker_fuse (t, image, &r);
+  mcvt_tracker_gate (t, &r);
+  CHECK (mcvt_tracker_finish (t, image, verdict, &r, &error) == MCVT_OK);
+  return r;
+}
+
+/* A verdict that finds the target nowhere (prediction below hidden_score, no
+ * candidate at tau2) keeps the box where it was and the filters as they
+ * were. On car14 with frame 11 turned upside down (an occluder): the tracker
+ * told so on frame 11 gives on frame 12 the box, bit for bit, of one that
+ * never saw frame 11, and one that kept its prediction there does not. A
+ * verdict with a candidate at tau2 is not "hidden", even when it does not
+ * correct. */
+static void
+test_hidden_keeps_track (void)
+{
+  enum { TOLD, SKIPPED, KEPT, N };
+  char sequence[4096];
+  McvtParams params;
+  McvtError error = { 0 };
+  McvtTracker *t[N];
+  McvtBox before = { 0 };
+  McvtResult after[N];
+  double gt[4];
+
+  snprintf (sequence, sizeof sequence, "%s", test_shared_path ("data/UAV123_10fps/car14"));
+  mcvt_params_init (&params);
+  params.verify = MCVT_VERIFY_GATED;
+  params.external_verifier = 1;
+  for (int k = 0; k < N; k++)
+    CHECK ((t[k] = mcvt_tracker_new (&params, &error)) != NULL);
+  CHECK (t[TOLD] && t[SKIPPED] && t[KEPT] && test_groundtruth (sequence, 1, gt) == 0);
+  for (int i = 1; t[TOLD] && t[SKIPPED] && t[KEPT] && i <= 13; i++) {
+    int w, h;
+    uint8_t *rgb = test_load_rgb (test_frame_path (sequence, i), &w, &h);
+    McvtImage image;
+    if (!rgb)
+      break;
+    if (i == 11)
+      flip_rows (rgb, w, h);
+    mcvt_image_init_packed (&image, MCVT_FORMAT_RGB, w, h, rgb, 3 * w);
+    if (i == 1) {
+      McvtBox box = { gt[0], gt[1], gt[2], gt[3] };
+      for (int k = 0; k < N; k++)
+        CHECK (mcvt_tracker_init (t[k], &image, &box, &error) == MCVT_OK);
+    } else if (i < 11 || i == 12) {
+      for (int k = 0; k < N; k++)
+        after[k] = staged_frame (t[k], &image, NULL);
+      before = after[TOLD].box;
+    } else if (i == 11) {
+      McvtResult r;
+      CHECK (mcvt_tracker_extract (t[TOLD], &image, &r, &error) == MCVT_OK);
+      mcvt_tracker_respond (t[TOLD], &r);
+      mcvt_tracker_fuse (t[TOLD], &image, &r);
+      mcvt_tracker_gate (t[TOLD], &r);
+      McvtVerdict nowhere = { r.predicted, params.hidden_score - 1, params.tau2 - 1, r.predicted, 0 };
+      nowhere.best_box.x += 30;
+      CHECK (mcvt_tracker_finish (t[TOLD], &image, &nowhere, &r, &error) == MCVT_OK);
+      CHECK (r.hidden && r.verified && !r.corrected);
+      CHECK (memcmp (&r.box, &before, sizeof before) == 0);
+      staged_frame (t[KEPT], &image, NULL);
+    } else {
+      /* A strong candidate the peaks do not allow to correct with: not hidden. */
+      McvtResult r;
+      CHECK (mcvt_tracker_extract (t[SKIPPED], &image, &r, &error) == MCVT_OK);
+      mcvt_tracker_respond (t[SKIPPED], &r);
+      mcvt_tracker_fuse (t[SKIPPED], &image, &r);
+      mcvt_tracker_gate (t[SKIPPED], &r);
+      McvtVerdict elsewhere = { r.predicted, params.hidden_score - 1, params.tau2 + 1, r.predicted, 0 };
+      elsewhere.best_box.x += 30;
+      CHECK (r.peak_ratio >= params.correct_peak_ratio);
+      CHECK (mcvt_tracker_finish (t[SKIPPED], &image, &elsewhere, &r, &error) == MCVT_OK);
+      CHECK (!r.hidden && !r.corrected);
+    }
+    free (rgb);
+  }
+  /* The peaks show the filters: equal only when they learnt the same frames. */
+  printf ("car14 frame 12 after an upside-down frame 11, fHOG peak: %.6f told hidden, "
+      "%.6f without frame 11, %.6f having learnt it\n", after[TOLD].peak[MCVT_CUE_HOG],
+      after[SKIPPED].peak[MCVT_CUE_HOG], after[KEPT].peak[MCVT_CUE_HOG]);
+  CHECK (memcmp (&after[TOLD].box, &after[SKIPPED].box, sizeof before) == 0);
+  CHECK (memcmp (after[TOLD].peak, after[SKIPPED].peak, sizeof after[0].peak) == 0);
+  CHECK (memcmp (after[KEPT].peak, after[SKIPPED].peak, sizeof after[0].peak) != 0);
+  for (int k = 0; k < N; k++)
+    mcvt_tracker_free (t[k]);
+}
+
+/* The full tracker through a full occlusion: on S0601 (UAVDT) the car is
+ * behind a gantry sign from frame 28 to about 37; the network finds it
+ * hidden there, and the track is on the car again afterwards. */
+static void
+test_occlusion_recovered (void)
+{
+  char sequence[4096];
+  McvtParams params;
+  McvtError error = { 0 };
+  McvtTracker *t;
+  double gt[4], error_px = NAN;
+  int hidden = 0, on_target_after = 0;
+  const int last = 60;
+
+  snprintf (sequence, sizeof sequence, "%s", test_shared_path ("data/UAVDT/S0601"));
+  mcvt_params_init (&params);
+  params.verify = MCVT_VERIFY_GATED;
+  t = mcvt_tracker_new (&params, &error);
+  CHECK (t && test_groundtruth (sequence, 1, gt) == 0);
+  for (int i = 1; t && i <= last; i++) {
+    int w, h;
+    uint8_t *rgb = test_load_rgb (test_frame_path (sequence, i), &w, &h);
+    McvtImage image;
+    McvtResult r;
+    if (!rgb)
+      break;
+    mcvt_image_init_packed (&image, MCVT_FORMAT_RGB, w, h, rgb, 3 * w);
+    if (i == 1) {
+      McvtBox box = { gt[0], gt[1], gt[2], gt[3] };
+      CHECK (mcvt_tracker_init (t, &image, &box, &error) == MCVT_OK);
+    } else {
+      CHECK (mcvt_tracker_track (t, &image, &r, &error) == MCVT_OK);
+      hidden += r.hidden;
+      CHECK (test_groundtruth (sequence, i, gt) == 0);
+      error_px = hypot (r.box.x + r.box.width / 2 - (gt[0] + gt[2] / 2),
+          r.box.y + r.box.height / 2 - (gt[1] + gt[3] / 2));
+      if (i > 50)
+        on_target_after += error_px <= 20;
+    }
+    free (rgb);
+  }
+  printf ("S0601: %d frames found hidden, frames 51-%d within 20 px: %d\n", hidden, last,
+      on_target_after);
+  CHECK (hidden >= 1);
+  CHECK (on_target_after == last - 50);
+  mcvt_tracker_free (t);
 }
 
 /* The signed offset of periodic index @i on an axis of @n, as mcvt.h
@@ -505,6 +656,8 @@ main (void)
   test_verifier_deterministic ();
   test_peak_ratio ();
   test_stages_equal_track ();
+  test_hidden_keeps_track ();
+  test_occlusion_recovered ();
   test_fused_map ();
   test_missing_model ();
   return test_finish ();

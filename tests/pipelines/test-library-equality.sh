@@ -41,7 +41,8 @@ done < <(find "$data" -type d -name img | sort)
 python3 - "$out/bench.json" <<'PY'
 import json, sys
 o = json.load(open(sys.argv[1]))["trackers"]["mcvt"]["overall"]
-print(f"mcvt-bench's mcvt verified {o['verified']} and corrected {o['corrected']} of {o['frames']} frames")
+print(f"mcvt-bench's mcvt verified {o['verified']}, corrected {o['corrected']} and found the target hidden on {o['hidden']} of {o['frames']} frames")
 assert o["verified"] > 0, "no frame was verified: the comparison would not test the verifier's branch"
+assert o["hidden"] > 0, "no frame was found hidden: the comparison would not test the hold of the track"
 PY
 echo "$n sequences: the pipelines' boxes are the library's, byte for byte"

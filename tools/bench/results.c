@@ -99,6 +99,7 @@ bench_results_totals (const BenchResults *results, int tracker, BenchTotals *tot
     totals->stages.gated += cell->run.stages.gated;
     totals->stages.verified += cell->run.stages.verified;
     totals->stages.corrected += cell->run.stages.corrected;
+    totals->stages.hidden += cell->run.stages.hidden;
     totals->stages.network_s += cell->run.stages.network_s;
     totals->timed = totals->timed && cell->run.timed;
   }

@@ -294,6 +294,7 @@ bench_tracker_track (BenchTracker *tracker, const BenchFrame *frame,
   stages->gated += result.gate == MCVT_GATE_FAIL;
   stages->verified += result.verified;
   stages->corrected += result.corrected;
+  stages->hidden += result.hidden;
   stages->network_s += result.dnn_ms / 1000.0;
   return true;
 }

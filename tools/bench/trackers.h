@@ -63,6 +63,7 @@ typedef struct {
   int gated;            /* frames whose ISLR gate failed */
   int verified;         /* frames the Siamese network verified */
   int corrected;        /* frames it corrected */
+  int hidden;           /* frames it found the target hidden on (box and filters kept) */
   double network_s;     /* seconds in the network */
 } BenchStages;
 
