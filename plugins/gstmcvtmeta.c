@@ -13,7 +13,10 @@ static const GEnumValue state_values[] = {
       "doubtful"},
   {GST_MCVT_STATE_VERIFIED, "Verified by the Siamese network", "verified"},
   {GST_MCVT_STATE_CORRECTED, "Corrected by the Siamese network", "corrected"},
-  {GST_MCVT_STATE_LOST, "Lost: doubtful for lost-after frames in a row", "lost"},
+  {GST_MCVT_STATE_LOST, "Lost: doubtful for lost-after frames in a row, or the verifier "
+        "found the target hidden", "lost"},
+  {GST_MCVT_STATE_REACQUIRED, "Re-acquired: the first confirmed frame after lost",
+        "re-acquired"},
   {0, NULL, NULL},
 };
 

@@ -26,7 +26,8 @@ typedef enum {
   GST_MCVT_STATE_DOUBTFUL,        /* the gate failed and nothing confirmed the prediction */
   GST_MCVT_STATE_VERIFIED,        /* the gate failed, the Siamese verifier confirmed the prediction */
   GST_MCVT_STATE_CORRECTED,       /* the verifier rejected the prediction and a correction replaced it */
-  GST_MCVT_STATE_LOST,            /* doubtful on lost-after frames in a row */
+  GST_MCVT_STATE_LOST,            /* doubtful on lost-after frames in a row, or the verifier found the target hidden */
+  GST_MCVT_STATE_REACQUIRED,      /* the first frame after lost that the gate or the verifier confirms */
 } GstMcvtState;
 
 GType gst_mcvt_state_get_type (void);

@@ -98,7 +98,7 @@ reset_track (GstMcvtTrack *self)
 {
   self->tracking = FALSE;
   self->frame = 0;
-  self->doubtful_run = 0;
+  self->state_run = (McvtStateRun) { 0 };
   self->posted_state = GST_MCVT_STATE_NOT_INITIALISED;
   mcvt_init_routes_reset (GST_OBJECT (self), &self->routes);
 }
@@ -126,7 +126,7 @@ start_track (GstMcvtTrack *self, GstBuffer *buf, const McvtImage *image,
   }
   GST_DEBUG_OBJECT (self, "track starts on %s", init->text);
   self->tracking = TRUE;
-  mcvt_state_fill_init (meta, &init->box, &self->doubtful_run);
+  mcvt_state_fill_init (meta, &init->box, &self->state_run);
   return GST_FLOW_OK;
 }
 
@@ -143,7 +143,7 @@ continue_track (GstMcvtTrack *self, const McvtImage *image, guint lost_after,
     return GST_FLOW_ERROR;
   }
   mcvt_state_fill_tracked (meta, &result, mcvt_tracker_get_params (self->tracker),
-      &self->doubtful_run, lost_after);
+      &self->state_run, lost_after);
   return GST_FLOW_OK;
 }
 

@@ -7,6 +7,7 @@
 #include "gstmcvtmeta.h"
 #include "mcvt.h"
 #include "mcvtinit.h"
+#include "mcvtstate.h"
 
 G_BEGIN_DECLS
 
@@ -31,7 +32,7 @@ struct _GstMcvtTrack {
   gint track_width, track_height;  /* the frame size the track runs on */
   GstMcvtBox last_box;
   guint64 frame;
-  guint doubtful_run;
+  McvtStateRun state_run;
   GstMcvtState posted_state;       /* as of the last mcvt-state message (since start or flush) */
 };
 

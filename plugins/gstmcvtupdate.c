@@ -183,7 +183,7 @@ apply_late_verdict (GstMcvtUpdate *self, GstMcvtContext *ctx, const McvtImage *i
   count (self, &self->verdicts);
   /* A confirmation ends the doubtful run the frames since then reported. */
   if (mail.verdict.score >= mcvt_tracker_get_params (ctx->tracker)->tau1)
-    self->doubtful_run = 0;
+    self->state_run.doubtful = 0;
   if (mcvt_tracker_apply_late_verdict (ctx->tracker, image, frame, &mail.verdict)) {
     GST_DEBUG_OBJECT (self, "late correction from frame %" G_GUINT64_FORMAT " on frame %"
         G_GUINT64_FORMAT, mail.frame, ctx->frame);
@@ -244,14 +244,14 @@ update_frame (GstMcvtUpdate *self, GstMcvtContext *ctx, const GstMcvtStageMeta *
   out->frame = meta->frame;
   if (meta->kind == MCVT_FRAME_INIT) {
     GstMcvtBox box = { meta->box.x, meta->box.y, meta->box.width, meta->box.height };
-    mcvt_state_fill_init (out, &box, &self->doubtful_run);
+    mcvt_state_fill_init (out, &box, &self->state_run);
   } else if (meta->kind == MCVT_FRAME_TRACKED) {
     if ((ret = finish (self, ctx, meta, image, mode)) != GST_FLOW_OK)
       return ret;
     GST_OBJECT_LOCK (self);
     lost_after = self->lost_after;
     GST_OBJECT_UNLOCK (self);
-    mcvt_state_fill_tracked (out, &ctx->result, params, &self->doubtful_run, lost_after);
+    mcvt_state_fill_tracked (out, &ctx->result, params, &self->state_run, lost_after);
   }
   ctx->stage = MCVT_STAGE_IDLE;
   return GST_FLOW_OK;
@@ -317,7 +317,7 @@ gst_mcvt_update_sink_event (GstBaseTransform *trans, GstEvent *event)
       break;
     case GST_EVENT_FLUSH_STOP:
       set_waking (self, FALSE);
-      self->doubtful_run = 0;
+      self->state_run = (McvtStateRun) { 0 };
       self->posted_state = GST_MCVT_STATE_NOT_INITIALISED;
       break;
     default:
@@ -347,7 +347,7 @@ gst_mcvt_update_start (GstBaseTransform *trans)
   self->active_mode = GST_MCVT_UPDATE_MODE_AUTO;
   self->waits = self->verdicts = self->late_corrections = 0;
   GST_OBJECT_UNLOCK (self);
-  self->doubtful_run = 0;
+  self->state_run = (McvtStateRun) { 0 };
   self->posted_state = GST_MCVT_STATE_NOT_INITIALISED;
   return TRUE;
 }
@@ -466,7 +466,8 @@ gst_mcvt_update_class_init (GstMcvtUpdateClass *klass)
           1, G_MAXUINT, DEFAULT_PROP_VERDICT_TIMEOUT, rw | GST_PARAM_MUTABLE_PLAYING));
   g_object_class_install_property (gobject_class, PROP_LOST_AFTER,
       g_param_spec_uint ("lost-after", "Lost after",
-          "The state becomes lost on this many doubtful frames in a row (0: never)",
+          "The state becomes lost on this many doubtful frames in a row (0: never; "
+          "a target the verifier finds hidden is lost at once)",
           0, G_MAXUINT, DEFAULT_PROP_LOST_AFTER, rw | GST_PARAM_MUTABLE_PLAYING));
   g_object_class_install_property (gobject_class, PROP_ACTIVE_MODE,
       g_param_spec_enum ("active-mode", "Active mode",

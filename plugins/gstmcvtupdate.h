@@ -6,6 +6,7 @@
 
 #include "gstmcvtmeta.h"
 #include "mcvtcontext.h"
+#include "mcvtstate.h"
 
 G_BEGIN_DECLS
 
@@ -34,7 +35,7 @@ struct _GstMcvtUpdate {
   GstMcvtContext *ctx;          /* the last buffer's context (a reference), for wake-ups */
 
   /* Streaming state. */
-  guint doubtful_run;
+  McvtStateRun state_run;
   GstMcvtState posted_state;
 };
 

@@ -21,6 +21,8 @@ mcvt_state_confidence (const McvtResult *result)
 GstMcvtState
 mcvt_state_of_result (const McvtResult *r, const McvtParams *p)
 {
+  if (r->hidden)
+    return GST_MCVT_STATE_LOST;
   if (r->corrected)
     return GST_MCVT_STATE_CORRECTED;
   if (r->verified)
@@ -29,15 +31,25 @@ mcvt_state_of_result (const McvtResult *r, const McvtParams *p)
 }
 
 GstMcvtState
-mcvt_state_follow (GstMcvtState state, guint *doubtful_run, guint lost_after)
+mcvt_state_follow (GstMcvtState state, McvtStateRun *run, guint lost_after)
 {
-  if (state != GST_MCVT_STATE_DOUBTFUL) {
-    *doubtful_run = 0;
+  if (state == GST_MCVT_STATE_DOUBTFUL) {
+    if (run->doubtful < G_MAXUINT)
+      run->doubtful++;
+    if (lost_after > 0 && run->doubtful >= lost_after)
+      run->lost = TRUE;
+    return run->lost ? GST_MCVT_STATE_LOST : state;
+  }
+  run->doubtful = 0;
+  if (state == GST_MCVT_STATE_LOST) {
+    run->lost = TRUE;
     return state;
   }
-  if (*doubtful_run < G_MAXUINT)
-    (*doubtful_run)++;
-  return lost_after > 0 && *doubtful_run >= lost_after ? GST_MCVT_STATE_LOST : state;
+  if (run->lost) {
+    run->lost = FALSE;
+    return GST_MCVT_STATE_REACQUIRED;
+  }
+  return state;
 }
 
 static GstMcvtBox
@@ -121,9 +133,9 @@ mcvt_state_default_gate (gdouble gate[3])
 }
 
 void
-mcvt_state_fill_init (GstMcvtMeta *meta, const GstMcvtBox *box, guint *doubtful_run)
+mcvt_state_fill_init (GstMcvtMeta *meta, const GstMcvtBox *box, McvtStateRun *run)
 {
-  *doubtful_run = 0;
+  *run = (McvtStateRun) { 0 };
   meta->initialised = TRUE;
   meta->state = GST_MCVT_STATE_TRACKING;
   meta->confidence = 1.0;
@@ -133,10 +145,9 @@ mcvt_state_fill_init (GstMcvtMeta *meta, const GstMcvtBox *box, guint *doubtful_
 
 void
 mcvt_state_fill_tracked (GstMcvtMeta *meta, const McvtResult *result,
-    const McvtParams *params, guint *doubtful_run, guint lost_after)
+    const McvtParams *params, McvtStateRun *run, guint lost_after)
 {
   mcvt_state_fill_meta (meta, result);
   meta->confidence = mcvt_state_confidence (result);
-  meta->state = mcvt_state_follow (mcvt_state_of_result (result, params), doubtful_run,
-      lost_after);
+  meta->state = mcvt_state_follow (mcvt_state_of_result (result, params), run, lost_after);
 }

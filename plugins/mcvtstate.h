@@ -12,8 +12,9 @@ G_BEGIN_DECLS
  * the threshold; above 0.5 exactly when the gate passes. */
 gdouble mcvt_state_confidence (const McvtResult *result);
 
-/* The state @result alone gives: corrected, verified, tracking (gate passed)
- * or doubtful. Never lost or not-initialised. */
+/* The state @result alone gives: corrected, verified, tracking (gate passed),
+ * doubtful, or lost when the verifier found the target hidden
+ * (McvtResult.hidden). Never re-acquired or not-initialised. */
 GstMcvtState mcvt_state_of_result (const McvtResult *result, const McvtParams *params);
 
 /* The property "gate-g1", "gate-g2" or "gate-g3" (@index 0, 1, 2) of the
@@ -24,23 +25,31 @@ GParamSpec *mcvt_state_param_gate (guint index);
 /* The library's gate thresholds into @gate[3]: an element's initial values. */
 void mcvt_state_default_gate (gdouble gate[3]);
 
+/* What the reported state carries from frame to frame. Zero it when a track
+ * starts. */
+typedef struct {
+  guint doubtful;  /* doubtful frames in a row */
+  gboolean lost;   /* the track was reported lost and nothing confirmed it since */
+} McvtStateRun;
+
 /* Turns a frame's state into the reported one: the @lost_after-th
- * doubtful frame in a row and those after it are lost (0: never lost).
- * @doubtful_run counts the run and is reset by any other state. */
-GstMcvtState mcvt_state_follow (GstMcvtState state, guint *doubtful_run, guint lost_after);
+ * doubtful frame in a row (0: never) or a lost frame starts a loss; the
+ * doubtful frames after it stay lost, and the first frame the gate or the
+ * verifier confirms is re-acquired, the next ones as they are. */
+GstMcvtState mcvt_state_follow (GstMcvtState state, McvtStateRun *run, guint lost_after);
 
 /* Fills @meta's result fields (boxes, gate, cues, ISLR, peaks, verifier)
  * from @result. */
 void mcvt_state_fill_meta (GstMcvtMeta *meta, const McvtResult *result);
 
 /* The frame a track starts on: the init @box, state tracking, confidence 1;
- * the doubtful run starts again. */
-void mcvt_state_fill_init (GstMcvtMeta *meta, const GstMcvtBox *box, guint *doubtful_run);
+ * @run starts again. */
+void mcvt_state_fill_init (GstMcvtMeta *meta, const GstMcvtBox *box, McvtStateRun *run);
 
 /* A tracked frame: the result fields, the confidence and the state as
  * mcvt_state_follow() reports it. */
 void mcvt_state_fill_tracked (GstMcvtMeta *meta, const McvtResult *result,
-    const McvtParams *params, guint *doubtful_run, guint lost_after);
+    const McvtParams *params, McvtStateRun *run, guint lost_after);
 
 /* Posts the element message "mcvt-state" (state, track-id, frame, pts,
  * confidence, box) from @element when @state differs from *@posted, the

@@ -356,6 +356,61 @@ GST_START_TEST (test_eos_with_verification_in_flight)
 }
 GST_END_TEST;
 
+/* A full occlusion through the bin: on S0601 a gantry sign hides the car
+ * from frame 28; the verifier finds it hidden, the track is reported lost
+ * with lost-after=0 (so from that alone), then re-acquired when the car is
+ * confirmed again, then tracking. The bus carries one message per change. */
+GST_START_TEST (test_hidden_target_lost_and_reacquired)
+{
+  const gchar *sequence = "data/UAVDT/S0601";
+  gchar *seq = tp_shared_path (sequence);
+  gdouble gt[4];
+  gchar *init = gt_text (sequence, 1, gt);
+  gchar *desc = g_strdup_printf ("multifilesrc location=%s/img/img%%06d.jpg index=1 "
+      "stop-index=50 caps=image/jpeg,framerate=10/1 ! jpegdec ! mcvtbin mode=sync "
+      "lost-after=0 init-box=%s ! fakesink", seq, init);
+  GstElement *pipeline = gst_parse_launch (desc, NULL);
+  GstBus *bus = gst_element_get_bus (pipeline);
+  GString *states = g_string_new (NULL);
+  GstMessage *msg;
+
+  fail_unless (pipeline != NULL, "cannot build %s", desc);
+  fail_unless (gst_element_set_state (pipeline, GST_STATE_PLAYING) != GST_STATE_CHANGE_FAILURE);
+  while ((msg = gst_bus_timed_pop_filtered (bus, GST_CLOCK_TIME_NONE,
+              GST_MESSAGE_EOS | GST_MESSAGE_ERROR | GST_MESSAGE_ELEMENT))
+      && GST_MESSAGE_TYPE (msg) == GST_MESSAGE_ELEMENT) {
+    const GstStructure *s = gst_message_get_structure (msg);
+    gint state;
+    guint64 frame;
+    if (gst_structure_has_name (s, "mcvt-state")
+        && gst_structure_get_enum (s, "state", GST_TYPE_MCVT_STATE, &state)
+        && gst_structure_get_uint64 (s, "frame", &frame))
+      g_string_append_printf (states, "%s@%" G_GUINT64_FORMAT " ",
+          gst_mcvt_state_get_name ((GstMcvtState) state), frame);
+    gst_message_unref (msg);
+  }
+  fail_unless (msg && GST_MESSAGE_TYPE (msg) == GST_MESSAGE_EOS, "no EOS: %s",
+      msg ? tp_message_text (msg) : "");
+  gst_message_unref (msg);
+  GST_INFO ("S0601 states: %s", states->str);
+  const gchar *lost = strstr (states->str, "lost@");
+  fail_unless (lost != NULL, "never lost: %s", states->str);
+  fail_unless (g_ascii_strtoull (lost + 5, NULL, 10) >= 27, "lost before the occlusion: %s",
+      states->str);
+  const gchar *reacquired = strstr (lost, " re-acquired@");
+  fail_unless (reacquired != NULL && reacquired == strchr (lost, ' '),
+      "lost not followed by re-acquired: %s", states->str);
+  fail_unless (strstr (reacquired, " tracking@") != NULL, "not tracking after: %s", states->str);
+  gst_element_set_state (pipeline, GST_STATE_NULL);
+  gst_object_unref (bus);
+  gst_object_unref (pipeline);
+  g_string_free (states, TRUE);
+  g_free (desc);
+  g_free (init);
+  g_free (seq);
+}
+GST_END_TEST;
+
 /* ----------------------------------------------------------- the caps */
 
 GST_START_TEST (test_caps_six_formats)
@@ -687,6 +742,7 @@ mcvtstages_suite (void)
   tcase_add_test (tc, test_sync_same_as_library_wakeboard7);
   tcase_add_test (tc, test_async_live_never_waits);
   tcase_add_test (tc, test_eos_with_verification_in_flight);
+  tcase_add_test (tc, test_hidden_target_lost_and_reacquired);
   tcase_add_test (tc, test_caps_six_formats);
   tcase_add_test (tc, test_gate_thresholds_reach_the_tracker);
   tcase_add_test (tc, test_reinit_through_bin);

@@ -130,7 +130,8 @@ GST_START_TEST (test_metas_on_real_sequence)
     if (i > 0) {
       fail_unless_equals_int (m->confidence >= 0.5, m->gate_passed);
       fail_unless (m->state == (m->gate_passed ? GST_MCVT_STATE_TRACKING
-              : GST_MCVT_STATE_DOUBTFUL) || m->state == GST_MCVT_STATE_LOST);
+              : GST_MCVT_STATE_DOUBTFUL) || m->state == GST_MCVT_STATE_LOST
+          || (m->state == GST_MCVT_STATE_REACQUIRED && states[i - 1] == GST_MCVT_STATE_LOST));
       fail_unless (isfinite (m->islr[0]) && isfinite (m->islr[1]) && isfinite (m->islr[2]));
     }
     fail_if (m->verified);      /* the verifier is off */
@@ -700,8 +701,9 @@ GST_END_TEST;
 
 /* ------------------------------------------------------------ lost-after */
 
-/* With lost-after=1 every frame the gate fails on is lost; with 0 none.
- * The gate is raised (g1 = -1 dB: the cues' ISLRs on boat5 go below that
+/* With lost-after=1 every frame the gate fails on is lost, and the first
+ * frame it passes on after that is re-acquired; with 0 none is lost. The
+ * gate is raised (g1 = -1 dB: the cues' ISLRs on boat5 go below that
  * together now and then) so that it fails on some of these frames. */
 GST_START_TEST (test_lost_after)
 {
@@ -712,7 +714,8 @@ GST_START_TEST (test_lost_after)
   for (guint lost_after = 0; lost_after <= 1; lost_after++) {
     gchar *props = g_strdup_printf ("init-box=%s lost-after=%u gate-g1=-1", init, lost_after);
     GstHarness *h = harness (props, caps);
-    guint failed = 0;
+    GstMcvtState previous = GST_MCVT_STATE_NOT_INITIALISED;
+    guint failed = 0, reacquired = 0;
 
     for (guint i = 0; i < N_FRAMES; i++) {
       GstBuffer *out = push_pull (h, frames->pdata[i]);
@@ -722,12 +725,17 @@ GST_START_TEST (test_lost_after)
         failed++;
         fail_unless_equals_int (m->state, lost_after ? GST_MCVT_STATE_LOST
             : GST_MCVT_STATE_DOUBTFUL);
+      } else if (previous == GST_MCVT_STATE_LOST) {
+        fail_unless_equals_int (m->state, GST_MCVT_STATE_REACQUIRED);
+        reacquired++;
       } else {
         fail_unless_equals_int (m->state, GST_MCVT_STATE_TRACKING);
       }
+      previous = m->state;
       gst_buffer_unref (out);
     }
     fail_unless (failed > 0, "the gate never failed: the test checks nothing");
+    fail_unless (lost_after == 0 || reacquired > 0, "never re-acquired: the test checks nothing");
     gst_harness_teardown (h);
     g_free (props);
   }
