@@ -255,6 +255,21 @@ flip_rows (uint8_t *rgb, int w, int h)
     }
 }
 
+/* Frame @i of @sequence into @image as RGB, upside down when @flip. Returns
+ * the pixels, to free after the image's last use; NULL when unreadable. */
+static uint8_t *
+load_frame (const char *sequence, int i, int flip, McvtImage *image)
+{
+  int w, h;
+  uint8_t *rgb = test_load_rgb (test_frame_path (sequence, i), &w, &h);
+
+  if (rgb && flip)
+    flip_rows (rgb, w, h);
+  if (rgb)
+    mcvt_image_init_packed (image, MCVT_FORMAT_RGB, w, h, rgb, 3 * w);
+  return rgb;
+}
+
 static void
 test_peak_ratio (void)
 {
@@ -267,14 +282,10 @@ test_peak_ratio (void)
   snprintf (sequence, sizeof sequence, "%s", test_shared_path ("data/UAV123_10fps/car14"));
   CHECK (t && test_groundtruth (sequence, 1, gt) == 0);
   for (int i = 1; t && i <= 13; i++) {
-    int w, h;
-    uint8_t *rgb = test_load_rgb (test_frame_path (sequence, i), &w, &h);
     McvtImage image;
+    uint8_t *rgb = load_frame (sequence, i, i == 13, &image);
     if (!rgb)
       break;
-    if (i == 13)
-      flip_rows (rgb, w, h);
-    mcvt_image_init_packed (&image, MCVT_FORMAT_RGB, w, h, rgb, 3 * w);
     if (i == 1) {
       McvtBox box = { gt[0], gt[1], gt[2], gt[3] };
       CHECK (mcvt_tracker_init (t, &image, &box, &error) == MCVT_OK);
@@ -292,6 +303,30 @@ test_peak_ratio (void)
     free (rgb);
   }
   mcvt_tracker_free (t);
+}
+
+/* The stages up to the gate on one frame: @r holds the prediction. */
+static void
+staged_predict (McvtTracker *t, const McvtImage *image, McvtResult *r)
+{
+  McvtError error = { 0 };
+
+  CHECK (mcvt_tracker_extract (t, image, r, &error) == MCVT_OK);
+  mcvt_tracker_respond (t, r);
+  mcvt_tracker_fuse (t, image, r);
+  mcvt_tracker_gate (t, r);
+}
+
+/* One frame through the stages, with @verdict (NULL: none) given to finish. */
+static McvtResult
+staged_frame (McvtTracker *t, const McvtImage *image, const McvtVerdict *verdict)
+{
+  McvtError error = { 0 };
+  McvtResult r;
+
+  staged_predict (t, image, &r);
+  CHECK (mcvt_tracker_finish (t, image, verdict, &r, &error) == MCVT_OK);
+  return r;
 }
 
 /* The stages called one by one, the network run outside the tracker by a
@@ -322,24 +357,19 @@ test_stages_equal_track (void)
   v = mcvt_verifier_new (&params, &error);
   CHECK (t && v && test_groundtruth (sequence, 1, gt) == 0);
   for (int i = 1; t && v && i <= 20; i++) {
-    int w, h;
-    uint8_t *rgb = test_load_rgb (test_frame_path (sequence, i), &w, &h);
     McvtImage image;
     McvtResult r;
     McvtVerdict verdict;
+    uint8_t *rgb = load_frame (sequence, i, 0, &image);
     if (!rgb)
       break;
-    mcvt_image_init_packed (&image, MCVT_FORMAT_RGB, w, h, rgb, 3 * w);
     if (i == 1) {
       McvtBox box = { gt[0], gt[1], gt[2], gt[3] };
       CHECK (mcvt_tracker_init (t, &image, &box, &error) == MCVT_OK);
       CHECK (mcvt_verifier_set_target (v, &image, &box, &error) == MCVT_OK);
       staged[0] = box;
     } else {
-      CHECK (mcvt_tracker_extract (t, &image, &r, &error) == MCVT_OK);
-      mcvt_tracker_respond (t, &r);
-      mcvt_tracker_fuse (t, &image, &r);
-      mcvt_tracker_gate (t, &r);
+      staged_predict (t, &image, &r);
       CHECK (r.needs_verification);
       CHECK (mcvt_verifier_check (v, &image, &r.predicted, &verdict, &error) == MCVT_OK);
       CHECK (mcvt_tracker_finish (t, &image, &verdict, &r, &error) == MCVT_OK);
@@ -357,9 +387,7 @@ test_stages_equal_track (void)
         late.best_box.x += 30;
         CHECK (mcvt_tracker_apply_late_verdict (t, &image, &dropped, &late) == 1);
         McvtResult next;
-        CHECK (mcvt_tracker_extract (t, &image, &next, &error) == MCVT_OK);
-        mcvt_tracker_respond (t, &next);
-        mcvt_tracker_fuse (t, &image, &next);
+        staged_predict (t, &image, &next);
         /* the search now starts 30 px right, on the same frame: the filters
          * find the car again, 30 px back to the left of where they looked */
         printf ("late correction: searched 30 px right, the filters' peak %.1f px from the old box\n",
@@ -372,21 +400,6 @@ test_stages_equal_track (void)
   CHECK (memcmp (boxes, staged, sizeof boxes) == 0);
   mcvt_tracker_free (t);
   mcvt_verifier_free (v);
-}
-
-/* One frame through the stages, with @verdict (NULL: none) given to finish. */
-static McvtResult
-staged_frame (McvtTracker *t, const McvtImage *image, const McvtVerdict *verdict)
-{
-  McvtError error = { 0 };
-  McvtResult r;
-
-  CHECK (mcvt_tracker_extract (t, image, &r, &error) == MCVT_OK);
-  mcvt_tracker_respond (t, &r);
-  mcvt_tracker_fuse (t, image, &r);
-  mcvt_tracker_gate (t, &r);
-  CHECK (mcvt_tracker_finish (t, image, verdict, &r, &error) == MCVT_OK);
-  return r;
 }
 
 /* A verdict that finds the target nowhere (prediction below hidden_score, no
@@ -416,14 +429,10 @@ test_hidden_keeps_track (void)
     CHECK ((t[k] = mcvt_tracker_new (&params, &error)) != NULL);
   CHECK (t[TOLD] && t[SKIPPED] && t[KEPT] && test_groundtruth (sequence, 1, gt) == 0);
   for (int i = 1; t[TOLD] && t[SKIPPED] && t[KEPT] && i <= 13; i++) {
-    int w, h;
-    uint8_t *rgb = test_load_rgb (test_frame_path (sequence, i), &w, &h);
     McvtImage image;
+    uint8_t *rgb = load_frame (sequence, i, i == 11, &image);
     if (!rgb)
       break;
-    if (i == 11)
-      flip_rows (rgb, w, h);
-    mcvt_image_init_packed (&image, MCVT_FORMAT_RGB, w, h, rgb, 3 * w);
     if (i == 1) {
       McvtBox box = { gt[0], gt[1], gt[2], gt[3] };
       for (int k = 0; k < N; k++)
@@ -434,10 +443,7 @@ test_hidden_keeps_track (void)
       before = after[TOLD].box;
     } else if (i == 11) {
       McvtResult r;
-      CHECK (mcvt_tracker_extract (t[TOLD], &image, &r, &error) == MCVT_OK);
-      mcvt_tracker_respond (t[TOLD], &r);
-      mcvt_tracker_fuse (t[TOLD], &image, &r);
-      mcvt_tracker_gate (t[TOLD], &r);
+      staged_predict (t[TOLD], &image, &r);
       McvtVerdict nowhere = { r.predicted, params.hidden_score - 1, params.tau2 - 1, r.predicted, 0 };
       nowhere.best_box.x += 30;
       CHECK (mcvt_tracker_finish (t[TOLD], &image, &nowhere, &r, &error) == MCVT_OK);
@@ -447,10 +453,7 @@ test_hidden_keeps_track (void)
     } else {
       /* A strong candidate the peaks do not allow to correct with: not hidden. */
       McvtResult r;
-      CHECK (mcvt_tracker_extract (t[SKIPPED], &image, &r, &error) == MCVT_OK);
-      mcvt_tracker_respond (t[SKIPPED], &r);
-      mcvt_tracker_fuse (t[SKIPPED], &image, &r);
-      mcvt_tracker_gate (t[SKIPPED], &r);
+      staged_predict (t[SKIPPED], &image, &r);
       McvtVerdict elsewhere = { r.predicted, params.hidden_score - 1, params.tau2 + 1, r.predicted, 0 };
       elsewhere.best_box.x += 30;
       CHECK (r.peak_ratio >= params.correct_peak_ratio);
@@ -490,13 +493,11 @@ test_occlusion_recovered (void)
   t = mcvt_tracker_new (&params, &error);
   CHECK (t && test_groundtruth (sequence, 1, gt) == 0);
   for (int i = 1; t && i <= last; i++) {
-    int w, h;
-    uint8_t *rgb = test_load_rgb (test_frame_path (sequence, i), &w, &h);
     McvtImage image;
     McvtResult r;
+    uint8_t *rgb = load_frame (sequence, i, 0, &image);
     if (!rgb)
       break;
-    mcvt_image_init_packed (&image, MCVT_FORMAT_RGB, w, h, rgb, 3 * w);
     if (i == 1) {
       McvtBox box = { gt[0], gt[1], gt[2], gt[3] };
       CHECK (mcvt_tracker_init (t, &image, &box, &error) == MCVT_OK);
