@@ -8,6 +8,12 @@
  * place, in its own format, and never changed: every frame of a track
  * leaves with a #GstMcvtMeta (the whole per-frame state) and a
  * #GstVideoRegionOfInterestMeta of roi_type "mcvt" whose id is the track id.
+ * Built against GStreamer >= 1.24 with its analytics library (the analytics
+ * build option), such a frame also carries a #GstAnalyticsRelationMeta: an
+ * object-detection mtd (the ROI meta's box, type "mcvt", the confidence)
+ * related to a tracking mtd (the track id, first seen at the PTS of the
+ * frame the track started on, last seen at this frame's, lost when the
+ * state is).
  *
  * The track starts, or starts again, on the next frame after any of: the
  * init-box property is set; a region-of-interest meta of roi_type
@@ -40,6 +46,9 @@
 #include "mcvtinit.h"
 #include "mcvtresponse.h"
 #include "mcvtstate.h"
+#ifdef HAVE_GST_ANALYTICS
+#include "mcvtanalytics.h"
+#endif
 
 GST_DEBUG_CATEGORY_STATIC (gst_mcvt_track_debug);
 #define GST_CAT_DEFAULT gst_mcvt_track_debug
@@ -187,13 +196,20 @@ gst_mcvt_track_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame)
     return ret;
 
   if (self->tracking) {
+    /* Read by the analytics metas only, when built with them. */
+    GstVideoRegionOfInterestMeta *roi G_GNUC_UNUSED;
+
     self->track_width = image.width;
     self->track_height = image.height;
     self->last_box = tmp.box;
     tmp.track_id = track_id;
     tmp.frame = self->frame;
-    gst_mcvt_meta_add_roi (buf, gst_buffer_add_mcvt_meta_from (buf, &tmp), image.width,
+    roi = gst_mcvt_meta_add_roi (buf, gst_buffer_add_mcvt_meta_from (buf, &tmp), image.width,
         image.height);
+#ifdef HAVE_GST_ANALYTICS
+    if (!mcvt_analytics_add (buf, roi, &tmp, &self->first_seen))
+      GST_WARNING_OBJECT (self, "the analytics metas were not attached");
+#endif
     /* On the frame a track starts on the tracker has no fused map yet, and
      * nothing is attached. */
     if (response_map)
@@ -407,7 +423,8 @@ gst_mcvt_track_class_init (GstMcvtTrackClass *klass)
   gst_element_class_set_static_metadata (element_class, "MCVT tracker",
       "Filter/Analyzer/Video",
       "Tracks one object with libmcvt (fHOG, gray and Color-Names correlation filters "
-      "and the ISLR gate) and attaches GstMcvtMeta and region-of-interest meta. "
+      "and the ISLR gate) and attaches GstMcvtMeta and region-of-interest meta (and "
+      "GstAnalytics relation meta when built with GStreamer >= 1.24). "
       "Example: gst-launch-1.0 videotestsrc num-buffers=60 pattern=ball ! "
       "video/x-raw,width=320,height=240,framerate=120/1 ! mcvttrack "
       "init-box=135,95,50,50 track-id=1 ! fakesink",

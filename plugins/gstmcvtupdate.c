@@ -7,8 +7,9 @@
  * the box when the verdict says so, estimates the scale and updates the
  * filters (mcvt_tracker_finish). Each frame of the track then leaves with a
  * #GstMcvtMeta and a #GstVideoRegionOfInterestMeta (roi_type "mcvt", id =
- * track id), and an element message "mcvt-state" is posted when the state
- * changes, as mcvttrack does.
+ * track id), plus the #GstAnalyticsRelationMeta when built with GStreamer
+ * >= 1.24's analytics library, and an element message "mcvt-state" is
+ * posted when the state changes, as mcvttrack does.
  *
  * In sync mode, on a frame the gate doubts, the stage waits for that frame's
  * verdict (at most verdict-timeout, then an element error; a flush, a state
@@ -35,6 +36,9 @@
 
 #include "mcvtimage.h"
 #include "mcvtstate.h"
+#ifdef HAVE_GST_ANALYTICS
+#include "mcvtanalytics.h"
+#endif
 
 GST_DEBUG_CATEGORY_STATIC (gst_mcvt_update_debug);
 #define GST_CAT_DEFAULT gst_mcvt_update_debug
@@ -287,9 +291,17 @@ gst_mcvt_update_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame
   /* The stage meta has done its work; downstream, it would only keep the
    * context alive. */
   gst_buffer_remove_meta (buf, (GstMeta *) meta);
-  if (out.state != GST_MCVT_STATE_NOT_INITIALISED)
-    gst_mcvt_meta_add_roi (buf, gst_buffer_add_mcvt_meta_from (buf, &out), image.width,
+  if (out.state != GST_MCVT_STATE_NOT_INITIALISED) {
+    /* Read by the analytics metas only, when built with them. */
+    GstVideoRegionOfInterestMeta *roi G_GNUC_UNUSED;
+
+    roi = gst_mcvt_meta_add_roi (buf, gst_buffer_add_mcvt_meta_from (buf, &out), image.width,
         image.height);
+#ifdef HAVE_GST_ANALYTICS
+    if (!mcvt_analytics_add (buf, roi, &out, &self->first_seen))
+      GST_WARNING_OBJECT (self, "the analytics metas were not attached");
+#endif
+  }
   mcvt_state_post (GST_ELEMENT (self), &self->posted_state, out.state, out.track_id,
       out.frame, GST_BUFFER_PTS (buf), out.confidence, &out.box);
   return GST_FLOW_OK;
@@ -487,7 +499,8 @@ gst_mcvt_update_class_init (GstMcvtUpdateClass *klass)
   gst_element_class_set_static_metadata (element_class, "MCVT update stage",
       "Filter/Analyzer/Video",
       "Takes the MCVT verifier's verdicts (waiting or not), corrects, scales and updates "
-      "the filters; attaches GstMcvtMeta and region-of-interest meta. Example: "
+      "the filters; attaches GstMcvtMeta and region-of-interest meta (and GstAnalytics "
+      "relation meta when built with GStreamer >= 1.24). Example: "
       "gst-launch-1.0 videotestsrc num-buffers=60 pattern=ball ! video/x-raw,width=320,"
       "height=240,framerate=120/1 ! mcvtfeatures init-box=135,95,50,50 ! mcvtcftrack ! "
       "mcvtfusion ! mcvtgate ! tee name=t ! queue leaky=downstream max-size-buffers=1 ! "
