@@ -17,10 +17,15 @@ plugins_test_vars = {
 plugins_test_env = environment(plugins_test_vars)
 
 plugin_tests = ['mcvttrack', 'mcvtmeta', 'mcvtoverlay', 'mcvtresults', 'mcvtstages']
+# The GstAnalytics metas: only where the plugin attaches them (the analytics option).
+if gst_analytics_dep.found()
+  plugin_tests += 'mcvtanalytics'
+endif
 
 foreach name : plugin_tests
   exe = executable('test-' + name, ['test-' + name + '.c', 'test-plugins-common.c'],
-    dependencies : [mcvt_dep, gstmcvtmeta_dep, gst_check_dep, gst_app_dep, gst_video_dep, m_dep])
+    dependencies : [mcvt_dep, gstmcvtmeta_dep, gst_check_dep, gst_app_dep, gst_video_dep,
+      gst_analytics_dep, m_dep])
   test(name, exe, suite : 'plugins', env : plugins_test_env, depends : gstmcvt,
     timeout : 300)
 endforeach
