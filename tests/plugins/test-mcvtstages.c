@@ -411,6 +411,67 @@ GST_START_TEST (test_hidden_target_lost_and_reacquired)
 }
 GST_END_TEST;
 
+/* ------------------------------------------------ misuse and time-outs */
+
+/* Runs @desc (with %s for the sequence folder and %s for the init box) on
+ * boat5 and expects an element error whose text holds @expected. */
+static void
+check_runtime_error (const gchar *desc_format, const gchar *expected)
+{
+  gchar *seq = tp_shared_path (TP_SEQUENCE);
+  gdouble gt[4];
+  gchar *init = gt_text (TP_SEQUENCE, 1, gt);
+  gchar *desc = g_strdup_printf (desc_format, seq, init);
+  GstElement *pipeline = gst_parse_launch (desc, NULL);
+  GstBus *bus = gst_element_get_bus (pipeline);
+  GstMessage *msg;
+  gchar *text;
+
+  fail_unless (pipeline != NULL, "cannot build %s", desc);
+  fail_unless (gst_element_set_state (pipeline, GST_STATE_PLAYING) != GST_STATE_CHANGE_FAILURE);
+  msg = gst_bus_timed_pop_filtered (bus, 60 * GST_SECOND, GST_MESSAGE_EOS | GST_MESSAGE_ERROR);
+  fail_unless (msg != NULL && GST_MESSAGE_TYPE (msg) == GST_MESSAGE_ERROR,
+      "no error from %s", desc);
+  text = tp_message_text (msg);
+  fail_unless (strstr (text, expected) != NULL, "the error does not say \"%s\": %s",
+      expected, text);
+  g_free (text);
+  gst_message_unref (msg);
+  gst_element_set_state (pipeline, GST_STATE_NULL);
+  gst_object_unref (bus);
+  gst_object_unref (pipeline);
+  g_free (desc);
+  g_free (init);
+  g_free (seq);
+}
+
+/* A queue between two stages lets the next frame into mcvtfeatures while
+ * the last is still on its way (held up here by identity): an element error
+ * that says why, not a wrong track. */
+GST_START_TEST (test_queue_between_stages)
+{
+  check_runtime_error ("multifilesrc location=%s/img/%%06d.jpg index=1 stop-index=20 "
+      "caps=image/jpeg,framerate=10/1 ! jpegdec ! mcvtfeatures init-box=%s ! queue ! "
+      "identity sleep-time=50000 ! mcvtcftrack ! mcvtfusion ! mcvtgate ! tee name=t ! queue ! "
+      "mcvtverify ! fakesink sync=false async=false t. ! mcvtupdate mode=sync ! fakesink",
+      "MCVT stages out of order");
+}
+GST_END_TEST;
+
+/* Sync mode with a verifier slower than verdict-timeout: every frame is
+ * doubted (gate-g1=100) and the verifier's branch sleeps 500 ms a frame, so
+ * the first doubted frame ends in an element error naming it. */
+GST_START_TEST (test_sync_verdict_timeout)
+{
+  check_runtime_error ("multifilesrc location=%s/img/%%06d.jpg index=1 stop-index=20 "
+      "caps=image/jpeg,framerate=10/1 ! jpegdec ! mcvtfeatures init-box=%s ! mcvtcftrack ! "
+      "mcvtfusion ! mcvtgate gate-g1=100 ! tee name=t ! queue ! identity sleep-time=500000 ! "
+      "mcvtverify ! fakesink sync=false async=false t. ! "
+      "mcvtupdate mode=sync verdict-timeout=50 ! fakesink",
+      "No verdict on frame 1 within 50 ms");
+}
+GST_END_TEST;
+
 /* ----------------------------------------------------------- the caps */
 
 GST_START_TEST (test_caps_six_formats)
@@ -743,6 +804,8 @@ mcvtstages_suite (void)
   tcase_add_test (tc, test_async_live_never_waits);
   tcase_add_test (tc, test_eos_with_verification_in_flight);
   tcase_add_test (tc, test_hidden_target_lost_and_reacquired);
+  tcase_add_test (tc, test_queue_between_stages);
+  tcase_add_test (tc, test_sync_verdict_timeout);
   tcase_add_test (tc, test_caps_six_formats);
   tcase_add_test (tc, test_gate_thresholds_reach_the_tracker);
   tcase_add_test (tc, test_reinit_through_bin);
