@@ -322,9 +322,9 @@ void mcvt_tracker_gate (McvtTracker *tracker, McvtResult *result);
  * verdict says so, estimates the scale at the final position and updates
  * the filters there; result->box is the frame's output. A verdict that finds
  * the target hidden (McvtParams.hidden_score) leaves the track where the
- * frame's search started, its scale and its filters as they were. With an internal
- * verifier (external_verifier = 0) and @verdict NULL, runs it itself when
- * result->needs_verification. */
+ * frame's search started, its scale and its filters as they were. With an
+ * internal verifier (external_verifier = 0) and @verdict NULL, runs it itself
+ * when result->needs_verification. */
 McvtStatus mcvt_tracker_finish (McvtTracker *tracker, const McvtImage *image,
     const McvtVerdict *verdict, McvtResult *result, McvtError *error);
 
@@ -334,7 +334,8 @@ McvtStatus mcvt_tracker_finish (McvtTracker *tracker, const McvtImage *image,
  * (the filters keep what they learnt meanwhile: the cheap rule of
  * docs/architecture.md) and 1 is returned; otherwise 0 (a late verdict that
  * finds the target hidden changes nothing: the frames since were learnt
- * already). A passed verification clears the doubt. @image is the current frame. */
+ * already). A passed verification clears the doubt. @image is the current
+ * frame. */
 int mcvt_tracker_apply_late_verdict (McvtTracker *tracker, const McvtImage *image,
     const McvtResult *frame, const McvtVerdict *verdict);
 
