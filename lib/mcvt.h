@@ -160,7 +160,7 @@ typedef struct {
   /* Stage 2: Siamese verification and correction (NanoTrack's backbone and
    * head, ONNX, through OpenCV DNN). Scores are head logits, foreground minus
    * background, of the first frame's target against the frame. */
-  McvtVerify verify;           /* MCVT_VERIFY_OFF for now (see params.c) */
+  McvtVerify verify;           /* MCVT_VERIFY_OFF by default: it needs the network files */
   const char *backbone_path;   /* NULL: NanoTrack v2 in the assets folder */
   const char *head_path;       /* NULL: its head, in the form this OpenCV loads */
   double tau1;                 /* the prediction is kept when its score >= tau1 */

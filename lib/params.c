@@ -46,9 +46,9 @@ mcvt_params_init (McvtParams *p)
 
   p->colornames_path = NULL;
 
-  /* Off by default: the calibrated full tracker is only level with the
-   * correlation filters on ../shared/data (docs/siamese.md), and verification
-   * needs the network files. mcvt-bench's "mcvt" turns it on. */
+  /* Off by default: verification needs the network files. mcvt-bench's
+   * "mcvt" and the mcvtbin element turn it on (docs/siamese.md has what it
+   * adds over the correlation filters). */
   p->verify = MCVT_VERIFY_OFF;
   p->backbone_path = NULL;
   p->head_path = NULL;
@@ -62,9 +62,10 @@ mcvt_params_init (McvtParams *p)
   p->correct_margin = 2.0;
   p->correct_peak_ratio = 0.95;
   /* Logit 0: the network finds the prediction more likely background than
-   * the target. Holding the track there instead of following the filters
-   * onto the occluder keeps wakeboard7 and S0601 (0.38 -> 0.83 P@20) and
-   * changes no other sequence by more than 0.013 (docs/siamese.md). */
+   * the target. Not learning such a frame lets the next one be doubted and
+   * corrected: wakeboard7 and S0601 (0.38 -> 0.83 P@20) come back, one frame
+   * each, with the library's decoding only; no other sequence moves by more
+   * than 0.013 (docs/siamese.md, step 6). */
   p->hidden_score = 0.0;
   p->external_verifier = 0;
   /* The reference keeps verifying after a failed gate until a verification

@@ -104,6 +104,10 @@ check_params (const McvtParams *p, McvtError *error)
     return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
         "parameter out of range (verify %d, fusion %d, islr_form %d, dnn_threads %d)",
         (int) p->verify, (int) p->fusion, (int) p->islr_form, p->dnn_threads);
+  if (isnan (p->tau1) || isnan (p->tau2) || isnan (p->hidden_score))
+    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
+        "the verdict thresholds must be numbers (tau1 %g, tau2 %g, hidden_score %g)",
+        p->tau1, p->tau2, p->hidden_score);
   if (p->hog_compressed_dims < 1 || p->hog_compressed_dims > MCVT_FHOG_CHANNELS
       || p->cn_compressed_dims < 1 || p->cn_compressed_dims > MCVT_CN_CHANNELS)
     return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
@@ -276,8 +280,8 @@ set_geometry (McvtTracker *t, const McvtImage *im, const McvtBox *box)
 
   t->base_width = box->width;
   t->base_height = box->height;
-  t->cx = box->x + box->width / 2;
-  t->cy = box->y + box->height / 2;
+  t->cx = t->search_cx = box->x + box->width / 2;
+  t->cy = t->search_cy = box->y + box->height / 2;
   t->scale = 1.0;
   t->patch_step = area > p->max_patch_area ? sqrt (area / p->max_patch_area) : 1.0;
   t->cols = grid_side (padded_w, t->patch_step, p->cell_size);

@@ -17,8 +17,8 @@
  * event "mcvt-init" (double fields x, y, w, h, optionally a uint track-id).
  * A flush or a state change to READY drops the track.
  *
- * tau1 and tau2 are here because the tracker decides on the verifier's
- * verdicts with them (mcvt_tracker_finish). The gate's thresholds are
+ * tau1, tau2 and hidden-score are here because the tracker decides on the
+ * verifier's verdicts with them (mcvt_tracker_finish). The gate's thresholds are
  * mcvtgate's properties: this element asks the stages downstream for them
  * (a custom "mcvt-params" query) when it starts, before it makes the tracker.
  *
@@ -37,8 +37,8 @@ GST_DEBUG_CATEGORY_STATIC (gst_mcvt_features_debug);
 #define GST_CAT_DEFAULT gst_mcvt_features_debug
 
 /* init-box, track-id, cues, colornames-location, init-roi-type: specs and
- * defaults shared with mcvttrack (mcvtinit.c); tau1 and tau2 default to the
- * library's calibrated values (mcvt_params_init). */
+ * defaults shared with mcvttrack (mcvtinit.c); tau1, tau2 and hidden-score
+ * default to the library's calibrated values (mcvt_params_init). */
 #define DEFAULT_PROP_TRACK_ID 0
 #define DEFAULT_PROP_CUES GST_MCVT_CUES_ALL
 
@@ -51,6 +51,7 @@ enum {
   PROP_INIT_ROI_TYPE,
   PROP_TAU1,
   PROP_TAU2,
+  PROP_HIDDEN_SCORE,
 };
 
 enum {
@@ -292,6 +293,7 @@ gst_mcvt_features_start (GstBaseTransform *trans)
   params.cues = self->cues;
   params.tau1 = self->tau1;
   params.tau2 = self->tau2;
+  params.hidden_score = self->hidden_score;
   /* The tracker copies the path: the lock covers its only use. */
   params.colornames_path = self->colornames_location;
   self->ctx = gst_mcvt_context_new (&params, &error);
@@ -350,6 +352,9 @@ gst_mcvt_features_set_property (GObject *object, guint prop_id, const GValue *va
     case PROP_TAU2:
       self->tau2 = g_value_get_double (value);
       break;
+    case PROP_HIDDEN_SCORE:
+      self->hidden_score = g_value_get_double (value);
+      break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
       break;
@@ -385,6 +390,9 @@ gst_mcvt_features_get_property (GObject *object, guint prop_id, GValue *value,
       break;
     case PROP_TAU2:
       g_value_set_double (value, self->tau2);
+      break;
+    case PROP_HIDDEN_SCORE:
+      g_value_set_double (value, self->hidden_score);
       break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
@@ -436,6 +444,13 @@ gst_mcvt_features_class_init (GstMcvtFeaturesClass *klass)
           "The verifier's best candidate may replace a rejected prediction when it scores "
           "at least this (read when the element starts)",
           -100, 100, defaults.tau2, rw));
+  g_object_class_install_property (gobject_class, PROP_HIDDEN_SCORE,
+      g_param_spec_double ("hidden-score", "Hidden-target threshold",
+          "In sync mode, when the verifier scores the prediction below this and no "
+          "candidate reaches tau2, the target is taken as hidden: the track stays where "
+          "it was and the filters learn nothing from the frame (read when the element "
+          "starts)",
+          -100, 100, defaults.hidden_score, rw));
 
   /**
    * GstMcvtFeatures::init:
@@ -485,4 +500,5 @@ gst_mcvt_features_init (GstMcvtFeatures *self)
   self->cues = DEFAULT_PROP_CUES;
   self->tau1 = defaults.tau1;
   self->tau2 = defaults.tau2;
+  self->hidden_score = defaults.hidden_score;
 }

@@ -20,7 +20,7 @@ struct _GstMcvtFeatures {
   guint track_id;
   GstMcvtCues cues;
   gchar *colornames_location;
-  gdouble tau1, tau2;
+  gdouble tau1, tau2, hidden_score;
 
   /* Streaming state: the streaming thread, or start/stop. */
   GstMcvtContext *ctx;

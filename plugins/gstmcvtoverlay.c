@@ -165,7 +165,9 @@ draw_track (GstVideoFrame *frame, const Style *st, const GstMcvtMeta *m)
   if (m->corrected) {
     mcvt_draw_box (frame, &st->red, &m->box, st->line_width, MCVT_LINE_SOLID);
     text_colour = &st->red;
-  } else if (m->verified && m->state == GST_MCVT_STATE_VERIFIED) {
+  } else if (m->verified && !isfinite (m->correct_score)) {
+    /* Confirmed (no correction was searched): whatever state that led to,
+     * verified or re-acquired. */
     mcvt_draw_box (frame, &st->blue, &m->box, st->line_width, MCVT_LINE_SOLID);
   } else if (m->verified) {
     /* Rejected, and no candidate scored enough to replace the prediction. */

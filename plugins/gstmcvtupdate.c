@@ -479,7 +479,7 @@ gst_mcvt_update_class_init (GstMcvtUpdateClass *klass)
   g_object_class_install_property (gobject_class, PROP_LOST_AFTER,
       g_param_spec_uint ("lost-after", "Lost after",
           "The state becomes lost on this many doubtful frames in a row (0: never; "
-          "a target the verifier finds hidden is lost at once)",
+          "in sync mode a target the verifier finds hidden is lost at once)",
           0, G_MAXUINT, DEFAULT_PROP_LOST_AFTER, rw | GST_PARAM_MUTABLE_PLAYING));
   g_object_class_install_property (gobject_class, PROP_ACTIVE_MODE,
       g_param_spec_enum ("active-mode", "Active mode",

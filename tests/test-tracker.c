@@ -193,6 +193,13 @@ test_bad_input (void)
   CHECK (mcvt_tracker_track (t, &tiny, &result, &error) == MCVT_ERROR_NOT_INITIALISED);
   mcvt_tracker_free (t);
   mcvt_tracker_free (NULL);
+
+  /* A threshold that is not a number would switch its rule off silently. */
+  McvtParams params;
+  mcvt_params_init (&params);
+  params.hidden_score = NAN;
+  CHECK (mcvt_tracker_new (&params, &error) == NULL);
+  CHECK (error.code == MCVT_ERROR_INVALID_ARGUMENT && strstr (error.message, "hidden_score") != NULL);
 }
 
 static void
@@ -240,9 +247,6 @@ test_verifier_deterministic (void)
   verify_mode = MCVT_VERIFY_OFF;
 }
 
-/* peak_ratio, which guards the corrections: near 1 while the filters follow
- * car14, well below once the frame under them is another scene (the frame
- * turned upside down: same size and colours, the target elsewhere). */
 /* Turns an RGB frame upside down: the target is gone from where it was. */
 static void
 flip_rows (uint8_t *rgb, int w, int h)
@@ -270,6 +274,9 @@ load_frame (const char *sequence, int i, int flip, McvtImage *image)
   return rgb;
 }
 
+/* peak_ratio, which guards the corrections: near 1 while the filters follow
+ * car14, well below once the frame under them is another scene (the frame
+ * turned upside down: same size and colours, the target elsewhere). */
 static void
 test_peak_ratio (void)
 {
@@ -449,6 +456,8 @@ test_hidden_keeps_track (void)
       CHECK (mcvt_tracker_finish (t[TOLD], &image, &nowhere, &r, &error) == MCVT_OK);
       CHECK (r.hidden && r.verified && !r.corrected);
       CHECK (memcmp (&r.box, &before, sizeof before) == 0);
+      /* The same verdict late (async) changes nothing: frame 12 below shows it. */
+      CHECK (mcvt_tracker_apply_late_verdict (t[TOLD], &image, &r, &nowhere) == 0);
       staged_frame (t[KEPT], &image, NULL);
     } else {
       /* A strong candidate the peaks do not allow to correct with: not hidden. */
@@ -473,9 +482,12 @@ test_hidden_keeps_track (void)
     mcvt_tracker_free (t[k]);
 }
 
-/* The full tracker through a full occlusion: on S0601 (UAVDT) the car is
- * behind a gantry sign from frame 28 to about 37; the network finds it
- * hidden there, and the track is on the car again afterwards. */
+/* The full tracker through a full occlusion: on S0601 (UAVDT) a gantry sign
+ * covers the car from frame 28 and the filters drift onto it; on a frame
+ * the gate doubts the network finds the car nowhere (hidden: frame 45 with
+ * these pixels), the filters do not learn it, the next doubted frame is
+ * corrected, and the track is on the car from frame 51 on. (Without the
+ * rule that frame is learnt and the track stays about 35 px off.) */
 static void
 test_occlusion_recovered (void)
 {

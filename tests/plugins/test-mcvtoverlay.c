@@ -238,14 +238,17 @@ GST_START_TEST (test_verifier_styles)
   gst_buffer_unref (out);
 
   m->corrected = FALSE;
-  m->state = GST_MCVT_STATE_VERIFIED;
-  out = overlay ("line-width=2", &info, in);
-  fail_unless_equals_int (compare (in, out, &info).band_luma, 384);
-  fail_unless (gst_video_frame_map (&frame, &info, out, GST_MAP_READ));
-  p = (guint8 *) GST_VIDEO_FRAME_PLANE_DATA (&frame, 0) + 30 * GST_VIDEO_FRAME_PLANE_STRIDE (&frame, 0) + 40 * 3;
-  fail_unless (p[2] > 200 && p[0] < 100, "verified output not blue");
-  gst_video_frame_unmap (&frame);
-  gst_buffer_unref (out);
+  /* Confirmed by the verifier: solid blue, also on the frame that ends a loss. */
+  for (gint k = 0; k < 2; k++) {
+    m->state = k == 0 ? GST_MCVT_STATE_VERIFIED : GST_MCVT_STATE_REACQUIRED;
+    out = overlay ("line-width=2", &info, in);
+    fail_unless_equals_int (compare (in, out, &info).band_luma, 384);
+    fail_unless (gst_video_frame_map (&frame, &info, out, GST_MAP_READ));
+    p = (guint8 *) GST_VIDEO_FRAME_PLANE_DATA (&frame, 0) + 30 * GST_VIDEO_FRAME_PLANE_STRIDE (&frame, 0) + 40 * 3;
+    fail_unless (p[2] > 200 && p[0] < 100, "verified output not blue");
+    gst_video_frame_unmap (&frame);
+    gst_buffer_unref (out);
+  }
   gst_buffer_unref (in);
 }
 GST_END_TEST;

@@ -356,11 +356,10 @@ GST_START_TEST (test_eos_with_verification_in_flight)
 }
 GST_END_TEST;
 
-/* A full occlusion through the bin: on S0601 a gantry sign hides the car
- * from frame 28; the verifier finds it hidden, the track is reported lost
- * with lost-after=0 (so from that alone), then re-acquired when the car is
- * confirmed again, then tracking. The bus carries one message per change. */
-GST_START_TEST (test_hidden_target_lost_and_reacquired)
+/* The states mcvtbin (sync, lost-after=0, @props) posts on the first 50
+ * frames of S0601, as "state@frame " words. */
+static gchar *
+s0601_states (const gchar *props)
 {
   const gchar *sequence = "data/UAVDT/S0601";
   gchar *seq = tp_shared_path (sequence);
@@ -368,7 +367,7 @@ GST_START_TEST (test_hidden_target_lost_and_reacquired)
   gchar *init = gt_text (sequence, 1, gt);
   gchar *desc = g_strdup_printf ("multifilesrc location=%s/img/img%%06d.jpg index=1 "
       "stop-index=50 caps=image/jpeg,framerate=10/1 ! jpegdec ! mcvtbin mode=sync "
-      "lost-after=0 init-box=%s ! fakesink", seq, init);
+      "lost-after=0 init-box=%s %s ! fakesink", seq, init, props);
   GstElement *pipeline = gst_parse_launch (desc, NULL);
   GstBus *bus = gst_element_get_bus (pipeline);
   GString *states = g_string_new (NULL);
@@ -376,7 +375,7 @@ GST_START_TEST (test_hidden_target_lost_and_reacquired)
 
   fail_unless (pipeline != NULL, "cannot build %s", desc);
   fail_unless (gst_element_set_state (pipeline, GST_STATE_PLAYING) != GST_STATE_CHANGE_FAILURE);
-  while ((msg = gst_bus_timed_pop_filtered (bus, GST_CLOCK_TIME_NONE,
+  while ((msg = gst_bus_timed_pop_filtered (bus, 120 * GST_SECOND,
               GST_MESSAGE_EOS | GST_MESSAGE_ERROR | GST_MESSAGE_ELEMENT))
       && GST_MESSAGE_TYPE (msg) == GST_MESSAGE_ELEMENT) {
     const GstStructure *s = gst_message_get_structure (msg);
@@ -390,24 +389,40 @@ GST_START_TEST (test_hidden_target_lost_and_reacquired)
     gst_message_unref (msg);
   }
   fail_unless (msg && GST_MESSAGE_TYPE (msg) == GST_MESSAGE_EOS, "no EOS: %s",
-      msg ? tp_message_text (msg) : "");
+      msg ? tp_message_text (msg) : "(timed out)");
   gst_message_unref (msg);
-  GST_INFO ("S0601 states: %s", states->str);
-  const gchar *lost = strstr (states->str, "lost@");
-  fail_unless (lost != NULL, "never lost: %s", states->str);
-  fail_unless (g_ascii_strtoull (lost + 5, NULL, 10) >= 27, "lost before the occlusion: %s",
-      states->str);
-  const gchar *reacquired = strstr (lost, " re-acquired@");
-  fail_unless (reacquired != NULL && reacquired == strchr (lost, ' '),
-      "lost not followed by re-acquired: %s", states->str);
-  fail_unless (strstr (reacquired, " tracking@") != NULL, "not tracking after: %s", states->str);
   gst_element_set_state (pipeline, GST_STATE_NULL);
   gst_object_unref (bus);
   gst_object_unref (pipeline);
-  g_string_free (states, TRUE);
   g_free (desc);
   g_free (init);
   g_free (seq);
+  return g_string_free (states, FALSE);
+}
+
+/* A target the verifier finds hidden, through the bin: on S0601 a gantry
+ * sign covers the car from frame 28 and the filters drift onto it; on a
+ * later frame the network finds the car nowhere (McvtResult.hidden). With
+ * lost-after=0 the track is reported lost from that alone, then re-acquired
+ * when the car is confirmed again, then tracking; one message per change.
+ * hidden-score reaches the tracker: at -100 nothing is hidden, never lost. */
+GST_START_TEST (test_hidden_target_lost_and_reacquired)
+{
+  gchar *states = s0601_states ("");
+  gchar *without = s0601_states ("hidden-score=-100");
+  const gchar *lost = strstr (states, "lost@");
+
+  GST_INFO ("S0601 states: %s; with hidden-score=-100: %s", states, without);
+  fail_unless (lost != NULL, "never lost: %s", states);
+  fail_unless (g_ascii_strtoull (lost + 5, NULL, 10) >= 27, "lost before the occlusion: %s",
+      states);
+  const gchar *reacquired = strstr (lost, " re-acquired@");
+  fail_unless (reacquired != NULL && reacquired == strchr (lost, ' '),
+      "lost not followed by re-acquired: %s", states);
+  fail_unless (strstr (reacquired, " tracking@") != NULL, "not tracking after: %s", states);
+  fail_unless (strstr (without, "lost@") == NULL, "lost with hidden-score=-100: %s", without);
+  g_free (states);
+  g_free (without);
 }
 GST_END_TEST;
 
@@ -452,7 +467,7 @@ GST_START_TEST (test_queue_between_stages)
 {
   check_runtime_error ("multifilesrc location=%s/img/%%06d.jpg index=1 stop-index=20 "
       "caps=image/jpeg,framerate=10/1 ! jpegdec ! mcvtfeatures init-box=%s ! queue ! "
-      "identity sleep-time=50000 ! mcvtcftrack ! mcvtfusion ! mcvtgate ! tee name=t ! queue ! "
+      "identity sleep-time=200000 ! mcvtcftrack ! mcvtfusion ! mcvtgate ! tee name=t ! queue ! "
       "mcvtverify ! fakesink sync=false async=false t. ! mcvtupdate mode=sync ! fakesink",
       "MCVT stages out of order");
 }
