@@ -202,22 +202,8 @@ GST_START_TEST (test_open_failure_names_path)
 {
   const gchar *path = "/nonexistent-folder/results.txt";
   gchar *desc = g_strdup_printf ("videotestsrc num-buffers=3 ! mcvtresults location=%s ! fakesink", path);
-  GstElement *pipeline = gst_parse_launch (desc, NULL);
-  GstBus *bus = gst_element_get_bus (pipeline);
-  GstMessage *msg;
-  gchar *text;
 
-  fail_unless_equals_int (gst_element_set_state (pipeline, GST_STATE_PLAYING),
-      GST_STATE_CHANGE_FAILURE);
-  msg = gst_bus_pop_filtered (bus, GST_MESSAGE_ERROR);
-  fail_unless (msg != NULL);
-  text = tp_message_text (msg);
-  fail_unless (strstr (text, path) != NULL, "%s", text);
-  g_free (text);
-  gst_message_unref (msg);
-  gst_element_set_state (pipeline, GST_STATE_NULL);
-  gst_object_unref (bus);
-  gst_object_unref (pipeline);
+  tp_expect_error (desc, TRUE, path);
   g_free (desc);
 }
 GST_END_TEST;

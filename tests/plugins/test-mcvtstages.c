@@ -437,24 +437,8 @@ check_runtime_error (const gchar *desc_format, const gchar *expected)
   gdouble gt[4];
   gchar *init = gt_text (TP_SEQUENCE, 1, gt);
   gchar *desc = g_strdup_printf (desc_format, seq, init);
-  GstElement *pipeline = gst_parse_launch (desc, NULL);
-  GstBus *bus = gst_element_get_bus (pipeline);
-  GstMessage *msg;
-  gchar *text;
 
-  fail_unless (pipeline != NULL, "cannot build %s", desc);
-  fail_unless (gst_element_set_state (pipeline, GST_STATE_PLAYING) != GST_STATE_CHANGE_FAILURE);
-  msg = gst_bus_timed_pop_filtered (bus, 60 * GST_SECOND, GST_MESSAGE_EOS | GST_MESSAGE_ERROR);
-  fail_unless (msg != NULL && GST_MESSAGE_TYPE (msg) == GST_MESSAGE_ERROR,
-      "no error from %s", desc);
-  text = tp_message_text (msg);
-  fail_unless (strstr (text, expected) != NULL, "the error does not say \"%s\": %s",
-      expected, text);
-  g_free (text);
-  gst_message_unref (msg);
-  gst_element_set_state (pipeline, GST_STATE_NULL);
-  gst_object_unref (bus);
-  gst_object_unref (pipeline);
+  tp_expect_error (desc, FALSE, expected);
   g_free (desc);
   g_free (init);
   g_free (seq);
@@ -685,22 +669,8 @@ check_start_fails (const gchar *properties, const gchar *path)
 {
   gchar *desc = g_strdup_printf ("videotestsrc num-buffers=3 ! mcvtbin init-box=10,10,20,20 "
       "%s ! fakesink", properties);
-  GstElement *pipeline = gst_parse_launch (desc, NULL);
-  GstBus *bus = gst_element_get_bus (pipeline);
-  GstMessage *msg;
-  gchar *text;
 
-  fail_unless_equals_int (gst_element_set_state (pipeline, GST_STATE_PLAYING),
-      GST_STATE_CHANGE_FAILURE);
-  msg = gst_bus_pop_filtered (bus, GST_MESSAGE_ERROR);
-  fail_unless (msg != NULL, "no error message");
-  text = tp_message_text (msg);
-  fail_unless (strstr (text, path) != NULL, "the error does not name %s: %s", path, text);
-  g_free (text);
-  gst_message_unref (msg);
-  gst_element_set_state (pipeline, GST_STATE_NULL);
-  gst_object_unref (bus);
-  gst_object_unref (pipeline);
+  tp_expect_error (desc, TRUE, path);
   g_free (desc);
 }
 

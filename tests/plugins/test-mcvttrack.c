@@ -591,22 +591,8 @@ check_start_fails (const gchar *table)
 {
   gchar *desc = g_strdup_printf ("videotestsrc num-buffers=3 ! mcvttrack init-box=10,10,20,20 "
       "colornames-location=\"%s\" ! fakesink", table);
-  GstElement *pipeline = gst_parse_launch (desc, NULL);
-  GstBus *bus = gst_element_get_bus (pipeline);
-  GstMessage *msg;
-  gchar *text;
 
-  fail_unless_equals_int (gst_element_set_state (pipeline, GST_STATE_PLAYING),
-      GST_STATE_CHANGE_FAILURE);
-  msg = gst_bus_pop_filtered (bus, GST_MESSAGE_ERROR);
-  fail_unless (msg != NULL, "no error message");
-  text = tp_message_text (msg);
-  fail_unless (strstr (text, table) != NULL, "the error does not name %s: %s", table, text);
-  g_free (text);
-  gst_message_unref (msg);
-  gst_element_set_state (pipeline, GST_STATE_NULL);
-  gst_object_unref (bus);
-  gst_object_unref (pipeline);
+  tp_expect_error (desc, TRUE, table);
   g_free (desc);
 }
 

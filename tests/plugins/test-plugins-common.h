@@ -43,6 +43,11 @@ GstMessage *tp_pop (GstBus *bus, GstMessageType type);
  * string joined. Free with g_free(). */
 gchar *tp_message_text (GstMessage *message);
 
+/* Runs the pipeline @desc and checks that it ends in an error whose text
+ * holds @expected: at once when @at_start (the change to PLAYING fails), else
+ * while it plays (within a minute, before EOS). */
+void tp_expect_error (const gchar *desc, gboolean at_start, const gchar *expected);
+
 G_END_DECLS
 
 #endif
