@@ -61,13 +61,6 @@ enum {
 
 static guint gst_mcvt_features_signals[LAST_SIGNAL];
 
-#define CAPS GST_VIDEO_CAPS_MAKE (MCVT_VIDEO_FORMATS)
-
-static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE ("sink",
-    GST_PAD_SINK, GST_PAD_ALWAYS, GST_STATIC_CAPS (CAPS));
-static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE ("src",
-    GST_PAD_SRC, GST_PAD_ALWAYS, GST_STATIC_CAPS (CAPS));
-
 G_DEFINE_TYPE (GstMcvtFeatures, gst_mcvt_features, GST_TYPE_VIDEO_FILTER);
 GST_ELEMENT_REGISTER_DEFINE (mcvtfeatures, "mcvtfeatures", GST_RANK_NONE,
     GST_TYPE_MCVT_FEATURES);
@@ -472,14 +465,11 @@ gst_mcvt_features_class_init (GstMcvtFeaturesClass *klass)
       "mcvtfusion ! mcvtgate ! tee name=t ! queue ! mcvtverify ! fakesink t. ! mcvtupdate "
       "mode=sync ! fakesink",
       "The mcvt project");
-  gst_element_class_add_static_pad_template (element_class, &sink_template);
-  gst_element_class_add_static_pad_template (element_class, &src_template);
+  mcvt_image_reader_class_init (trans_class, TRUE);
 
   trans_class->start = GST_DEBUG_FUNCPTR (gst_mcvt_features_start);
   trans_class->stop = GST_DEBUG_FUNCPTR (gst_mcvt_features_stop);
   trans_class->sink_event = GST_DEBUG_FUNCPTR (gst_mcvt_features_sink_event);
-  trans_class->prepare_output_buffer =
-      GST_DEBUG_FUNCPTR (mcvt_image_prepare_output_buffer);
   filter_class->transform_frame_ip = GST_DEBUG_FUNCPTR (gst_mcvt_features_transform_frame_ip);
 
   GST_DEBUG_CATEGORY_INIT (gst_mcvt_features_debug, "mcvtfeatures", 0,
@@ -492,10 +482,7 @@ gst_mcvt_features_init (GstMcvtFeatures *self)
   McvtParams defaults;
 
   mcvt_params_init (&defaults);
-  /* Every frame belongs to the track and to the results: no QoS drops. */
-  gst_base_transform_set_qos_enabled (GST_BASE_TRANSFORM (self), FALSE);
-  /* Pixels are only read (see mcvt_image_prepare_output_buffer). */
-  gst_base_transform_set_passthrough (GST_BASE_TRANSFORM (self), TRUE);
+  mcvt_image_reader_init (GST_BASE_TRANSFORM (self));
   self->track_id = DEFAULT_PROP_TRACK_ID;
   self->cues = DEFAULT_PROP_CUES;
   self->tau1 = defaults.tau1;

@@ -33,13 +33,6 @@ enum {
   PROP_RESPONSE_MAP,
 };
 
-#define CAPS GST_VIDEO_CAPS_MAKE (MCVT_VIDEO_FORMATS)
-
-static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE ("sink",
-    GST_PAD_SINK, GST_PAD_ALWAYS, GST_STATIC_CAPS (CAPS));
-static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE ("src",
-    GST_PAD_SRC, GST_PAD_ALWAYS, GST_STATIC_CAPS (CAPS));
-
 G_DEFINE_TYPE (GstMcvtFusion, gst_mcvt_fusion, GST_TYPE_VIDEO_FILTER);
 GST_ELEMENT_REGISTER_DEFINE (mcvtfusion, "mcvtfusion", GST_RANK_NONE, GST_TYPE_MCVT_FUSION);
 
@@ -137,11 +130,8 @@ gst_mcvt_fusion_class_init (GstMcvtFusionClass *klass)
       "init-box=135,95,50,50 ! mcvtcftrack ! mcvtfusion ! mcvtgate ! tee name=t ! "
       "queue ! mcvtverify ! fakesink t. ! mcvtupdate mode=sync ! fakesink",
       "The mcvt project");
-  gst_element_class_add_static_pad_template (element_class, &sink_template);
-  gst_element_class_add_static_pad_template (element_class, &src_template);
+  mcvt_image_reader_class_init (trans_class, TRUE);
 
-  trans_class->prepare_output_buffer =
-      GST_DEBUG_FUNCPTR (mcvt_image_prepare_output_buffer);
   filter_class->transform_frame_ip = GST_DEBUG_FUNCPTR (gst_mcvt_fusion_transform_frame_ip);
 
   GST_DEBUG_CATEGORY_INIT (gst_mcvt_fusion_debug, "mcvtfusion", 0, "MCVT fusion stage");
@@ -150,8 +140,6 @@ gst_mcvt_fusion_class_init (GstMcvtFusionClass *klass)
 static void
 gst_mcvt_fusion_init (GstMcvtFusion *self)
 {
-  /* Every frame belongs to the track: no QoS drops. */
-  gst_base_transform_set_qos_enabled (GST_BASE_TRANSFORM (self), FALSE);
-  gst_base_transform_set_passthrough (GST_BASE_TRANSFORM (self), TRUE);
+  mcvt_image_reader_init (GST_BASE_TRANSFORM (self));
   self->response_map = DEFAULT_PROP_RESPONSE_MAP;
 }

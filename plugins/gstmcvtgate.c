@@ -39,13 +39,6 @@ enum {
   PROP_GATE_G3,
 };
 
-#define CAPS GST_VIDEO_CAPS_MAKE (MCVT_VIDEO_FORMATS)
-
-static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE ("sink",
-    GST_PAD_SINK, GST_PAD_ALWAYS, GST_STATIC_CAPS (CAPS));
-static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE ("src",
-    GST_PAD_SRC, GST_PAD_ALWAYS, GST_STATIC_CAPS (CAPS));
-
 G_DEFINE_TYPE (GstMcvtGate, gst_mcvt_gate, GST_TYPE_VIDEO_FILTER);
 GST_ELEMENT_REGISTER_DEFINE (mcvtgate, "mcvtgate", GST_RANK_NONE, GST_TYPE_MCVT_GATE);
 
@@ -153,12 +146,9 @@ gst_mcvt_gate_class_init (GstMcvtGateClass *klass)
       "init-box=135,95,50,50 ! mcvtcftrack ! mcvtfusion ! mcvtgate gate-g1=100 ! tee name=t "
       "! queue ! mcvtverify ! fakesink t. ! mcvtupdate mode=async ! fakesink",
       "The mcvt project");
-  gst_element_class_add_static_pad_template (element_class, &sink_template);
-  gst_element_class_add_static_pad_template (element_class, &src_template);
+  mcvt_image_reader_class_init (trans_class, TRUE);
 
   trans_class->query = GST_DEBUG_FUNCPTR (gst_mcvt_gate_query);
-  trans_class->prepare_output_buffer =
-      GST_DEBUG_FUNCPTR (mcvt_image_prepare_output_buffer);
   filter_class->transform_frame_ip = GST_DEBUG_FUNCPTR (gst_mcvt_gate_transform_frame_ip);
 
   GST_DEBUG_CATEGORY_INIT (gst_mcvt_gate_debug, "mcvtgate", 0, "MCVT gate stage");
@@ -167,7 +157,6 @@ gst_mcvt_gate_class_init (GstMcvtGateClass *klass)
 static void
 gst_mcvt_gate_init (GstMcvtGate *self)
 {
-  gst_base_transform_set_qos_enabled (GST_BASE_TRANSFORM (self), FALSE);
-  gst_base_transform_set_passthrough (GST_BASE_TRANSFORM (self), TRUE);
+  mcvt_image_reader_init (GST_BASE_TRANSFORM (self));
   mcvt_state_default_gate (self->gate);
 }

@@ -81,13 +81,6 @@ enum {
 
 static guint gst_mcvt_track_signals[LAST_SIGNAL];
 
-#define CAPS GST_VIDEO_CAPS_MAKE (MCVT_VIDEO_FORMATS)
-
-static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE ("sink",
-    GST_PAD_SINK, GST_PAD_ALWAYS, GST_STATIC_CAPS (CAPS));
-static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE ("src",
-    GST_PAD_SRC, GST_PAD_ALWAYS, GST_STATIC_CAPS (CAPS));
-
 G_DEFINE_TYPE (GstMcvtTrack, gst_mcvt_track, GST_TYPE_VIDEO_FILTER);
 GST_ELEMENT_REGISTER_DEFINE (mcvttrack, "mcvttrack", GST_RANK_NONE, GST_TYPE_MCVT_TRACK);
 
@@ -429,14 +422,11 @@ gst_mcvt_track_class_init (GstMcvtTrackClass *klass)
       "video/x-raw,width=320,height=240,framerate=120/1 ! mcvttrack "
       "init-box=135,95,50,50 track-id=1 ! fakesink",
       "The mcvt project");
-  gst_element_class_add_static_pad_template (element_class, &sink_template);
-  gst_element_class_add_static_pad_template (element_class, &src_template);
+  mcvt_image_reader_class_init (trans_class, TRUE);
 
   trans_class->start = GST_DEBUG_FUNCPTR (gst_mcvt_track_start);
   trans_class->stop = GST_DEBUG_FUNCPTR (gst_mcvt_track_stop);
   trans_class->sink_event = GST_DEBUG_FUNCPTR (gst_mcvt_track_sink_event);
-  trans_class->prepare_output_buffer =
-      GST_DEBUG_FUNCPTR (mcvt_image_prepare_output_buffer);
   filter_class->transform_frame_ip = GST_DEBUG_FUNCPTR (gst_mcvt_track_transform_frame_ip);
 
   gst_type_mark_as_plugin_api (GST_TYPE_MCVT_CUES, 0);
@@ -449,9 +439,7 @@ gst_mcvt_track_init (GstMcvtTrack *self)
 {
   /* A dropped frame would be a frame missing from the track and from the
    * results: keep them all, late or not. */
-  gst_base_transform_set_qos_enabled (GST_BASE_TRANSFORM (self), FALSE);
-  /* Pixels are only read (see mcvt_image_prepare_output_buffer). */
-  gst_base_transform_set_passthrough (GST_BASE_TRANSFORM (self), TRUE);
+  mcvt_image_reader_init (GST_BASE_TRANSFORM (self));
   self->track_id = DEFAULT_PROP_TRACK_ID;
   self->cues = DEFAULT_PROP_CUES;
   self->lost_after = DEFAULT_PROP_LOST_AFTER;

@@ -58,13 +58,6 @@ enum {
   PROP_LATE_CORRECTIONS,
 };
 
-#define CAPS GST_VIDEO_CAPS_MAKE (MCVT_VIDEO_FORMATS)
-
-static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE ("sink",
-    GST_PAD_SINK, GST_PAD_ALWAYS, GST_STATIC_CAPS (CAPS));
-static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE ("src",
-    GST_PAD_SRC, GST_PAD_ALWAYS, GST_STATIC_CAPS (CAPS));
-
 GType
 gst_mcvt_update_mode_get_type (void)
 {
@@ -507,15 +500,12 @@ gst_mcvt_update_class_init (GstMcvtUpdateClass *klass)
       "mcvtverify ! fakesink sync=false async=false t. ! mcvtupdate mode=async lost-after=5 "
       "! fakesink",
       "The mcvt project");
-  gst_element_class_add_static_pad_template (element_class, &sink_template);
-  gst_element_class_add_static_pad_template (element_class, &src_template);
+  mcvt_image_reader_class_init (trans_class, TRUE);
 
   element_class->change_state = GST_DEBUG_FUNCPTR (gst_mcvt_update_change_state);
   trans_class->start = GST_DEBUG_FUNCPTR (gst_mcvt_update_start);
   trans_class->stop = GST_DEBUG_FUNCPTR (gst_mcvt_update_stop);
   trans_class->sink_event = GST_DEBUG_FUNCPTR (gst_mcvt_update_sink_event);
-  trans_class->prepare_output_buffer =
-      GST_DEBUG_FUNCPTR (mcvt_image_prepare_output_buffer);
   filter_class->transform_frame_ip = GST_DEBUG_FUNCPTR (gst_mcvt_update_transform_frame_ip);
 
   gst_type_mark_as_plugin_api (GST_TYPE_MCVT_UPDATE_MODE, 0);
@@ -525,8 +515,7 @@ gst_mcvt_update_class_init (GstMcvtUpdateClass *klass)
 static void
 gst_mcvt_update_init (GstMcvtUpdate *self)
 {
-  gst_base_transform_set_qos_enabled (GST_BASE_TRANSFORM (self), FALSE);
-  gst_base_transform_set_passthrough (GST_BASE_TRANSFORM (self), TRUE);
+  mcvt_image_reader_init (GST_BASE_TRANSFORM (self));
   self->mode = DEFAULT_PROP_MODE;
   self->verdict_timeout = DEFAULT_PROP_VERDICT_TIMEOUT;
   self->lost_after = DEFAULT_PROP_LOST_AFTER;

@@ -46,13 +46,6 @@ enum {
   PROP_VERIFICATIONS,
 };
 
-#define CAPS GST_VIDEO_CAPS_MAKE (MCVT_VIDEO_FORMATS)
-
-static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE ("sink",
-    GST_PAD_SINK, GST_PAD_ALWAYS, GST_STATIC_CAPS (CAPS));
-static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE ("src",
-    GST_PAD_SRC, GST_PAD_ALWAYS, GST_STATIC_CAPS (CAPS));
-
 G_DEFINE_TYPE (GstMcvtVerify, gst_mcvt_verify, GST_TYPE_VIDEO_FILTER);
 GST_ELEMENT_REGISTER_DEFINE (mcvtverify, "mcvtverify", GST_RANK_NONE, GST_TYPE_MCVT_VERIFY);
 
@@ -352,8 +345,7 @@ gst_mcvt_verify_class_init (GstMcvtVerifyClass *klass)
       "mcvtfusion ! mcvtgate gate-g1=100 ! tee name=t ! queue ! mcvtverify dnn-threads=1 "
       "! fakesink t. ! mcvtupdate mode=sync ! fakesink",
       "The mcvt project");
-  gst_element_class_add_static_pad_template (element_class, &sink_template);
-  gst_element_class_add_static_pad_template (element_class, &src_template);
+  mcvt_image_reader_class_init (trans_class, FALSE);
 
   trans_class->start = GST_DEBUG_FUNCPTR (gst_mcvt_verify_start);
   trans_class->stop = GST_DEBUG_FUNCPTR (gst_mcvt_verify_stop);
@@ -366,8 +358,6 @@ gst_mcvt_verify_class_init (GstMcvtVerifyClass *klass)
 static void
 gst_mcvt_verify_init (GstMcvtVerify *self)
 {
-  gst_base_transform_set_qos_enabled (GST_BASE_TRANSFORM (self), FALSE);
-  /* Pixels are only read, and nothing is added to the buffers. */
-  gst_base_transform_set_passthrough (GST_BASE_TRANSFORM (self), TRUE);
+  mcvt_image_reader_init (GST_BASE_TRANSFORM (self));
   self->dnn_threads = DEFAULT_PROP_DNN_THREADS;
 }

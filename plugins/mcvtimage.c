@@ -50,3 +50,26 @@ mcvt_image_prepare_output_buffer (GstBaseTransform *trans, GstBuffer *input,
   *outbuf = gst_buffer_is_writable (input) ? input : gst_buffer_copy (input);
   return GST_FLOW_OK;
 }
+
+static GstStaticPadTemplate reader_sink_template = GST_STATIC_PAD_TEMPLATE ("sink",
+    GST_PAD_SINK, GST_PAD_ALWAYS, GST_STATIC_CAPS (GST_VIDEO_CAPS_MAKE (MCVT_VIDEO_FORMATS)));
+static GstStaticPadTemplate reader_src_template = GST_STATIC_PAD_TEMPLATE ("src",
+    GST_PAD_SRC, GST_PAD_ALWAYS, GST_STATIC_CAPS (GST_VIDEO_CAPS_MAKE (MCVT_VIDEO_FORMATS)));
+
+void
+mcvt_image_reader_class_init (GstBaseTransformClass *klass, gboolean writes_meta)
+{
+  GstElementClass *element_class = GST_ELEMENT_CLASS (klass);
+
+  gst_element_class_add_static_pad_template (element_class, &reader_sink_template);
+  gst_element_class_add_static_pad_template (element_class, &reader_src_template);
+  if (writes_meta)
+    klass->prepare_output_buffer = GST_DEBUG_FUNCPTR (mcvt_image_prepare_output_buffer);
+}
+
+void
+mcvt_image_reader_init (GstBaseTransform *trans)
+{
+  gst_base_transform_set_qos_enabled (trans, FALSE);
+  gst_base_transform_set_passthrough (trans, TRUE);
+}

@@ -29,6 +29,15 @@ gboolean mcvt_image_from_video_frame_or_error (GstElement *element, McvtImage *i
 GstFlowReturn mcvt_image_prepare_output_buffer (GstBaseTransform *trans, GstBuffer *input,
     GstBuffer **outbuf);
 
+/* The class side of the elements that read frames in place (mcvttrack and
+ * the stages): sink and src pads on MCVT_VIDEO_FORMATS, and, when they add
+ * metadata (@writes_meta), mcvt_image_prepare_output_buffer. */
+void mcvt_image_reader_class_init (GstBaseTransformClass *klass, gboolean writes_meta);
+
+/* Their instance side: passthrough (pixels are only read) and no QoS, since
+ * every frame belongs to the track and to its results. */
+void mcvt_image_reader_init (GstBaseTransform *trans);
+
 G_END_DECLS
 
 #endif
