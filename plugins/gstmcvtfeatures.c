@@ -37,13 +37,12 @@ GST_DEBUG_CATEGORY_STATIC (gst_mcvt_features_debug);
 #define GST_CAT_DEFAULT gst_mcvt_features_debug
 
 /* init-box, track-id, cues, colornames-location, init-roi-type: specs and
- * defaults shared with mcvttrack (mcvtinit.c); tau1, tau2 and hidden-score
+ * defaults shared with mcvttrack (mcvtprops.c); tau1, tau2 and hidden-score
  * default to the library's calibrated values (mcvt_params_init). */
-#define DEFAULT_PROP_TRACK_ID 0
-#define DEFAULT_PROP_CUES GST_MCVT_CUES_ALL
 
 enum {
   PROP_0,
+  /* mcvtprops.h's five, in its order */
   PROP_INIT_BOX,
   PROP_TRACK_ID,
   PROP_CUES,
@@ -71,7 +70,7 @@ static gboolean
 gst_mcvt_features_init_action (GstMcvtFeatures *self, gdouble x, gdouble y, gdouble w,
     gdouble h)
 {
-  return mcvt_init_routes_signal (GST_OBJECT (self), &self->routes, x, y, w, h);
+  return mcvt_init_routes_signal (GST_OBJECT (self), &self->props.routes, x, y, w, h);
 }
 
 /* Forgets the track; init-box, when set, starts it again on the next frame. */
@@ -85,7 +84,7 @@ reset_track (GstMcvtFeatures *self)
     gst_mcvt_context_reset (self->ctx);
     g_mutex_unlock (&self->ctx->lock);
   }
-  mcvt_init_routes_reset (GST_OBJECT (self), &self->routes);
+  mcvt_init_routes_reset (GST_OBJECT (self), &self->props.routes);
 }
 
 /* --------------------------------------------------------------- frame */
@@ -165,7 +164,7 @@ take_request (GstMcvtFeatures *self, GstBuffer *buf, const McvtImage *image,
 {
   GstMcvtBox last;
 
-  if (mcvt_init_routes_take (GST_OBJECT (self), &self->routes, buf, init))
+  if (mcvt_init_routes_take (GST_OBJECT (self), &self->props.routes, buf, init))
     return TRUE;
   if (!self->tracking || (image->width == self->track_width
           && image->height == self->track_height))
@@ -204,7 +203,7 @@ gst_mcvt_features_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *fra
     meta->epoch = ctx->epoch;
     meta->frame = self->frame;
     GST_OBJECT_LOCK (self);
-    meta->track_id = self->track_id;
+    meta->track_id = self->props.track_id;
     GST_OBJECT_UNLOCK (self);
     meta->kind = kind;
     meta->box = ctx->result.box;
@@ -237,7 +236,7 @@ gst_mcvt_features_sink_event (GstBaseTransform *trans, GstEvent *event)
   switch (GST_EVENT_TYPE (event)) {
     case GST_EVENT_CUSTOM_DOWNSTREAM:
       if (gst_event_has_name (event, "mcvt-init"))
-        mcvt_init_routes_event (GST_OBJECT (self), &self->routes, &self->track_id,
+        mcvt_init_routes_event (GST_OBJECT (self), &self->props.routes, &self->props.track_id,
             gst_event_get_structure (event));
       break;
     case GST_EVENT_FLUSH_STOP:
@@ -283,12 +282,12 @@ gst_mcvt_features_start (GstBaseTransform *trans)
   params.external_verifier = 1;
   query_stage_params (self, &params);
   GST_OBJECT_LOCK (self);
-  params.cues = self->cues;
+  params.cues = self->props.cues;
   params.tau1 = self->tau1;
   params.tau2 = self->tau2;
   params.hidden_score = self->hidden_score;
   /* The tracker copies the path: the lock covers its only use. */
-  params.colornames_path = self->colornames_location;
+  params.colornames_path = self->props.colornames_location;
   self->ctx = gst_mcvt_context_new (&params, &error);
   GST_OBJECT_UNLOCK (self);
   if (!self->ctx) {
@@ -323,22 +322,6 @@ gst_mcvt_features_set_property (GObject *object, guint prop_id, const GValue *va
 
   GST_OBJECT_LOCK (self);
   switch (prop_id) {
-    case PROP_INIT_BOX:
-      mcvt_init_routes_set_box (&self->routes, g_value_get_string (value));
-      break;
-    case PROP_TRACK_ID:
-      self->track_id = g_value_get_uint (value);
-      break;
-    case PROP_CUES:
-      self->cues = g_value_get_flags (value);
-      break;
-    case PROP_COLORNAMES_LOCATION:
-      g_free (self->colornames_location);
-      self->colornames_location = g_value_dup_string (value);
-      break;
-    case PROP_INIT_ROI_TYPE:
-      mcvt_init_routes_set_roi_type (&self->routes, g_value_get_string (value));
-      break;
     case PROP_TAU1:
       self->tau1 = g_value_get_double (value);
       break;
@@ -349,7 +332,9 @@ gst_mcvt_features_set_property (GObject *object, guint prop_id, const GValue *va
       self->hidden_score = g_value_get_double (value);
       break;
     default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+      /* init-box, track-id, cues, colornames-location, init-roi-type */
+      if (!mcvt_track_props_set (&self->props, PROP_INIT_BOX, prop_id, value))
+        G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
       break;
   }
   GST_OBJECT_UNLOCK (self);
@@ -363,21 +348,6 @@ gst_mcvt_features_get_property (GObject *object, guint prop_id, GValue *value,
 
   GST_OBJECT_LOCK (self);
   switch (prop_id) {
-    case PROP_INIT_BOX:
-      g_value_set_string (value, self->routes.init_box);
-      break;
-    case PROP_TRACK_ID:
-      g_value_set_uint (value, self->track_id);
-      break;
-    case PROP_CUES:
-      g_value_set_flags (value, self->cues);
-      break;
-    case PROP_COLORNAMES_LOCATION:
-      g_value_set_string (value, self->colornames_location);
-      break;
-    case PROP_INIT_ROI_TYPE:
-      g_value_set_string (value, self->routes.init_roi_type);
-      break;
     case PROP_TAU1:
       g_value_set_double (value, self->tau1);
       break;
@@ -388,7 +358,9 @@ gst_mcvt_features_get_property (GObject *object, guint prop_id, GValue *value,
       g_value_set_double (value, self->hidden_score);
       break;
     default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+      /* init-box, track-id, cues, colornames-location, init-roi-type */
+      if (!mcvt_track_props_get (&self->props, PROP_INIT_BOX, prop_id, value))
+        G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
       break;
   }
   GST_OBJECT_UNLOCK (self);
@@ -400,8 +372,7 @@ gst_mcvt_features_finalize (GObject *object)
   GstMcvtFeatures *self = GST_MCVT_FEATURES (object);
 
   g_clear_pointer (&self->ctx, gst_mcvt_context_unref);
-  mcvt_init_routes_clear (&self->routes);
-  g_free (self->colornames_location);
+  mcvt_track_props_clear (&self->props);
   G_OBJECT_CLASS (gst_mcvt_features_parent_class)->finalize (object);
 }
 
@@ -420,13 +391,7 @@ gst_mcvt_features_class_init (GstMcvtFeaturesClass *klass)
   gobject_class->get_property = gst_mcvt_features_get_property;
   gobject_class->finalize = gst_mcvt_features_finalize;
 
-  g_object_class_install_property (gobject_class, PROP_INIT_BOX, mcvt_init_param_init_box ());
-  g_object_class_install_property (gobject_class, PROP_TRACK_ID, mcvt_init_param_track_id ());
-  g_object_class_install_property (gobject_class, PROP_CUES, mcvt_init_param_cues ());
-  g_object_class_install_property (gobject_class, PROP_COLORNAMES_LOCATION,
-      mcvt_init_param_colornames_location ());
-  g_object_class_install_property (gobject_class, PROP_INIT_ROI_TYPE,
-      mcvt_init_param_init_roi_type ());
+  mcvt_track_props_install (gobject_class, PROP_INIT_BOX);
   g_object_class_install_property (gobject_class, PROP_TAU1,
       g_param_spec_double ("tau1", "Verification threshold",
           "The prediction is kept when the verifier's score (NanoTrack head logit) is at "
@@ -483,8 +448,7 @@ gst_mcvt_features_init (GstMcvtFeatures *self)
 
   mcvt_params_init (&defaults);
   mcvt_image_reader_init (GST_BASE_TRANSFORM (self));
-  self->track_id = DEFAULT_PROP_TRACK_ID;
-  self->cues = DEFAULT_PROP_CUES;
+  mcvt_track_props_init (&self->props);
   self->tau1 = defaults.tau1;
   self->tau2 = defaults.tau2;
   self->hidden_score = defaults.hidden_score;

@@ -5,7 +5,7 @@
 #include <gst/video/gstvideofilter.h>
 
 #include "mcvtcontext.h"
-#include "mcvtinit.h"
+#include "mcvtprops.h"
 
 G_BEGIN_DECLS
 
@@ -16,10 +16,7 @@ struct _GstMcvtFeatures {
   GstVideoFilter parent;
 
   /* Properties and the pending init: under the object lock. */
-  McvtInitRoutes routes;
-  guint track_id;
-  GstMcvtCues cues;
-  gchar *colornames_location;
+  McvtTrackProps props;         /* init-box, track-id, cues, colornames-location, init-roi-type */
   gdouble tau1, tau2, hidden_score;
 
   /* Streaming state: the streaming thread, or start/stop. */

@@ -54,14 +54,13 @@ GST_DEBUG_CATEGORY_STATIC (gst_mcvt_track_debug);
 #define GST_CAT_DEFAULT gst_mcvt_track_debug
 
 /* init-box, track-id, cues, colornames-location, init-roi-type: their specs
- * and defaults are shared with mcvtfeatures (mcvtinit.c). */
-#define DEFAULT_PROP_TRACK_ID 0
-#define DEFAULT_PROP_CUES GST_MCVT_CUES_ALL
+ * and defaults are shared with mcvtfeatures (mcvtprops.c). */
 #define DEFAULT_PROP_LOST_AFTER 10
 #define DEFAULT_PROP_RESPONSE_MAP MCVT_RESPONSE_MAP_DEFAULT
 
 enum {
   PROP_0,
+  /* mcvtprops.h's five, in its order */
   PROP_INIT_BOX,
   PROP_TRACK_ID,
   PROP_CUES,
@@ -91,7 +90,7 @@ static gboolean
 gst_mcvt_track_init_action (GstMcvtTrack *self, gdouble x, gdouble y, gdouble w,
     gdouble h)
 {
-  return mcvt_init_routes_signal (GST_OBJECT (self), &self->routes, x, y, w, h);
+  return mcvt_init_routes_signal (GST_OBJECT (self), &self->props.routes, x, y, w, h);
 }
 
 /* Forgets the track; init-box, when set, starts it again on the next frame. */
@@ -102,7 +101,7 @@ reset_track (GstMcvtTrack *self)
   self->frame = 0;
   self->state_run = (McvtStateRun) { 0 };
   self->posted_state = GST_MCVT_STATE_NOT_INITIALISED;
-  mcvt_init_routes_reset (GST_OBJECT (self), &self->routes);
+  mcvt_init_routes_reset (GST_OBJECT (self), &self->props.routes);
 }
 
 /* --------------------------------------------------------------- frame */
@@ -164,12 +163,12 @@ gst_mcvt_track_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame)
   if (!mcvt_image_from_video_frame_or_error (GST_ELEMENT (self), &image, frame))
     return GST_FLOW_NOT_NEGOTIATED;
   GST_OBJECT_LOCK (self);
-  track_id = self->track_id;
+  track_id = self->props.track_id;
   lost_after = self->lost_after;
   response_map = self->response_map;
   GST_OBJECT_UNLOCK (self);
 
-  restart = mcvt_init_routes_take (GST_OBJECT (self), &self->routes, buf, &init);
+  restart = mcvt_init_routes_take (GST_OBJECT (self), &self->props.routes, buf, &init);
   if (!restart && self->tracking && (image.width != self->track_width
           || image.height != self->track_height)) {
     mcvt_init_after_resize (GST_ELEMENT (self), &self->last_box, self->track_width,
@@ -225,7 +224,7 @@ gst_mcvt_track_sink_event (GstBaseTransform *trans, GstEvent *event)
   switch (GST_EVENT_TYPE (event)) {
     case GST_EVENT_CUSTOM_DOWNSTREAM:
       if (gst_event_has_name (event, "mcvt-init"))
-        mcvt_init_routes_event (GST_OBJECT (self), &self->routes, &self->track_id,
+        mcvt_init_routes_event (GST_OBJECT (self), &self->props.routes, &self->props.track_id,
             gst_event_get_structure (event));
       break;
     case GST_EVENT_FLUSH_STOP:
@@ -247,12 +246,12 @@ gst_mcvt_track_start (GstBaseTransform *trans)
 
   mcvt_params_init (&params);
   GST_OBJECT_LOCK (self);
-  params.cues = self->cues;
+  params.cues = self->props.cues;
   params.gate_g1 = self->gate[0];
   params.gate_g2 = self->gate[1];
   params.gate_g3 = self->gate[2];
   /* The tracker copies the path: the lock covers its only use. */
-  params.colornames_path = self->colornames_location;
+  params.colornames_path = self->props.colornames_location;
   self->tracker = mcvt_tracker_new (&params, &error);
   GST_OBJECT_UNLOCK (self);
   if (!self->tracker) {
@@ -286,22 +285,6 @@ gst_mcvt_track_set_property (GObject *object, guint prop_id, const GValue *value
 
   GST_OBJECT_LOCK (self);
   switch (prop_id) {
-    case PROP_INIT_BOX:
-      mcvt_init_routes_set_box (&self->routes, g_value_get_string (value));
-      break;
-    case PROP_TRACK_ID:
-      self->track_id = g_value_get_uint (value);
-      break;
-    case PROP_CUES:
-      self->cues = g_value_get_flags (value);
-      break;
-    case PROP_COLORNAMES_LOCATION:
-      g_free (self->colornames_location);
-      self->colornames_location = g_value_dup_string (value);
-      break;
-    case PROP_INIT_ROI_TYPE:
-      mcvt_init_routes_set_roi_type (&self->routes, g_value_get_string (value));
-      break;
     case PROP_LOST_AFTER:
       self->lost_after = g_value_get_uint (value);
       break;
@@ -314,7 +297,9 @@ gst_mcvt_track_set_property (GObject *object, guint prop_id, const GValue *value
       self->response_map = g_value_get_boolean (value);
       break;
     default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+      /* init-box, track-id, cues, colornames-location, init-roi-type */
+      if (!mcvt_track_props_set (&self->props, PROP_INIT_BOX, prop_id, value))
+        G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
       break;
   }
   GST_OBJECT_UNLOCK (self);
@@ -328,21 +313,6 @@ gst_mcvt_track_get_property (GObject *object, guint prop_id, GValue *value,
 
   GST_OBJECT_LOCK (self);
   switch (prop_id) {
-    case PROP_INIT_BOX:
-      g_value_set_string (value, self->routes.init_box);
-      break;
-    case PROP_TRACK_ID:
-      g_value_set_uint (value, self->track_id);
-      break;
-    case PROP_CUES:
-      g_value_set_flags (value, self->cues);
-      break;
-    case PROP_COLORNAMES_LOCATION:
-      g_value_set_string (value, self->colornames_location);
-      break;
-    case PROP_INIT_ROI_TYPE:
-      g_value_set_string (value, self->routes.init_roi_type);
-      break;
     case PROP_LOST_AFTER:
       g_value_set_uint (value, self->lost_after);
       break;
@@ -355,7 +325,9 @@ gst_mcvt_track_get_property (GObject *object, guint prop_id, GValue *value,
       g_value_set_boolean (value, self->response_map);
       break;
     default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+      /* init-box, track-id, cues, colornames-location, init-roi-type */
+      if (!mcvt_track_props_get (&self->props, PROP_INIT_BOX, prop_id, value))
+        G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
       break;
   }
   GST_OBJECT_UNLOCK (self);
@@ -367,8 +339,7 @@ gst_mcvt_track_finalize (GObject *object)
   GstMcvtTrack *self = GST_MCVT_TRACK (object);
 
   mcvt_tracker_free (self->tracker);
-  mcvt_init_routes_clear (&self->routes);
-  g_free (self->colornames_location);
+  mcvt_track_props_clear (&self->props);
   G_OBJECT_CLASS (gst_mcvt_track_parent_class)->finalize (object);
 }
 
@@ -385,13 +356,7 @@ gst_mcvt_track_class_init (GstMcvtTrackClass *klass)
   gobject_class->get_property = gst_mcvt_track_get_property;
   gobject_class->finalize = gst_mcvt_track_finalize;
 
-  g_object_class_install_property (gobject_class, PROP_INIT_BOX, mcvt_init_param_init_box ());
-  g_object_class_install_property (gobject_class, PROP_TRACK_ID, mcvt_init_param_track_id ());
-  g_object_class_install_property (gobject_class, PROP_CUES, mcvt_init_param_cues ());
-  g_object_class_install_property (gobject_class, PROP_COLORNAMES_LOCATION,
-      mcvt_init_param_colornames_location ());
-  g_object_class_install_property (gobject_class, PROP_INIT_ROI_TYPE,
-      mcvt_init_param_init_roi_type ());
+  mcvt_track_props_install (gobject_class, PROP_INIT_BOX);
   g_object_class_install_property (gobject_class, PROP_LOST_AFTER,
       g_param_spec_uint ("lost-after", "Lost after",
           "The state becomes lost on this many doubtful frames in a row (0: never)",
@@ -440,8 +405,7 @@ gst_mcvt_track_init (GstMcvtTrack *self)
   /* A dropped frame would be a frame missing from the track and from the
    * results: keep them all, late or not. */
   mcvt_image_reader_init (GST_BASE_TRANSFORM (self));
-  self->track_id = DEFAULT_PROP_TRACK_ID;
-  self->cues = DEFAULT_PROP_CUES;
+  mcvt_track_props_init (&self->props);
   self->lost_after = DEFAULT_PROP_LOST_AFTER;
   mcvt_state_default_gate (self->gate);
   self->response_map = DEFAULT_PROP_RESPONSE_MAP;

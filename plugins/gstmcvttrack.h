@@ -6,7 +6,7 @@
 
 #include "gstmcvtmeta.h"
 #include "mcvt.h"
-#include "mcvtinit.h"
+#include "mcvtprops.h"
 #include "mcvtstate.h"
 
 G_BEGIN_DECLS
@@ -18,10 +18,7 @@ struct _GstMcvtTrack {
   GstVideoFilter parent;
 
   /* Properties and the pending init: under the object lock. */
-  McvtInitRoutes routes;        /* init-box, init-roi-type, the pending init */
-  guint track_id;
-  GstMcvtCues cues;
-  gchar *colornames_location;
+  McvtTrackProps props;         /* init-box, track-id, cues, colornames-location, init-roi-type */
   guint lost_after;
   gdouble gate[3];              /* ISLR gate thresholds g1, g2, g3 (dB) */
   gboolean response_map;        /* attach GstMcvtResponseMeta */

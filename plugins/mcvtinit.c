@@ -169,51 +169,6 @@ mcvt_init_after_resize (GstElement *element, const GstMcvtBox *b, gint old_w, gi
 
 /* ------------------------------------------------------- shared specs */
 
-GParamSpec *
-mcvt_init_param_init_box (void)
-{
-  return g_param_spec_string ("init-box", "Initial box",
-      "\"x,y,w,h\" in frame pixels: the track starts (again) on it on the next "
-      "frame, and after each flush or restart; NULL: no box from this property",
-      NULL, G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING);
-}
-
-GParamSpec *
-mcvt_init_param_track_id (void)
-{
-  return g_param_spec_uint ("track-id", "Track id",
-      "Id of the track in the metas and messages (the region-of-interest meta's id)",
-      0, G_MAXINT, 0, G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING);
-}
-
-GParamSpec *
-mcvt_init_param_init_roi_type (void)
-{
-  return g_param_spec_string ("init-roi-type", "Initialising ROI type",
-      "When set, the first region-of-interest meta of this roi_type on a buffer "
-      "starts the track (again) on its box, on that buffer; NULL: ignore them",
-      NULL, G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING);
-}
-
-GParamSpec *
-mcvt_init_param_cues (void)
-{
-  return g_param_spec_flags ("cues", "Cues",
-      "Features the correlation filters use (read when the element starts)",
-      GST_TYPE_MCVT_CUES, GST_MCVT_CUES_ALL,
-      G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY);
-}
-
-GParamSpec *
-mcvt_init_param_colornames_location (void)
-{
-  return g_param_spec_string ("colornames-location", "Color-Names table",
-      "The w2crs.f32 table the cn cue reads when the element starts; NULL: the "
-      "library's default ($MCVT_COLORNAMES, $MCVT_ASSETS_DIR/colornames/w2crs.f32 "
-      "or the build's assets folder)",
-      NULL, G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY);
-}
-
 guint
 mcvt_init_signal_new (GType type, GCallback handler)
 {

@@ -64,13 +64,6 @@ void mcvt_init_after_resize (GstElement *element, const GstMcvtBox *last, gint o
 
 void mcvt_init_request_clear (McvtInitRequest *request);
 
-/* The property specs both elements install, with the same names and texts. */
-GParamSpec *mcvt_init_param_init_box (void);
-GParamSpec *mcvt_init_param_track_id (void);
-GParamSpec *mcvt_init_param_init_roi_type (void);
-GParamSpec *mcvt_init_param_cues (void);
-GParamSpec *mcvt_init_param_colornames_location (void);
-
 /* Installs the "init" action signal (gboolean init (gdouble x, gdouble y,
  * gdouble w, gdouble h)) on @type with @handler. Returns its id. */
 guint mcvt_init_signal_new (GType type, GCallback handler);

@@ -47,6 +47,7 @@ gstmcvt_sources = files(
   'mcvtbox.c',
   'mcvtimage.c',
   'mcvtinit.c',
+  'mcvtprops.c',
   'mcvtresponse.c',
   'mcvtresultsline.c',
   'mcvtstate.c',

@@ -1,0 +1,49 @@
+/* The properties mcvttrack and mcvtfeatures share: how a track starts
+ * (init-box, init-roi-type), its id, and what its filters are made of (cues,
+ * colornames-location). One table of specs, one setter and one getter. */
+#ifndef MCVT_PROPS_H
+#define MCVT_PROPS_H
+
+#include <glib-object.h>
+
+#include "mcvtinit.h"
+
+G_BEGIN_DECLS
+
+/* Under the element's object lock. */
+typedef struct {
+  McvtInitRoutes routes;       /* init-box, init-roi-type, the pending init */
+  guint track_id;
+  GstMcvtCues cues;
+  gchar *colornames_location;
+} McvtTrackProps;
+
+/* The properties, in this order from @first_id on: init-box, track-id,
+ * cues, colornames-location, init-roi-type. */
+enum {
+  MCVT_TRACK_PROPS_INIT_BOX,
+  MCVT_TRACK_PROPS_TRACK_ID,
+  MCVT_TRACK_PROPS_CUES,
+  MCVT_TRACK_PROPS_COLORNAMES_LOCATION,
+  MCVT_TRACK_PROPS_INIT_ROI_TYPE,
+  MCVT_TRACK_PROPS_N,
+};
+
+void mcvt_track_props_install (GObjectClass *klass, guint first_id);
+
+/* The defaults: no init box, track id 0, all cues, the library's table. */
+void mcvt_track_props_init (McvtTrackProps *props);
+
+/* Sets or gets property @prop_id (installed from @first_id); FALSE when it
+ * is not one of these, for the element's own switch. */
+gboolean mcvt_track_props_set (McvtTrackProps *props, guint first_id, guint prop_id,
+    const GValue *value);
+gboolean mcvt_track_props_get (const McvtTrackProps *props, guint first_id, guint prop_id,
+    GValue *value);
+
+/* Frees the strings (finalize). */
+void mcvt_track_props_clear (McvtTrackProps *props);
+
+G_END_DECLS
+
+#endif
