@@ -87,7 +87,8 @@ GST_ELEMENT_REGISTER_DEFINE (mcvtoverlay, "mcvtoverlay", GST_RANK_NONE,
 typedef struct {
   gint line_width;
   gboolean show_text;
-  McvtDrawColour blue, red, roi;
+  const McvtDrawColour *blue, *red, *white, *grey;  /* the element's, from set_info */
+  McvtDrawColour roi;  /* per frame: roi-color may change while playing */
   gboolean show_response;
   gint response_size;
 } Style;
@@ -160,22 +161,22 @@ draw_text (GstVideoFrame *frame, const Style *st, const McvtDrawColour *colour,
 static void
 draw_track (GstVideoFrame *frame, const Style *st, const GstMcvtMeta *m)
 {
-  const McvtDrawColour *text_colour = &st->blue;
+  const McvtDrawColour *text_colour = st->blue;
 
   if (m->corrected) {
-    mcvt_draw_box (frame, &st->red, &m->box, st->line_width, MCVT_LINE_SOLID);
-    text_colour = &st->red;
+    mcvt_draw_box (frame, st->red, &m->box, st->line_width, MCVT_LINE_SOLID);
+    text_colour = st->red;
   } else if (m->verified && !isfinite (m->correct_score)) {
     /* Confirmed (no correction was searched): whatever state that led to,
      * verified or re-acquired. */
-    mcvt_draw_box (frame, &st->blue, &m->box, st->line_width, MCVT_LINE_SOLID);
+    mcvt_draw_box (frame, st->blue, &m->box, st->line_width, MCVT_LINE_SOLID);
   } else if (m->verified) {
     /* Rejected, and no candidate scored enough to replace the prediction. */
     if (isfinite (m->correct_score))
-      mcvt_draw_box (frame, &st->red, &m->correction, st->line_width, MCVT_LINE_DASHED);
-    mcvt_draw_box (frame, &st->blue, &m->box, st->line_width, MCVT_LINE_DOTTED);
+      mcvt_draw_box (frame, st->red, &m->correction, st->line_width, MCVT_LINE_DASHED);
+    mcvt_draw_box (frame, st->blue, &m->box, st->line_width, MCVT_LINE_DOTTED);
   } else {
-    mcvt_draw_box (frame, &st->blue, &m->box, st->line_width,
+    mcvt_draw_box (frame, st->blue, &m->box, st->line_width,
         m->gate_passed ? MCVT_LINE_DASHED : MCVT_LINE_DOTTED);
   }
   if (st->show_text)
@@ -190,8 +191,6 @@ draw_tracks (GstVideoFrame *frame, Style *st, guint roi_color)
   gpointer state = NULL;
   GstMeta *meta;
 
-  mcvt_draw_colour (&st->blue, &frame->info, COLOUR_BLUE);
-  mcvt_draw_colour (&st->red, &frame->info, COLOUR_RED);
   mcvt_draw_colour (&st->roi, &frame->info, roi_color);
 
   while ((meta = gst_buffer_iterate_meta_filtered (buf, &state, GST_MCVT_META_API_TYPE)))
@@ -227,13 +226,10 @@ inset_rect (const GstMcvtResponseMeta *m, gint size, gint frame_width, gint top)
 static void
 draw_insets (GstVideoFrame *frame, const Style *st)
 {
-  McvtDrawColour levels[256], white;
   gpointer state = NULL;
   GstMeta *meta;
   gint top = INSET_MARGIN;
 
-  mcvt_draw_grey_levels (levels, &frame->info);
-  mcvt_draw_colour (&white, &frame->info, COLOUR_WHITE);
   while ((meta = gst_buffer_iterate_meta_filtered (frame->buffer, &state,
               GST_MCVT_RESPONSE_META_API_TYPE))) {
     const GstMcvtResponseMeta *m = (const GstMcvtResponseMeta *) meta;
@@ -242,11 +238,24 @@ draw_insets (GstVideoFrame *frame, const Style *st)
     if (!m->map || m->width == 0 || m->height == 0)
       continue;
     r = inset_rect (m, st->response_size & ~1, GST_VIDEO_FRAME_WIDTH (frame), top);
-    mcvt_draw_box (frame, &white, &r, 1, MCVT_LINE_SOLID);
-    mcvt_draw_map (frame, levels, (gint) r.x + 1, (gint) r.y + 1, (gint) r.width - 2,
+    mcvt_draw_box (frame, st->white, &r, 1, MCVT_LINE_SOLID);
+    mcvt_draw_map (frame, st->grey, (gint) r.x + 1, (gint) r.y + 1, (gint) r.width - 2,
         (gint) r.height - 2, m->map, (gint) m->width, (gint) m->height);
     top += (gint) r.height + INSET_MARGIN;
   }
+}
+
+static gboolean
+gst_mcvt_overlay_set_info (GstVideoFilter *filter, GstCaps *incaps, GstVideoInfo *in_info,
+    GstCaps *outcaps, GstVideoInfo *out_info)
+{
+  GstMcvtOverlay *self = GST_MCVT_OVERLAY (filter);
+
+  mcvt_draw_colour (&self->blue, in_info, COLOUR_BLUE);
+  mcvt_draw_colour (&self->red, in_info, COLOUR_RED);
+  mcvt_draw_colour (&self->white, in_info, COLOUR_WHITE);
+  mcvt_draw_grey_levels (self->grey, in_info);
+  return TRUE;
 }
 
 static GstFlowReturn
@@ -258,6 +267,10 @@ gst_mcvt_overlay_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *fram
   guint roi_color;
   Style st;
 
+  st.blue = &self->blue;
+  st.red = &self->red;
+  st.white = &self->white;
+  st.grey = self->grey;
   GST_OBJECT_LOCK (self);
   st.line_width = (gint) self->line_width;
   st.show_text = self->show_text;
@@ -387,6 +400,7 @@ gst_mcvt_overlay_class_init (GstMcvtOverlayClass *klass)
   gst_element_class_add_static_pad_template (element_class, &sink_template);
   gst_element_class_add_static_pad_template (element_class, &src_template);
 
+  filter_class->set_info = GST_DEBUG_FUNCPTR (gst_mcvt_overlay_set_info);
   filter_class->transform_frame_ip = GST_DEBUG_FUNCPTR (gst_mcvt_overlay_transform_frame_ip);
 
   GST_DEBUG_CATEGORY_INIT (gst_mcvt_overlay_debug, "mcvtoverlay", 0, "MCVT overlay");

@@ -4,6 +4,8 @@
 
 #include <gst/video/gstvideofilter.h>
 
+#include "mcvtdraw.h"
+
 G_BEGIN_DECLS
 
 #define GST_TYPE_MCVT_OVERLAY (gst_mcvt_overlay_get_type ())
@@ -18,6 +20,10 @@ struct _GstMcvtOverlay {
   guint roi_color;
   gboolean show_response;
   guint response_size;
+
+  /* The fixed colours in the negotiated format (set_info), so that frames
+   * do not convert them again. */
+  McvtDrawColour blue, red, white, grey[256];
 };
 
 GST_ELEMENT_REGISTER_DECLARE (mcvtoverlay);
