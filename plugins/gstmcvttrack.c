@@ -46,9 +46,6 @@
 #include "mcvtinit.h"
 #include "mcvtresponse.h"
 #include "mcvtstate.h"
-#ifdef HAVE_GST_ANALYTICS
-#include "mcvtanalytics.h"
-#endif
 
 GST_DEBUG_CATEGORY_STATIC (gst_mcvt_track_debug);
 #define GST_CAT_DEFAULT gst_mcvt_track_debug
@@ -188,20 +185,13 @@ gst_mcvt_track_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame)
     return ret;
 
   if (self->tracking) {
-    /* Read by the analytics metas only, when built with them. */
-    GstVideoRegionOfInterestMeta *roi G_GNUC_UNUSED;
-
     self->track_width = image.width;
     self->track_height = image.height;
     self->last_box = tmp.box;
     tmp.track_id = track_id;
     tmp.frame = self->frame;
-    roi = gst_mcvt_meta_add_roi (buf, gst_buffer_add_mcvt_meta_from (buf, &tmp), image.width,
-        image.height);
-#ifdef HAVE_GST_ANALYTICS
-    if (!mcvt_analytics_add (buf, roi, &tmp, &self->first_seen))
-      GST_WARNING_OBJECT (self, "the analytics metas were not attached");
-#endif
+    mcvt_state_attach (GST_ELEMENT (self), buf, &tmp, image.width, image.height,
+        &self->state_run);
     /* On the frame a track starts on the tracker has no fused map yet, and
      * nothing is attached. */
     if (response_map)

@@ -31,9 +31,6 @@ struct _GstMcvtTrack {
   guint64 frame;
   McvtStateRun state_run;
   GstMcvtState posted_state;       /* as of the last mcvt-state message (since start or flush) */
-#ifdef HAVE_GST_ANALYTICS
-  GstClockTime first_seen;         /* the PTS of the frame the track (re)started on */
-#endif
 };
 
 GST_ELEMENT_REGISTER_DECLARE (mcvttrack);

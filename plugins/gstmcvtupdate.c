@@ -36,9 +36,6 @@
 
 #include "mcvtimage.h"
 #include "mcvtstate.h"
-#ifdef HAVE_GST_ANALYTICS
-#include "mcvtanalytics.h"
-#endif
 
 GST_DEBUG_CATEGORY_STATIC (gst_mcvt_update_debug);
 #define GST_CAT_DEFAULT gst_mcvt_update_debug
@@ -284,17 +281,9 @@ gst_mcvt_update_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame
   /* The stage meta has done its work; downstream, it would only keep the
    * context alive. */
   gst_buffer_remove_meta (buf, (GstMeta *) meta);
-  if (out.state != GST_MCVT_STATE_NOT_INITIALISED) {
-    /* Read by the analytics metas only, when built with them. */
-    GstVideoRegionOfInterestMeta *roi G_GNUC_UNUSED;
-
-    roi = gst_mcvt_meta_add_roi (buf, gst_buffer_add_mcvt_meta_from (buf, &out), image.width,
-        image.height);
-#ifdef HAVE_GST_ANALYTICS
-    if (!mcvt_analytics_add (buf, roi, &out, &self->first_seen))
-      GST_WARNING_OBJECT (self, "the analytics metas were not attached");
-#endif
-  }
+  if (out.state != GST_MCVT_STATE_NOT_INITIALISED)
+    mcvt_state_attach (GST_ELEMENT (self), buf, &out, image.width, image.height,
+        &self->state_run);
   mcvt_state_post (GST_ELEMENT (self), &self->posted_state, out.state, out.track_id,
       out.frame, GST_BUFFER_PTS (buf), out.confidence, &out.box);
   return GST_FLOW_OK;

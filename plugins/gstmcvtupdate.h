@@ -37,9 +37,6 @@ struct _GstMcvtUpdate {
   /* Streaming state. */
   McvtStateRun state_run;
   GstMcvtState posted_state;
-#ifdef HAVE_GST_ANALYTICS
-  GstClockTime first_seen;      /* the PTS of the frame the track (re)started on */
-#endif
 };
 
 GST_ELEMENT_REGISTER_DECLARE (mcvtupdate);

@@ -18,9 +18,9 @@ G_BEGIN_DECLS
  * first seen at *@first_seen, last seen at the buffer's PTS and lost when
  * @meta's state is. The detection relates to the track
  * (GST_ANALYTICS_REL_TYPE_RELATE_TO, detection to track).
- * *@first_seen is the element's: it becomes the buffer's PTS when the track
- * (re)starts on it (@meta's initialised). Nothing is added when @roi is
- * NULL (the box is outside the frame). FALSE when the relation meta
+ * *@first_seen is the track's (McvtStateRun): it becomes the buffer's PTS
+ * when the track (re)starts on it (@meta's initialised). Nothing is added
+ * when @roi is NULL (the box is outside the frame). FALSE when the relation meta
  * refused an mtd or the relation. */
 gboolean mcvt_analytics_add (GstBuffer *buffer, const GstVideoRegionOfInterestMeta *roi,
     const GstMcvtMeta *meta, GstClockTime *first_seen);

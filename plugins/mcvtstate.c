@@ -3,6 +3,10 @@
 
 #include <math.h>
 
+#ifdef HAVE_GST_ANALYTICS
+#include "mcvtanalytics.h"
+#endif
+
 /* The meta's cue flags and index order are the library's. */
 G_STATIC_ASSERT (GST_MCVT_CUE_HOG == MCVT_CUE_BIT (MCVT_CUE_HOG));
 G_STATIC_ASSERT (GST_MCVT_CUE_GRAY == MCVT_CUE_BIT (MCVT_CUE_GRAY));
@@ -74,6 +78,19 @@ mcvt_state_fill_meta (GstMcvtMeta *m, const McvtResult *r)
   m->corrected = r->corrected;
   m->verify_score = r->verify_score;
   m->correct_score = r->correct_score;
+}
+
+void
+mcvt_state_attach (GstElement *element, GstBuffer *buf, const GstMcvtMeta *meta,
+    gint width, gint height, McvtStateRun *run)
+{
+  GstVideoRegionOfInterestMeta *roi G_GNUC_UNUSED;  /* read by the analytics metas only */
+
+  roi = gst_mcvt_meta_add_roi (buf, gst_buffer_add_mcvt_meta_from (buf, meta), width, height);
+#ifdef HAVE_GST_ANALYTICS
+  if (!mcvt_analytics_add (buf, roi, meta, &run->first_seen))
+    GST_WARNING_OBJECT (element, "the analytics metas were not attached");
+#endif
 }
 
 void

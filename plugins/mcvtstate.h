@@ -30,6 +30,9 @@ void mcvt_state_default_gate (gdouble gate[3]);
 typedef struct {
   guint doubtful;  /* doubtful frames in a row */
   gboolean lost;   /* the track was reported lost and nothing confirmed it since */
+#ifdef HAVE_GST_ANALYTICS
+  GstClockTime first_seen;  /* the PTS of the frame the track (re)started on */
+#endif
 } McvtStateRun;
 
 /* Turns a frame's state into the reported one: the @lost_after-th
@@ -50,6 +53,13 @@ void mcvt_state_fill_init (GstMcvtMeta *meta, const GstMcvtBox *box, McvtStateRu
  * mcvt_state_follow() reports it. */
 void mcvt_state_fill_tracked (GstMcvtMeta *meta, const McvtResult *result,
     const McvtParams *params, McvtStateRun *run, guint lost_after);
+
+/* What a tracked frame leaves with: a GstMcvtMeta copied from @meta, its ROI
+ * mirror (gst_mcvt_meta_add_roi(), on a @width x @height frame) and, when
+ * built with them, the GstAnalytics metas (mcvtanalytics.h; their first-seen
+ * time is kept in @run). A failure of the latter is a warning on @element. */
+void mcvt_state_attach (GstElement *element, GstBuffer *buf, const GstMcvtMeta *meta,
+    gint width, gint height, McvtStateRun *run);
 
 /* Posts the element message "mcvt-state" (state, track-id, frame, pts,
  * confidence, box) from @element when @state differs from *@posted, the
