@@ -57,26 +57,6 @@ read_file (const gchar *path)
 
 /* ------------------------------------------- sync: the library's boxes */
 
-/* @frame's own planes and strides as an McvtImage. */
-static void
-frame_image (GstVideoFrame *frame, McvtImage *image)
-{
-  static const struct { GstVideoFormat gst; McvtFormat mcvt; } formats[] = {
-    {GST_VIDEO_FORMAT_RGB, MCVT_FORMAT_RGB}, {GST_VIDEO_FORMAT_I420, MCVT_FORMAT_I420},
-  };
-
-  memset (image, 0, sizeof *image);
-  for (guint i = 0; i < G_N_ELEMENTS (formats); i++)
-    if (formats[i].gst == GST_VIDEO_FRAME_FORMAT (frame))
-      image->format = formats[i].mcvt;
-  image->width = GST_VIDEO_FRAME_WIDTH (frame);
-  image->height = GST_VIDEO_FRAME_HEIGHT (frame);
-  for (guint p = 0; p < GST_VIDEO_FRAME_N_PLANES (frame); p++) {
-    image->plane[p] = GST_VIDEO_FRAME_PLANE_DATA (frame, p);
-    image->stride[p] = GST_VIDEO_FRAME_PLANE_STRIDE (frame, p);
-  }
-}
-
 /* libmcvt run directly, its own verifier inside (mcvt_tracker_track): one
  * box line per frame; *@verified counts the frames the network checked. */
 static GString *
@@ -105,7 +85,7 @@ library_boxes (GPtrArray *frames, GstCaps *caps, const gdouble init[4], gdouble 
     gchar *text;
 
     fail_unless (gst_video_frame_map (&frame, &info, frames->pdata[i], GST_MAP_READ));
-    frame_image (&frame, &image);
+    tp_frame_image (&frame, &image);
     if (i == 0) {
       fail_unless (mcvt_tracker_init (t, &image, &box, &error) == MCVT_OK, "%s", error.message);
       r.box = box;

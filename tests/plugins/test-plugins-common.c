@@ -186,3 +186,22 @@ tp_expect_error (const gchar *desc, gboolean at_start, const gchar *expected)
   gst_object_unref (bus);
   gst_object_unref (pipeline);
 }
+
+void
+tp_frame_image (GstVideoFrame *frame, McvtImage *image)
+{
+  static const struct { GstVideoFormat gst; McvtFormat mcvt; } formats[] = {
+    {GST_VIDEO_FORMAT_RGB, MCVT_FORMAT_RGB}, {GST_VIDEO_FORMAT_I420, MCVT_FORMAT_I420},
+  };
+
+  memset (image, 0, sizeof *image);
+  for (guint i = 0; i < G_N_ELEMENTS (formats); i++)
+    if (formats[i].gst == GST_VIDEO_FRAME_FORMAT (frame))
+      image->format = formats[i].mcvt;
+  image->width = GST_VIDEO_FRAME_WIDTH (frame);
+  image->height = GST_VIDEO_FRAME_HEIGHT (frame);
+  for (guint p = 0; p < GST_VIDEO_FRAME_N_PLANES (frame); p++) {
+    image->plane[p] = GST_VIDEO_FRAME_PLANE_DATA (frame, p);
+    image->stride[p] = GST_VIDEO_FRAME_PLANE_STRIDE (frame, p);
+  }
+}

@@ -8,6 +8,8 @@
 #include <gst/check/gstharness.h>
 #include <gst/video/video.h>
 
+#include "mcvt.h"
+
 G_BEGIN_DECLS
 
 /* The sequence the tests run on, under $MCVT_SHARED_DIR. */
@@ -42,6 +44,11 @@ GstMessage *tp_pop (GstBus *bus, GstMessageType type);
 /* The text of an error or warning message: its GError message and debug
  * string joined. Free with g_free(). */
 gchar *tp_message_text (GstMessage *message);
+
+/* @frame's own planes and strides as an McvtImage (RGB and I420, the
+ * formats the tests compare with the library in; the test's own code, not
+ * the plugin's). */
+void tp_frame_image (GstVideoFrame *frame, McvtImage *image);
 
 /* Runs the pipeline @desc and checks that it ends in an error whose text
  * holds @expected: at once when @at_start (the change to PLAYING fails), else
