@@ -146,6 +146,7 @@ typedef struct {
   double scale_step;           /* 1.02 */
   double scale_sigma_factor;   /* 1/16 */
   double scale_model_max_area; /* 512 */
+  int scale_model_min_cells;   /* a target with fewer cells than this along its shorter side is sampled up to it; 5 */
 
   McvtFusion fusion;           /* MCVT_FUSION_RANGE_SOFTMAX */
 

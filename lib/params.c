@@ -33,6 +33,13 @@ mcvt_params_init (McvtParams *p)
   p->scale_step = 1.02;
   p->scale_sigma_factor = 1.0 / 16.0;
   p->scale_model_max_area = 512.0;
+  /* fDSST samples a small target at its own size: one of 10 x 9 pixels
+   * becomes 2 x 2 fHOG cells, too few to see a change of scale
+   * (wakeboard10's box shrank to 0.79 and stayed there while the target
+   * grew fourfold). 5 cells is what a square target of the model's 512
+   * pixels gets along each side (docs/design.md, "Scale sample of small
+   * targets"). */
+  p->scale_model_min_cells = 5;
 
   p->fusion = MCVT_FUSION_RANGE_SOFTMAX;
   p->islr_form = MCVT_ISLR_2D;

@@ -52,6 +52,13 @@ mcvt_scale_filter_init (McvtScaleFilter *f, const McvtParams *p,
 {
   double area = target_width * target_height;
   double factor = area > p->scale_model_max_area ? sqrt (p->scale_model_max_area / area) : 1.0;
+  /* A target thinner than scale_model_min_cells cells is sampled up until
+   * its shorter side has that many (even past the maximum area); larger
+   * ones keep fDSST's rule. */
+  double min_side = (double) p->scale_model_min_cells * p->cell_size;
+  double shorter = fmin (target_width, target_height);
+  if (shorter < min_side)
+    factor = fmax (factor, min_side / shorter);
 
   memset (f, 0, sizeof *f);
   if (p->n_scales < 1 || p->n_interp_scales < p->n_scales)

@@ -94,11 +94,12 @@ check_params (const McvtParams *p, McvtError *error)
   if (p->cell_size < 1 || p->padding < 0 || p->lambda <= 0 || p->learning_rate <= 0
       || p->learning_rate > 1 || p->max_patch_area < 64 || p->scale_step <= 1
       || p->output_sigma_factor <= 0 || p->scale_sigma_factor <= 0
-      || p->scale_model_max_area < 4)
+      || p->scale_model_max_area < 4 || p->scale_model_min_cells < 2)
     return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
         "parameter out of range (cell_size %d, padding %g, lambda %g, learning_rate %g, "
-        "max_patch_area %g, scale_step %g)", p->cell_size, p->padding, p->lambda,
-        p->learning_rate, p->max_patch_area, p->scale_step);
+        "max_patch_area %g, scale_step %g, scale_model_min_cells %d)", p->cell_size,
+        p->padding, p->lambda, p->learning_rate, p->max_patch_area, p->scale_step,
+        p->scale_model_min_cells);
   if ((unsigned) p->verify > MCVT_VERIFY_ALWAYS || (unsigned) p->fusion > MCVT_FUSION_SOFTMAX
       || (unsigned) p->islr_form > MCVT_ISLR_ROW_COLUMN || p->dnn_threads < 0)
     return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,

@@ -658,6 +658,60 @@ test_missing_model (void)
   mcvt_tracker_free (t);
 }
 
+/* wakeboard10 (UAV123@10fps) starts as a 10 x 9 pixel target and grows to
+ * 36 x 49. The scale filter follows it when the target's scale sample is
+ * sampled up to 5 cells across (the default); with fDSST's own rule (the
+ * sample at the target's size: 2 x 2 fHOG cells) the box shrinks instead. */
+static double
+final_scale (const char *sequence, int frames, int min_cells)
+{
+  McvtParams params;
+  McvtError error = { 0 };
+  McvtResult result = { 0 };
+  McvtTracker *t;
+  double gt[4];
+
+  mcvt_params_init (&params);
+  params.scale_model_min_cells = min_cells;
+  t = mcvt_tracker_new (&params, &error);
+  CHECK (t && test_groundtruth (sequence, 1, gt) == 0);
+  for (int i = 1; t && i <= frames; i++) {
+    McvtImage image;
+    uint8_t *rgb = load_frame (sequence, i, 0, &image);
+    if (!rgb)
+      break;
+    if (i == 1) {
+      McvtBox box = { gt[0], gt[1], gt[2], gt[3] };
+      CHECK (mcvt_tracker_init (t, &image, &box, &error) == MCVT_OK);
+    } else {
+      CHECK (mcvt_tracker_track (t, &image, &result, &error) == MCVT_OK);
+    }
+    free (rgb);
+  }
+  mcvt_tracker_free (t);
+  return result.scale;
+}
+
+static void
+test_small_target_scale (void)
+{
+  char sequence[4096];
+  McvtParams params;
+  McvtError error = { 0 };
+
+  snprintf (sequence, sizeof sequence, "%s", test_shared_path ("data/UAV123_10fps/wakeboard10"));
+  double sampled_up = final_scale (sequence, 157, 5), own_size = final_scale (sequence, 157, 2);
+  printf ("wakeboard10 frame 157: scale %.2f with 5 cells, %.2f with 2 (truth about 4)\n",
+      sampled_up, own_size);
+  CHECK (sampled_up > 1.5);
+  CHECK (own_size < 1.0);
+
+  mcvt_params_init (&params);
+  params.scale_model_min_cells = 1;
+  CHECK (mcvt_tracker_new (&params, &error) == NULL);
+  CHECK (strstr (error.message, "scale_model_min_cells 1") != NULL);
+}
+
 int
 main (void)
 {
@@ -673,5 +727,6 @@ main (void)
   test_occlusion_recovered ();
   test_fused_map ();
   test_missing_model ();
+  test_small_target_scale ();
   return test_finish ();
 }
