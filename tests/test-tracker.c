@@ -274,6 +274,34 @@ load_frame (const char *sequence, int i, int flip, McvtImage *image)
   return rgb;
 }
 
+/* Frame @i of @sequence through @t: init on the ground-truth box on frame 1,
+ * tracked into @result after (upside down when @flip). Returns 0, or -1 when
+ * the frame cannot be read or the call fails. */
+static int
+step (McvtTracker *t, const char *sequence, int i, int flip, McvtResult *result)
+{
+  McvtError error = { 0 };
+  McvtImage image;
+  McvtStatus status;
+  double gt[4];
+  uint8_t *rgb = load_frame (sequence, i, flip, &image);
+
+  if (!rgb)
+    return -1;
+  if (i == 1) {
+    CHECK (test_groundtruth (sequence, 1, gt) == 0);
+    McvtBox box = { gt[0], gt[1], gt[2], gt[3] };
+    status = mcvt_tracker_init (t, &image, &box, &error);
+  } else {
+    status = mcvt_tracker_track (t, &image, result, &error);
+  }
+  free (rgb);
+  if (status != MCVT_OK)
+    fprintf (stderr, "%s frame %d: %s\n", sequence, i, error.message);
+  CHECK (status == MCVT_OK);
+  return status == MCVT_OK ? 0 : -1;
+}
+
 /* peak_ratio, which guards the corrections: near 1 while the filters follow
  * car14, well below once the frame under them is another scene (the frame
  * turned upside down: same size and colours, the target elsewhere). */
@@ -282,32 +310,21 @@ test_peak_ratio (void)
 {
   char sequence[4096];
   McvtTracker *t = new_tracker (MCVT_CUES_ALL);
-  McvtError error = { 0 };
   McvtResult result;
-  double gt[4];
 
   snprintf (sequence, sizeof sequence, "%s", test_shared_path ("data/UAV123_10fps/car14"));
-  CHECK (t && test_groundtruth (sequence, 1, gt) == 0);
-  for (int i = 1; t && i <= 13; i++) {
-    McvtImage image;
-    uint8_t *rgb = load_frame (sequence, i, i == 13, &image);
-    if (!rgb)
-      break;
-    if (i == 1) {
-      McvtBox box = { gt[0], gt[1], gt[2], gt[3] };
-      CHECK (mcvt_tracker_init (t, &image, &box, &error) == MCVT_OK);
-    } else {
-      CHECK (mcvt_tracker_track (t, &image, &result, &error) == MCVT_OK);
-      if (i <= 4)
-        CHECK (result.peak_ratio == 1.0);  /* too few frames to compare with */
-      else if (i < 13)
-        CHECK (result.peak_ratio > 0.9 && result.peak_ratio < 1.1);
-      else {
-        printf ("car14 peak_ratio: %.3f on a frame turned upside down\n", result.peak_ratio);
-        CHECK (result.peak_ratio < 0.7);
-      }
+  CHECK (t != NULL);
+  for (int i = 1; t && i <= 13 && step (t, sequence, i, i == 13, &result) == 0; i++) {
+    if (i == 1)
+      continue;
+    if (i <= 4)
+      CHECK (result.peak_ratio == 1.0);  /* too few frames to compare with */
+    else if (i < 13)
+      CHECK (result.peak_ratio > 0.9 && result.peak_ratio < 1.1);
+    else {
+      printf ("car14 peak_ratio: %.3f on a frame turned upside down\n", result.peak_ratio);
+      CHECK (result.peak_ratio < 0.7);
     }
-    free (rgb);
   }
   mcvt_tracker_free (t);
 }
@@ -503,26 +520,19 @@ test_occlusion_recovered (void)
   mcvt_params_init (&params);
   params.verify = MCVT_VERIFY_GATED;
   t = mcvt_tracker_new (&params, &error);
-  CHECK (t && test_groundtruth (sequence, 1, gt) == 0);
+  CHECK (t != NULL);
   for (int i = 1; t && i <= last; i++) {
-    McvtImage image;
     McvtResult r;
-    uint8_t *rgb = load_frame (sequence, i, 0, &image);
-    if (!rgb)
+    if (step (t, sequence, i, 0, &r) != 0)
       break;
-    if (i == 1) {
-      McvtBox box = { gt[0], gt[1], gt[2], gt[3] };
-      CHECK (mcvt_tracker_init (t, &image, &box, &error) == MCVT_OK);
-    } else {
-      CHECK (mcvt_tracker_track (t, &image, &r, &error) == MCVT_OK);
-      hidden += r.hidden;
-      CHECK (test_groundtruth (sequence, i, gt) == 0);
-      error_px = hypot (r.box.x + r.box.width / 2 - (gt[0] + gt[2] / 2),
-          r.box.y + r.box.height / 2 - (gt[1] + gt[3] / 2));
-      if (i > 50)
-        on_target_after += error_px <= 20;
-    }
-    free (rgb);
+    if (i == 1)
+      continue;
+    hidden += r.hidden;
+    CHECK (test_groundtruth (sequence, i, gt) == 0);
+    error_px = hypot (r.box.x + r.box.width / 2 - (gt[0] + gt[2] / 2),
+        r.box.y + r.box.height / 2 - (gt[1] + gt[3] / 2));
+    if (i > 50)
+      on_target_after += error_px <= 20;
   }
   printf ("S0601: %d frames found hidden, frames 51-%d within 20 px: %d\n", hidden, last,
       on_target_after);
@@ -669,25 +679,13 @@ final_scale (const char *sequence, int frames, int min_cells)
   McvtError error = { 0 };
   McvtResult result = { 0 };
   McvtTracker *t;
-  double gt[4];
 
   mcvt_params_init (&params);
   params.scale_model_min_cells = min_cells;
   t = mcvt_tracker_new (&params, &error);
-  CHECK (t && test_groundtruth (sequence, 1, gt) == 0);
-  for (int i = 1; t && i <= frames; i++) {
-    McvtImage image;
-    uint8_t *rgb = load_frame (sequence, i, 0, &image);
-    if (!rgb)
-      break;
-    if (i == 1) {
-      McvtBox box = { gt[0], gt[1], gt[2], gt[3] };
-      CHECK (mcvt_tracker_init (t, &image, &box, &error) == MCVT_OK);
-    } else {
-      CHECK (mcvt_tracker_track (t, &image, &result, &error) == MCVT_OK);
-    }
-    free (rgb);
-  }
+  CHECK (t != NULL);
+  for (int i = 1; t && i <= frames && step (t, sequence, i, 0, &result) == 0; i++)
+    ;
   mcvt_tracker_free (t);
   return result.scale;
 }
