@@ -36,6 +36,8 @@ struct _McvtTracker {
   int initialised;
   int fused_valid;                 /* fused holds the track's last fused map (mcvt_tracker_fused_map) */
   int doubtful;                    /* the gate failed and no verification has passed since */
+  int lost;                        /* a verdict found the target hidden and none has found it since */
+  int lost_frames;                 /* frames since the loss began (the checks' rhythm) */
   double peak_history[MCVT_N_CUES][PEAK_HISTORY]; /* each cue's last response peaks ... */
   int n_peaks;                     /* ... how many were recorded since init */
 
@@ -105,6 +107,9 @@ check_params (const McvtParams *p, McvtError *error)
     return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
         "parameter out of range (verify %d, fusion %d, islr_form %d, dnn_threads %d)",
         (int) p->verify, (int) p->fusion, (int) p->islr_form, p->dnn_threads);
+  if (p->lost_check_interval < 1)
+    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
+        "lost_check_interval %d must be 1 (every frame) or more", p->lost_check_interval);
   if (isnan (p->tau1) || isnan (p->tau2) || isnan (p->hidden_score))
     return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
         "the verdict thresholds must be numbers (tau1 %g, tau2 %g, hidden_score %g)",
@@ -485,7 +490,10 @@ fill_box (const McvtTracker *t, McvtResult *result)
 }
 
 /* Whether the network should check this frame: the gate failed, or (sticky
- * doubt) failed on a frame since the last passed verification. */
+ * doubt) failed on a frame since the last passed verification. While the
+ * target is lost the gate judges a held track against frames it is not in,
+ * so the network looks on the frame after the loss began and then on every
+ * lost_check_interval-th, whatever the gate says. */
 static int
 needs_verification (McvtTracker *t, const McvtResult *result)
 {
@@ -495,8 +503,11 @@ needs_verification (McvtTracker *t, const McvtResult *result)
     t->doubtful = 1;
   if (p->verify == MCVT_VERIFY_OFF)
     return 0;
-  return p->verify == MCVT_VERIFY_ALWAYS || result->gate == MCVT_GATE_FAIL
-      || (p->sticky_doubt && t->doubtful);
+  if (p->verify == MCVT_VERIFY_ALWAYS)
+    return 1;
+  if (t->lost)
+    return t->lost_frames++ % p->lost_check_interval == 0;
+  return result->gate == MCVT_GATE_FAIL || (p->sticky_doubt && t->doubtful);
 }
 
 typedef enum {
@@ -529,6 +540,25 @@ decide (McvtTracker *t, const McvtResult *frame, const McvtVerdict *v)
   if (v->score < p->hidden_score && v->best_score < p->tau2)
     return DECISION_HIDE;
   return DECISION_KEEP;
+}
+
+/* decide() for a lost target: it is found again by a prediction at tau2 (a
+ * surer score than keeping a track takes: on car14 the empty road where the
+ * car left scores up to 2.7) or by a correction; anything else holds the
+ * track. */
+static Decision
+decide_lost (McvtTracker *t, const McvtResult *frame, const McvtVerdict *v)
+{
+  const McvtParams *p = &t->params;
+
+  if (v->score >= p->tau2) {
+    t->doubtful = 0;
+    return DECISION_KEEP;
+  }
+  if (frame->peak_ratio < p->correct_peak_ratio && v->best_score >= p->tau2
+      && v->best_score - v->score >= p->correct_margin)
+    return DECISION_CORRECT;
+  return DECISION_HIDE;
 }
 
 static void
@@ -568,6 +598,7 @@ mcvt_tracker_init (McvtTracker *t, const McvtImage *im, const McvtBox *box,
   train (t, im, 1.0);
   t->initialised = 1;
   t->doubtful = 0;
+  t->lost = 0;
   t->n_peaks = 0;
   return MCVT_OK;
 }
@@ -629,6 +660,16 @@ move_to (McvtTracker *t, const McvtImage *im, double cx, double cy)
   t->cy = clamp (cy, 0, im->height);
 }
 
+/* Holds the track where this frame's search started: box, scale and filters
+ * as they were. */
+static void
+hold (McvtTracker *t, const McvtImage *im, McvtResult *result)
+{
+  move_to (t, im, t->search_cx, t->search_cy);
+  result->lost = 1;
+  fill_box (t, result);
+}
+
 McvtStatus
 mcvt_tracker_finish (McvtTracker *t, const McvtImage *im, const McvtVerdict *verdict,
     McvtResult *result, McvtError *error)
@@ -645,18 +686,25 @@ mcvt_tracker_finish (McvtTracker *t, const McvtImage *im, const McvtVerdict *ver
       return status;
     verdict = &own;
   }
+  if (!verdict && t->lost) {
+    hold (t, im, result);
+    return MCVT_OK;
+  }
   if (verdict) {
     record_verdict (result, verdict, p->tau1);
-    switch (decide (t, result, verdict)) {
+    Decision decision = t->lost ? decide_lost (t, result, verdict) : decide (t, result, verdict);
+    if (decision == DECISION_HIDE && !t->lost)
+      t->lost_frames = 0;  /* a new loss: the next frame is checked */
+    t->lost = decision == DECISION_HIDE;
+    switch (decision) {
       case DECISION_CORRECT:
         move_to (t, im, verdict->best_box.x + verdict->best_box.width / 2,
             verdict->best_box.y + verdict->best_box.height / 2);
         result->corrected = 1;
         break;
       case DECISION_HIDE:
-        move_to (t, im, t->search_cx, t->search_cy);
         result->hidden = 1;
-        fill_box (t, result);
+        hold (t, im, result);
         return MCVT_OK;
       case DECISION_KEEP:
         break;

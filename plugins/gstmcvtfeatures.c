@@ -17,8 +17,9 @@
  * event "mcvt-init" (double fields x, y, w, h, optionally a uint track-id).
  * A flush or a state change to READY drops the track.
  *
- * tau1, tau2 and hidden-score are here because the tracker decides on the
- * verifier's verdicts with them (mcvt_tracker_finish). The gate's thresholds are
+ * tau1, tau2, hidden-score and lost-check-interval are here because the
+ * tracker decides on the verifier's verdicts with them (mcvt_tracker_finish,
+ * mcvt_tracker_gate). The gate's thresholds are
  * mcvtgate's properties: this element asks the stages downstream for them
  * (a custom "mcvt-params" query) when it starts, before it makes the tracker.
  *
@@ -37,8 +38,8 @@ GST_DEBUG_CATEGORY_STATIC (gst_mcvt_features_debug);
 #define GST_CAT_DEFAULT gst_mcvt_features_debug
 
 /* init-box, track-id, cues, colornames-location, init-roi-type: specs and
- * defaults shared with mcvttrack (mcvtprops.c); tau1, tau2 and hidden-score
- * default to the library's calibrated values (mcvt_params_init). */
+ * defaults shared with mcvttrack (mcvtprops.c); tau1, tau2, hidden-score and
+ * lost-check-interval default to the library's values (mcvt_params_init). */
 
 enum {
   PROP_0,
@@ -51,6 +52,7 @@ enum {
   PROP_TAU1,
   PROP_TAU2,
   PROP_HIDDEN_SCORE,
+  PROP_LOST_CHECK_INTERVAL,
 };
 
 enum {
@@ -286,6 +288,7 @@ gst_mcvt_features_start (GstBaseTransform *trans)
   params.tau1 = self->tau1;
   params.tau2 = self->tau2;
   params.hidden_score = self->hidden_score;
+  params.lost_check_interval = self->lost_check_interval;
   /* The tracker copies the path: the lock covers its only use. */
   params.colornames_path = self->props.colornames_location;
   self->ctx = gst_mcvt_context_new (&params, &error);
@@ -331,6 +334,9 @@ gst_mcvt_features_set_property (GObject *object, guint prop_id, const GValue *va
     case PROP_HIDDEN_SCORE:
       self->hidden_score = g_value_get_double (value);
       break;
+    case PROP_LOST_CHECK_INTERVAL:
+      self->lost_check_interval = g_value_get_uint (value);
+      break;
     default:
       /* init-box, track-id, cues, colornames-location, init-roi-type */
       if (!mcvt_track_props_set (&self->props, PROP_INIT_BOX, prop_id, value))
@@ -356,6 +362,9 @@ gst_mcvt_features_get_property (GObject *object, guint prop_id, GValue *value,
       break;
     case PROP_HIDDEN_SCORE:
       g_value_set_double (value, self->hidden_score);
+      break;
+    case PROP_LOST_CHECK_INTERVAL:
+      g_value_set_uint (value, self->lost_check_interval);
       break;
     default:
       /* init-box, track-id, cues, colornames-location, init-roi-type */
@@ -409,6 +418,13 @@ gst_mcvt_features_class_init (GstMcvtFeaturesClass *klass)
           "it was and the filters learn nothing from the frame (read when the element "
           "starts)",
           -100, 100, defaults.hidden_score, rw));
+  g_object_class_install_property (gobject_class, PROP_LOST_CHECK_INTERVAL,
+      g_param_spec_uint ("lost-check-interval", "Checks of a lost target",
+          "In sync mode, once the target is hidden the track is held (box, scale and "
+          "filters kept) and the verifier looks at it on the next frame and then on "
+          "every this-many-th, whatever the gate says; a prediction scoring tau2, or a "
+          "correction, finds the target again (read when the element starts)",
+          1, G_MAXINT, defaults.lost_check_interval, rw));
 
   /**
    * GstMcvtFeatures::init:
@@ -452,4 +468,5 @@ gst_mcvt_features_init (GstMcvtFeatures *self)
   self->tau1 = defaults.tau1;
   self->tau2 = defaults.tau2;
   self->hidden_score = defaults.hidden_score;
+  self->lost_check_interval = defaults.lost_check_interval;
 }

@@ -18,6 +18,7 @@ struct _GstMcvtFeatures {
   /* Properties and the pending init: under the object lock. */
   McvtTrackProps props;         /* init-box, track-id, cues, colornames-location, init-roi-type */
   gdouble tau1, tau2, hidden_score;
+  guint lost_check_interval;
 
   /* Streaming state: the streaming thread, or start/stop. */
   GstMcvtContext *ctx;

@@ -25,7 +25,7 @@ mcvt_state_confidence (const McvtResult *result)
 GstMcvtState
 mcvt_state_of_result (const McvtResult *r, const McvtParams *p)
 {
-  if (r->hidden)
+  if (r->lost)
     return GST_MCVT_STATE_LOST;
   if (r->corrected)
     return GST_MCVT_STATE_CORRECTED;

@@ -428,22 +428,43 @@ test_stages_equal_track (void)
 
 /* A verdict that finds the target nowhere (prediction below hidden_score, no
  * candidate at tau2) keeps the box where it was and the filters as they
- * were. On car14 with frame 11 turned upside down (an occluder): the tracker
- * told so on frame 11 gives on frame 12 the box, bit for bit, of one that
- * never saw frame 11, and one that kept its prediction there does not. A
- * verdict with a candidate at tau2 is not "hidden", even when it does not
- * correct. */
+ * were, and the target is lost from then on. On car14 with frame 11 turned
+ * upside down (an occluder), four trackers:
+ * - TOLD, told "hidden" on frame 11 and on frame 12 asked whatever the gate
+ *   says, found there at tau2: it gives the box and the peaks, bit for bit,
+ *   of SKIPPED, which never saw frame 11;
+ * - KEPT, which learnt frame 11 with no verdict, gives other peaks;
+ * - HELD, told "hidden" on frame 11 too but scored only tau1 on frame 12,
+ *   stays lost: its box on frames 12 and 13 (not checked: every
+ *   lost_check_interval-th) is frame 10's.
+ * A verdict with a candidate at tau2 is not "hidden", even when it does not
+ * correct (SKIPPED on frame 13). */
+static McvtResult
+verdict_frame (McvtTracker *t, const McvtImage *image, double score, double best, int *asked)
+{
+  McvtError error = { 0 };
+  McvtResult r;
+
+  staged_predict (t, image, &r);
+  *asked = r.needs_verification;
+  McvtVerdict v = { r.predicted, score, best, r.predicted, 0 };
+  v.best_box.x += 30;
+  CHECK (mcvt_tracker_finish (t, image, &v, &r, &error) == MCVT_OK);
+  return r;
+}
+
 static void
 test_hidden_keeps_track (void)
 {
-  enum { TOLD, SKIPPED, KEPT, N };
+  enum { TOLD, SKIPPED, KEPT, HELD, N };
   char sequence[4096];
   McvtParams params;
   McvtError error = { 0 };
   McvtTracker *t[N];
   McvtBox before = { 0 };
-  McvtResult after[N];
+  McvtResult after[N], r;
   double gt[4];
+  int asked;
 
   snprintf (sequence, sizeof sequence, "%s", test_shared_path ("data/UAV123_10fps/car14"));
   mcvt_params_init (&params);
@@ -451,8 +472,8 @@ test_hidden_keeps_track (void)
   params.external_verifier = 1;
   for (int k = 0; k < N; k++)
     CHECK ((t[k] = mcvt_tracker_new (&params, &error)) != NULL);
-  CHECK (t[TOLD] && t[SKIPPED] && t[KEPT] && test_groundtruth (sequence, 1, gt) == 0);
-  for (int i = 1; t[TOLD] && t[SKIPPED] && t[KEPT] && i <= 13; i++) {
+  CHECK (t[TOLD] && t[SKIPPED] && t[KEPT] && t[HELD] && test_groundtruth (sequence, 1, gt) == 0);
+  for (int i = 1; t[TOLD] && t[SKIPPED] && t[KEPT] && t[HELD] && i <= 13; i++) {
     McvtImage image;
     uint8_t *rgb = load_frame (sequence, i, i == 11, &image);
     if (!rgb)
@@ -461,30 +482,42 @@ test_hidden_keeps_track (void)
       McvtBox box = { gt[0], gt[1], gt[2], gt[3] };
       for (int k = 0; k < N; k++)
         CHECK (mcvt_tracker_init (t[k], &image, &box, &error) == MCVT_OK);
-    } else if (i < 11 || i == 12) {
+    } else if (i < 11) {
       for (int k = 0; k < N; k++)
         after[k] = staged_frame (t[k], &image, NULL);
       before = after[TOLD].box;
     } else if (i == 11) {
-      McvtResult r;
-      staged_predict (t[TOLD], &image, &r);
-      McvtVerdict nowhere = { r.predicted, params.hidden_score - 1, params.tau2 - 1, r.predicted, 0 };
-      nowhere.best_box.x += 30;
-      CHECK (mcvt_tracker_finish (t[TOLD], &image, &nowhere, &r, &error) == MCVT_OK);
-      CHECK (r.hidden && r.verified && !r.corrected);
-      CHECK (memcmp (&r.box, &before, sizeof before) == 0);
-      /* The same verdict late (async) changes nothing: frame 12 below shows it. */
-      CHECK (mcvt_tracker_apply_late_verdict (t[TOLD], &image, &r, &nowhere) == 0);
+      const int told_hidden[] = { TOLD, HELD };
+      for (int j = 0; j < 2; j++) {
+        int k = told_hidden[j];
+        r = verdict_frame (t[k], &image, params.hidden_score - 1, params.tau2 - 1, &asked);
+        CHECK (r.hidden && r.lost && r.verified && !r.corrected);
+        CHECK (memcmp (&r.box, &before, sizeof before) == 0);
+        /* The same verdict late (async) changes nothing. */
+        CHECK (mcvt_tracker_apply_late_verdict (t[k], &image, &r, &(McvtVerdict) {
+                r.predicted, params.hidden_score - 1, params.tau2 - 1, r.predicted, 0 }) == 0);
+      }
       staged_frame (t[KEPT], &image, NULL);
+    } else if (i == 12) {
+      after[TOLD] = verdict_frame (t[TOLD], &image, params.tau2, params.tau2, &asked);
+      CHECK (asked && !after[TOLD].lost && !after[TOLD].hidden);
+      after[HELD] = verdict_frame (t[HELD], &image, params.tau1, params.tau1, &asked);
+      CHECK (asked && after[HELD].lost && after[HELD].hidden);
+      CHECK (memcmp (&after[HELD].box, &before, sizeof before) == 0);
+      after[SKIPPED] = staged_frame (t[SKIPPED], &image, NULL);
+      after[KEPT] = staged_frame (t[KEPT], &image, NULL);
     } else {
+      staged_predict (t[HELD], &image, &r);
+      CHECK (!r.needs_verification);
+      CHECK (mcvt_tracker_finish (t[HELD], &image, NULL, &r, &error) == MCVT_OK);
+      CHECK (r.lost && !r.hidden && memcmp (&r.box, &before, sizeof before) == 0);
       /* A strong candidate the peaks do not allow to correct with: not hidden. */
-      McvtResult r;
       staged_predict (t[SKIPPED], &image, &r);
+      CHECK (r.peak_ratio >= params.correct_peak_ratio);
       McvtVerdict elsewhere = { r.predicted, params.hidden_score - 1, params.tau2 + 1, r.predicted, 0 };
       elsewhere.best_box.x += 30;
-      CHECK (r.peak_ratio >= params.correct_peak_ratio);
       CHECK (mcvt_tracker_finish (t[SKIPPED], &image, &elsewhere, &r, &error) == MCVT_OK);
-      CHECK (!r.hidden && !r.corrected);
+      CHECK (!r.hidden && !r.lost && !r.corrected);
     }
     free (rgb);
   }
@@ -710,6 +743,50 @@ test_small_target_scale (void)
   CHECK (strstr (error.message, "scale_model_min_cells 1") != NULL);
 }
 
+/* car14's car leaves the frame at the top on frame 274 and is out of view
+ * until frame 299 (its ground truth is NaN). The full tracker, with its own
+ * network, finds it hidden within a few frames and holds the track lost
+ * through frame 298: the box does not move, the empty road is never taken
+ * for the car (it scores up to 2.7, above tau1), and the network looks on at
+ * most every lost_check_interval-th frame. The car comes back 370 px away;
+ * finding it there is not solved (docs/siamese.md). */
+static void
+test_out_of_view_stays_lost (void)
+{
+  char sequence[4096];
+  McvtParams params;
+  McvtError error = { 0 };
+  McvtTracker *t;
+  McvtBox held = { 0 };
+  int first_lost = 0, lost = 0, checks = 0;
+
+  snprintf (sequence, sizeof sequence, "%s", test_shared_path ("data/UAV123_10fps/car14"));
+  mcvt_params_init (&params);
+  params.verify = MCVT_VERIFY_GATED;
+  t = mcvt_tracker_new (&params, &error);
+  CHECK (t != NULL);
+  for (int i = 1; t && i <= 298; i++) {
+    McvtResult r;
+    if (step (t, sequence, i, 0, &r) != 0)
+      break;
+    if (i == 1 || (!r.lost && !first_lost))
+      continue;
+    if (!first_lost) {
+      first_lost = i;
+      held = r.box;
+    }
+    lost += r.lost;
+    checks += r.verified;
+    CHECK (memcmp (&r.box, &held, sizeof held) == 0);
+  }
+  mcvt_tracker_free (t);
+  printf ("car14: lost from frame %d, %d of the %d frames to 298 held, %d checked\n",
+      first_lost, lost, 298 - first_lost + 1, checks);
+  CHECK (first_lost >= 274 && first_lost <= 280);
+  CHECK (lost == 298 - first_lost + 1);
+  CHECK (checks <= (lost + params.lost_check_interval - 1) / params.lost_check_interval + 1);
+}
+
 int
 main (void)
 {
@@ -726,5 +803,6 @@ main (void)
   test_fused_map ();
   test_missing_model ();
   test_small_target_scale ();
+  test_out_of_view_stays_lost ();
   return test_finish ();
 }

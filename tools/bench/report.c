@@ -22,10 +22,10 @@
  *       "overall": {"p20", "auc", "p20_seq_mean", "auc_seq_mean", "fps",
  *                   "frames", "scored_frames", "sequences", "failures",
  *                   "decode_ms", "track_ms",
- *                   "gated", "verified", "corrected", "hidden", "network_ms"},
+ *                   "gated", "verified", "corrected", "hidden", "lost", "network_ms"},
  *       "sequences": {SEQ: {"p20", "auc", "fps", "frames", "scored_frames",
  *                           "failures", "decode_ms", "track_ms",
- *                           "gated", "verified", "corrected", "hidden", "network_ms"}},
+ *                           "gated", "verified", "corrected", "hidden", "lost", "network_ms"}},
  *       "skipped": [SEQ...],   stored results without a file for SEQ
  *       "attributes": {ATTR: {"p20", "auc", "frames", "scored_frames", "sequences"}},
  *       "curves": {"precision": [51 values, 0..50 px],
@@ -332,8 +332,8 @@ json_scores (BenchJson *j, const BenchCurves *curves)
   bench_json_number (j, bench_curves_auc (curves));
 }
 
-/* MCVT's stages: frames gated, verified, corrected, found hidden, and the
- * network's time. */
+/* MCVT's stages: frames gated, verified, corrected, found hidden, held
+ * lost, and the network's time. */
 static void
 json_stages (BenchJson *j, const BenchStages *stages)
 {
@@ -345,6 +345,8 @@ json_stages (BenchJson *j, const BenchStages *stages)
   bench_json_int (j, stages->corrected);
   bench_json_key (j, "hidden");
   bench_json_int (j, stages->hidden);
+  bench_json_key (j, "lost");
+  bench_json_int (j, stages->lost);
   bench_json_key (j, "network_ms");
   bench_json_number (j, stages->network_s * 1000.0);
 }

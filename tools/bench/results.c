@@ -100,6 +100,7 @@ bench_results_totals (const BenchResults *results, int tracker, BenchTotals *tot
     totals->stages.verified += cell->run.stages.verified;
     totals->stages.corrected += cell->run.stages.corrected;
     totals->stages.hidden += cell->run.stages.hidden;
+    totals->stages.lost += cell->run.stages.lost;
     totals->stages.network_s += cell->run.stages.network_s;
     totals->timed = totals->timed && cell->run.timed;
   }

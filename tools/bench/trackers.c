@@ -295,6 +295,7 @@ bench_tracker_track (BenchTracker *tracker, const BenchFrame *frame,
   stages->verified += result.verified;
   stages->corrected += result.corrected;
   stages->hidden += result.hidden;
+  stages->lost += result.lost;
   stages->network_s += result.dnn_ms / 1000.0;
   return true;
 }

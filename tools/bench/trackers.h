@@ -64,6 +64,7 @@ typedef struct {
   int verified;         /* frames the Siamese network verified */
   int corrected;        /* frames it corrected */
   int hidden;           /* frames it found the target hidden on (box and filters kept) */
+  int lost;             /* frames the track was held lost (hidden, or not found since) */
   double network_s;     /* seconds in the network */
 } BenchStages;
 
