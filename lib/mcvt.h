@@ -172,12 +172,13 @@ typedef struct {
    * scores below this and no candidate reaches tau2: the box stays where it
    * was and the filters learn nothing from the frame. */
   double hidden_score;
-  /* From then on the target is lost and the track held: box, scale and
-   * filters stay as they were. The network checks the held position on the
-   * next frame and then on every lost_check_interval-th, whatever the gate
-   * says; the target is found again by a prediction scoring tau2 (not tau1)
-   * or by a correction. Only verdicts given to mcvt_tracker_finish() (the
-   * library's own verifier, or a synchronous caller) start a loss. */
+  /* From then on the target is lost. The network checks the next frame and
+   * then every lost_check_interval-th, whatever the gate says, and those
+   * verdicts are decided as on any verified frame; on the frames between,
+   * the track is held (box, scale and filters as they were). The loss ends
+   * when a prediction scores tau2 (not tau1) or a correction fires. Only
+   * verdicts given to mcvt_tracker_finish() (the library's own verifier, or
+   * a synchronous caller) start a loss. */
   int lost_check_interval;
   /* 1: the tracker decides when to verify and takes verdicts from the
    * caller (mcvt_tracker_finish(), a McvtVerifier on another thread, as the
@@ -218,7 +219,7 @@ typedef struct {
   int verified;                  /* the network scored the prediction this frame */
   int corrected;                 /* verification failed and a correction replaced the prediction */
   int hidden;                    /* the network saw the target nowhere (params.hidden_score): box and filters kept as they were */
-  int lost;                      /* the track is held: hidden on this frame or an earlier one, and not found since (params.lost_check_interval) */
+  int lost;                      /* hidden on this frame or an earlier one, and not found since (params.lost_check_interval) */
   double verify_score;           /* the prediction's score (NAN when not verified) */
   double correct_score;          /* the best correction's score (NAN when verification passed or did not run) */
   McvtBox correction;            /* that best correction; when corrected, box takes its centre (the size is the scale filter's) */
@@ -332,8 +333,8 @@ void mcvt_tracker_gate (McvtTracker *tracker, McvtResult *result);
  * the filters there; result->box is the frame's output. A verdict that finds
  * the target hidden (McvtParams.hidden_score) leaves the track where the
  * frame's search started, its scale and its filters as they were, and so
- * does every frame after it until a verdict finds the target again
- * (result->lost; McvtParams.lost_check_interval). With an
+ * does every frame without a verdict after it until a verdict finds the
+ * target again (result->lost; McvtParams.lost_check_interval). With an
  * internal verifier (external_verifier = 0) and @verdict NULL, runs it itself
  * when result->needs_verification. */
 McvtStatus mcvt_tracker_finish (McvtTracker *tracker, const McvtImage *image,

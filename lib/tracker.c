@@ -491,9 +491,9 @@ fill_box (const McvtTracker *t, McvtResult *result)
 
 /* Whether the network should check this frame: the gate failed, or (sticky
  * doubt) failed on a frame since the last passed verification. While the
- * target is lost the gate judges a held track against frames it is not in,
- * so the network looks on the frame after the loss began and then on every
- * lost_check_interval-th, whatever the gate says. */
+ * target is lost the gate judges a held track against frames the target is
+ * not in, so the network looks on the frame after the loss began and then
+ * on every lost_check_interval-th, whatever the gate says. */
 static int
 needs_verification (McvtTracker *t, const McvtResult *result)
 {
@@ -542,23 +542,18 @@ decide (McvtTracker *t, const McvtResult *frame, const McvtVerdict *v)
   return DECISION_KEEP;
 }
 
-/* decide() for a lost target: it is found again by a prediction at tau2 (a
- * surer score than keeping a track takes: on car14 the empty road where the
- * car left scores up to 2.7) or by a correction; anything else holds the
- * track. */
-static Decision
-decide_lost (McvtTracker *t, const McvtResult *frame, const McvtVerdict *v)
+/* A hidden verdict starts a loss; a prediction scoring tau2 (a surer score
+ * than keeping a track takes: on car14 the empty road where the car left
+ * scores up to 2.7) or a correction ends it. */
+static void
+follow_loss (McvtTracker *t, Decision decision, const McvtVerdict *v)
 {
-  const McvtParams *p = &t->params;
-
-  if (v->score >= p->tau2) {
-    t->doubtful = 0;
-    return DECISION_KEEP;
+  if (decision == DECISION_HIDE && !t->lost) {
+    t->lost = 1;
+    t->lost_frames = 0;  /* the next frame is checked */
+  } else if (decision == DECISION_CORRECT || v->score >= t->params.tau2) {
+    t->lost = 0;
   }
-  if (frame->peak_ratio < p->correct_peak_ratio && v->best_score >= p->tau2
-      && v->best_score - v->score >= p->correct_margin)
-    return DECISION_CORRECT;
-  return DECISION_HIDE;
 }
 
 static void
@@ -692,10 +687,9 @@ mcvt_tracker_finish (McvtTracker *t, const McvtImage *im, const McvtVerdict *ver
   }
   if (verdict) {
     record_verdict (result, verdict, p->tau1);
-    Decision decision = t->lost ? decide_lost (t, result, verdict) : decide (t, result, verdict);
-    if (decision == DECISION_HIDE && !t->lost)
-      t->lost_frames = 0;  /* a new loss: the next frame is checked */
-    t->lost = decision == DECISION_HIDE;
+    Decision decision = decide (t, result, verdict);
+    follow_loss (t, decision, verdict);
+    result->lost = t->lost;
     switch (decision) {
       case DECISION_CORRECT:
         move_to (t, im, verdict->best_box.x + verdict->best_box.width / 2,

@@ -420,10 +420,11 @@ gst_mcvt_features_class_init (GstMcvtFeaturesClass *klass)
           -100, 100, defaults.hidden_score, rw));
   g_object_class_install_property (gobject_class, PROP_LOST_CHECK_INTERVAL,
       g_param_spec_uint ("lost-check-interval", "Checks of a lost target",
-          "In sync mode, once the target is hidden the track is held (box, scale and "
-          "filters kept) and the verifier looks at it on the next frame and then on "
-          "every this-many-th, whatever the gate says; a prediction scoring tau2, or a "
-          "correction, finds the target again (read when the element starts)",
+          "In sync mode, once the target is hidden it is lost: the verifier looks on the "
+          "next frame and then on every this-many-th, whatever the gate says, and the "
+          "track is held (box, scale and filters kept) on the frames between; a "
+          "prediction scoring tau2, or a correction, finds the target again (read when "
+          "the element starts)",
           1, G_MAXINT, defaults.lost_check_interval, rw));
 
   /**

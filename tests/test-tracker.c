@@ -434,9 +434,10 @@ test_stages_equal_track (void)
  *   says, found there at tau2: it gives the box and the peaks, bit for bit,
  *   of SKIPPED, which never saw frame 11;
  * - KEPT, which learnt frame 11 with no verdict, gives other peaks;
- * - HELD, told "hidden" on frame 11 too but scored only tau1 on frame 12,
- *   stays lost: its box on frames 12 and 13 (not checked: every
- *   lost_check_interval-th) is frame 10's.
+ * - HELD, told "hidden" on frame 11 too and scored only tau1 on frame 12:
+ *   the prediction is kept but the target stays lost, and on frame 13 (not
+ *   checked: every lost_check_interval-th) the track is held at frame 12's
+ *   box.
  * A verdict with a candidate at tau2 is not "hidden", even when it does not
  * correct (SKIPPED on frame 13). */
 static McvtResult
@@ -502,15 +503,14 @@ test_hidden_keeps_track (void)
       after[TOLD] = verdict_frame (t[TOLD], &image, params.tau2, params.tau2, &asked);
       CHECK (asked && !after[TOLD].lost && !after[TOLD].hidden);
       after[HELD] = verdict_frame (t[HELD], &image, params.tau1, params.tau1, &asked);
-      CHECK (asked && after[HELD].lost && after[HELD].hidden);
-      CHECK (memcmp (&after[HELD].box, &before, sizeof before) == 0);
+      CHECK (asked && after[HELD].lost && !after[HELD].hidden && !after[HELD].corrected);
       after[SKIPPED] = staged_frame (t[SKIPPED], &image, NULL);
       after[KEPT] = staged_frame (t[KEPT], &image, NULL);
     } else {
       staged_predict (t[HELD], &image, &r);
       CHECK (!r.needs_verification);
       CHECK (mcvt_tracker_finish (t[HELD], &image, NULL, &r, &error) == MCVT_OK);
-      CHECK (r.lost && !r.hidden && memcmp (&r.box, &before, sizeof before) == 0);
+      CHECK (r.lost && !r.hidden && memcmp (&r.box, &after[HELD].box, sizeof r.box) == 0);
       /* A strong candidate the peaks do not allow to correct with: not hidden. */
       staged_predict (t[SKIPPED], &image, &r);
       CHECK (r.peak_ratio >= params.correct_peak_ratio);
@@ -745,11 +745,12 @@ test_small_target_scale (void)
 
 /* car14's car leaves the frame at the top on frame 274 and is out of view
  * until frame 299 (its ground truth is NaN). The full tracker, with its own
- * network, finds it hidden within a few frames and holds the track lost
- * through frame 298: the box does not move, the empty road is never taken
- * for the car (it scores up to 2.7, above tau1), and the network looks on at
- * most every lost_check_interval-th frame. The car comes back 370 px away;
- * finding it there is not solved (docs/siamese.md). */
+ * network, finds it hidden within a few frames and reports it lost through
+ * frame 298: the empty road is never taken for the car (the moving track's
+ * box on it used to score up to 2.7, above tau1), the network looks on at
+ * most every lost_check_interval-th frame, and the box moves on no other.
+ * The car comes back 370 px away; finding it there is not solved
+ * (docs/siamese.md). */
 static void
 test_out_of_view_stays_lost (void)
 {
@@ -757,7 +758,7 @@ test_out_of_view_stays_lost (void)
   McvtParams params;
   McvtError error = { 0 };
   McvtTracker *t;
-  McvtBox held = { 0 };
+  McvtBox previous = { 0 };
   int first_lost = 0, lost = 0, checks = 0;
 
   snprintf (sequence, sizeof sequence, "%s", test_shared_path ("data/UAV123_10fps/car14"));
@@ -769,18 +770,18 @@ test_out_of_view_stays_lost (void)
     McvtResult r;
     if (step (t, sequence, i, 0, &r) != 0)
       break;
+    if (first_lost && !r.verified)
+      CHECK (memcmp (&r.box, &previous, sizeof previous) == 0);
+    previous = r.box;
     if (i == 1 || (!r.lost && !first_lost))
       continue;
-    if (!first_lost) {
+    if (!first_lost)
       first_lost = i;
-      held = r.box;
-    }
     lost += r.lost;
     checks += r.verified;
-    CHECK (memcmp (&r.box, &held, sizeof held) == 0);
   }
   mcvt_tracker_free (t);
-  printf ("car14: lost from frame %d, %d of the %d frames to 298 held, %d checked\n",
+  printf ("car14: lost from frame %d, %d of the %d frames to 298 lost, %d checked\n",
       first_lost, lost, 298 - first_lost + 1, checks);
   CHECK (first_lost >= 274 && first_lost <= 280);
   CHECK (lost == 298 - first_lost + 1);
