@@ -13,8 +13,9 @@ G_BEGIN_DECLS
 gdouble mcvt_state_confidence (const McvtResult *result);
 
 /* The state @result alone gives: corrected, verified, tracking (gate passed),
- * doubtful, or lost while the track is held because the verifier found the
- * target hidden (McvtResult.lost). Never re-acquired or not-initialised. */
+ * doubtful, or lost from the frame the verifier found the target hidden on
+ * until it finds it again (McvtResult.lost). Never re-acquired or
+ * not-initialised. */
 GstMcvtState mcvt_state_of_result (const McvtResult *result, const McvtParams *params);
 
 /* The property "gate-g1", "gate-g2" or "gate-g3" (@index 0, 1, 2) of the
