@@ -53,12 +53,13 @@ mcvt_scale_filter_init (McvtScaleFilter *f, const McvtParams *p,
   double area = target_width * target_height;
   double factor = area > p->scale_model_max_area ? sqrt (p->scale_model_max_area / area) : 1.0;
   /* A target thinner than scale_model_min_cells cells is sampled up until
-   * its shorter side has that many (even past the maximum area); larger
-   * ones keep fDSST's rule. */
+   * its shorter side has that many, past the maximum area but to at most
+   * four times it (a 1 x 720 box would otherwise make a 20 x 14400 model);
+   * larger ones keep fDSST's rule. */
   double min_side = (double) p->scale_model_min_cells * p->cell_size;
   double shorter = fmin (target_width, target_height);
   if (shorter < min_side)
-    factor = fmax (factor, min_side / shorter);
+    factor = fmax (factor, fmin (min_side / shorter, sqrt (4 * p->scale_model_max_area / area)));
 
   memset (f, 0, sizeof *f);
   if (p->n_scales < 1 || p->n_interp_scales < p->n_scales)

@@ -551,7 +551,8 @@ follow_loss (McvtTracker *t, Decision decision, const McvtVerdict *v)
   if (decision == DECISION_HIDE && !t->lost) {
     t->lost = 1;
     t->lost_frames = 0;  /* the next frame is checked */
-  } else if (decision == DECISION_CORRECT || v->score >= t->params.tau2) {
+  } else if (decision == DECISION_CORRECT
+      || (decision == DECISION_KEEP && v->score >= t->params.tau2)) {
     t->lost = 0;
   }
 }

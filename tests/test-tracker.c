@@ -504,6 +504,10 @@ test_hidden_keeps_track (void)
       CHECK (asked && !after[TOLD].lost && !after[TOLD].hidden);
       after[HELD] = verdict_frame (t[HELD], &image, params.tau1, params.tau1, &asked);
       CHECK (asked && after[HELD].lost && !after[HELD].hidden && !after[HELD].corrected);
+      /* decided as any verified frame: the prediction's centre is kept */
+      CHECK (fabs (after[HELD].box.x + after[HELD].box.width / 2
+              - (after[HELD].predicted.x + after[HELD].predicted.width / 2)) < 1e-9);
+      CHECK (memcmp (&after[HELD].box, &before, sizeof before) != 0);
       after[SKIPPED] = staged_frame (t[SKIPPED], &image, NULL);
       after[KEPT] = staged_frame (t[KEPT], &image, NULL);
     } else {
@@ -747,8 +751,9 @@ test_small_target_scale (void)
  * until frame 299 (its ground truth is NaN). The full tracker, with its own
  * network, finds it hidden within a few frames and reports it lost through
  * frame 298: the empty road is never taken for the car (the moving track's
- * box on it used to score up to 2.7, above tau1), the network looks on at
- * most every lost_check_interval-th frame, and the box moves on no other.
+ * box on it used to score up to 2.7, above tau1), the network looks on the
+ * frame after the loss began and then on every lost_check_interval-th, and
+ * the box moves on no other.
  * The car comes back 370 px away; finding it there is not solved
  * (docs/siamese.md). */
 static void
@@ -767,11 +772,15 @@ test_out_of_view_stays_lost (void)
   t = mcvt_tracker_new (&params, &error);
   CHECK (t != NULL);
   for (int i = 1; t && i <= 298; i++) {
-    McvtResult r;
+    McvtResult r = { 0 };
     if (step (t, sequence, i, 0, &r) != 0)
       break;
-    if (first_lost && !r.verified)
-      CHECK (memcmp (&r.box, &previous, sizeof previous) == 0);
+    if (first_lost) {
+      /* the frame after the loss began, then every k-th; the others held */
+      CHECK (r.verified == ((i - first_lost - 1) % params.lost_check_interval == 0));
+      if (!r.verified)
+        CHECK (memcmp (&r.box, &previous, sizeof previous) == 0);
+    }
     previous = r.box;
     if (i == 1 || (!r.lost && !first_lost))
       continue;
@@ -785,7 +794,6 @@ test_out_of_view_stays_lost (void)
       first_lost, lost, 298 - first_lost + 1, checks);
   CHECK (first_lost >= 274 && first_lost <= 280);
   CHECK (lost == 298 - first_lost + 1);
-  CHECK (checks <= (lost + params.lost_check_interval - 1) / params.lost_check_interval + 1);
 }
 
 int
