@@ -511,16 +511,12 @@ test_hidden_keeps_track (void)
       after[SKIPPED] = staged_frame (t[SKIPPED], &image, NULL);
       after[KEPT] = staged_frame (t[KEPT], &image, NULL);
     } else {
-      staged_predict (t[HELD], &image, &r);
+      r = staged_frame (t[HELD], &image, NULL);
       CHECK (!r.needs_verification);
-      CHECK (mcvt_tracker_finish (t[HELD], &image, NULL, &r, &error) == MCVT_OK);
       CHECK (r.lost && !r.hidden && memcmp (&r.box, &after[HELD].box, sizeof r.box) == 0);
       /* A strong candidate the peaks do not allow to correct with: not hidden. */
-      staged_predict (t[SKIPPED], &image, &r);
+      r = verdict_frame (t[SKIPPED], &image, params.hidden_score - 1, params.tau2 + 1, &asked);
       CHECK (r.peak_ratio >= params.correct_peak_ratio);
-      McvtVerdict elsewhere = { r.predicted, params.hidden_score - 1, params.tau2 + 1, r.predicted, 0 };
-      elsewhere.best_box.x += 30;
-      CHECK (mcvt_tracker_finish (t[SKIPPED], &image, &elsewhere, &r, &error) == MCVT_OK);
       CHECK (!r.hidden && !r.lost && !r.corrected);
     }
     free (rgb);
