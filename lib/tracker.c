@@ -662,7 +662,6 @@ static void
 hold (McvtTracker *t, const McvtImage *im, McvtResult *result)
 {
   move_to (t, im, t->search_cx, t->search_cy);
-  result->lost = 1;
   fill_box (t, result);
 }
 
@@ -682,28 +681,23 @@ mcvt_tracker_finish (McvtTracker *t, const McvtImage *im, const McvtVerdict *ver
       return status;
     verdict = &own;
   }
-  if (!verdict && t->lost) {
+  Decision decision = DECISION_KEEP;
+  if (verdict) {
+    record_verdict (result, verdict, p->tau1);
+    decision = decide (t, result, verdict);
+    follow_loss (t, decision, verdict);
+  }
+  result->lost = t->lost;
+  /* A hidden verdict, or a lost frame the network did not check: hold. */
+  if (decision == DECISION_HIDE || (!verdict && t->lost)) {
+    result->hidden = decision == DECISION_HIDE;
     hold (t, im, result);
     return MCVT_OK;
   }
-  if (verdict) {
-    record_verdict (result, verdict, p->tau1);
-    Decision decision = decide (t, result, verdict);
-    follow_loss (t, decision, verdict);
-    result->lost = t->lost;
-    switch (decision) {
-      case DECISION_CORRECT:
-        move_to (t, im, verdict->best_box.x + verdict->best_box.width / 2,
-            verdict->best_box.y + verdict->best_box.height / 2);
-        result->corrected = 1;
-        break;
-      case DECISION_HIDE:
-        result->hidden = 1;
-        hold (t, im, result);
-        return MCVT_OK;
-      case DECISION_KEEP:
-        break;
-    }
+  if (decision == DECISION_CORRECT) {
+    move_to (t, im, verdict->best_box.x + verdict->best_box.width / 2,
+        verdict->best_box.y + verdict->best_box.height / 2);
+    result->corrected = 1;
   }
   t->scale = clamp (t->scale * mcvt_scale_filter_detect (&t->scale_filter, im,
           t->cx, t->cy, t->base_width * t->scale, t->base_height * t->scale),
