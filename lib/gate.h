@@ -14,8 +14,10 @@ McvtGateVerdict mcvt_gate (const double *islr, int n, double g1, double g2,
 
 /* How far (dB) the same ISLRs are from changing that verdict: the least of
  * (largest - g1), (second smallest - g2, with two or more values) and
- * (smallest - g3); >= 0 exactly when the gate passes. Non-finite values are
- * left out; NAN when none is left. At most MCVT_N_CUES values. */
+ * (smallest - g3); with all values finite, >= 0 exactly when the gate
+ * passes. Non-finite values are left out (mcvt_gate() counts a NaN as not
+ * below any threshold, so the two can differ then); NAN when none is left.
+ * At most MCVT_N_CUES values. */
 double mcvt_gate_margin (const double *islr, int n, double g1, double g2, double g3);
 
 #endif

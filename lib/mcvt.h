@@ -211,7 +211,7 @@ typedef struct {
   double fused_peak;             /* maximum of the fused (softmax product) map */
   double peak_ratio;             /* the cues' peaks relative to their recent average (mean over cues) */
   McvtGateVerdict gate;          /* stage-1 verdict on this frame */
-  double gate_margin;            /* dB from the thresholds that decide it: >= 0 exactly when it passes (NAN: no finite ISLR) */
+  double gate_margin;            /* dB from the thresholds that decide it: >= 0 exactly when it passes if every ISLR is finite (NAN: none is) */
   int needs_verification;        /* the gate (or a sticky doubt) asks the network about this frame */
 
   /* stage 2 */
