@@ -28,7 +28,7 @@ opencv_pc = dependency('opencv4', version : '>= 4.6')
 opencv_headers = opencv_pc.partial_dependency(compile_args : true, includes : true)
 opencv_libdir = opencv_pc.get_variable(pkgconfig : 'libdir')
 opencv = {}
-foreach mod : ['core', 'imgproc', 'imgcodecs', 'videoio', 'video', 'tracking', 'dnn']
+foreach mod : ['core', 'imgproc', 'imgcodecs', 'videoio', 'video', 'calib3d', 'tracking', 'dnn']
   opencv += {mod : declare_dependency(
     dependencies : [opencv_headers, cxx.find_library('opencv_' + mod, dirs : opencv_libdir)])}
 endforeach

@@ -173,12 +173,16 @@ typedef struct {
    * was and the filters learn nothing from the frame. */
   double hidden_score;
   /* From then on the target is lost. The network checks the next frame and
-   * then every lost_check_interval-th, whatever the gate says, and those
-   * verdicts are decided as on any verified frame; on the frames between,
-   * the track is held (box, scale and filters as they were). The loss ends
-   * when a prediction scores tau2 (not tau1) or a correction fires. Only
-   * verdicts given to mcvt_tracker_finish() (the library's own verifier, or
-   * a synchronous caller) start a loss. */
+   * then every lost_check_interval-th, whatever the gate says. The track is
+   * held (the filters learn nothing) on the frames between, and on checked
+   * frames where neither the prediction scores tau1 nor a candidate tau2;
+   * other verdicts are decided as on any verified frame. A held track is
+   * carried by the camera's motion, measured over the whole frame: it stays
+   * over the ground where the target was, at the size the camera's zoom
+   * gives it, and on the frame's edge where the target left the view. The
+   * loss ends when a prediction scores tau2 (not tau1) or a correction
+   * fires. Only verdicts given to mcvt_tracker_finish() (the library's own
+   * verifier, or a synchronous caller) start a loss. */
   int lost_check_interval;
   /* 1: the tracker decides when to verify and takes verdicts from the
    * caller (mcvt_tracker_finish(), a McvtVerifier on another thread, as the
@@ -313,7 +317,9 @@ McvtStatus mcvt_verifier_check (McvtVerifier *verifier, const McvtImage *image,
  * must stay valid until finish returns. */
 
 /* Step 1: samples the search patch around the last position and computes
- * the features of every cue. Clears @result. */
+ * the features of every cue. Clears @result. While the target is lost it
+ * also measures the camera's motion since the last frame, by which finish
+ * carries a held track (McvtParams.lost_check_interval). */
 McvtStatus mcvt_tracker_extract (McvtTracker *tracker, const McvtImage *image,
     McvtResult *result, McvtError *error);
 
@@ -332,9 +338,11 @@ void mcvt_tracker_gate (McvtTracker *tracker, McvtResult *result);
  * verdict says so, estimates the scale at the final position and updates
  * the filters there; result->box is the frame's output. A verdict that finds
  * the target hidden (McvtParams.hidden_score) leaves the track where the
- * frame's search started, its scale and its filters as they were, and so
- * does every frame without a verdict after it until a verdict finds the
- * target again (result->lost; McvtParams.lost_check_interval). With an
+ * frame's search started, its scale and its filters as they were; so, until
+ * a verdict finds the target again, does every frame without a verdict or
+ * with one that sees the target nowhere sure (result->lost;
+ * McvtParams.lost_check_interval), the held track then carried by the
+ * camera's motion since the last frame. With an
  * internal verifier (external_verifier = 0) and @verdict NULL, runs it itself
  * when result->needs_verification. */
 McvtStatus mcvt_tracker_finish (McvtTracker *tracker, const McvtImage *image,

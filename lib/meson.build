@@ -1,6 +1,7 @@
 # The tracker core. mcvt_internal is the static archive the unit tests link
 # (they reach internal functions); libmcvt is the installable shared library.
 lib_sources = files(
+  'camera-motion.cpp',
   'colornames.c',
   'error.c',
   'fhog.c',
@@ -32,16 +33,16 @@ lib_cpp_args = ['-DMCVT_ASSETS_DIR="' + assets_dir + '"']
 mcvt_internal = static_library('mcvt-internal', lib_sources,
   c_args : lib_c_args,
   cpp_args : lib_cpp_args,
-  dependencies : [fftw_dep, thread_dep, m_dep, opencv['core'], opencv['dnn']],
+  dependencies : [fftw_dep, thread_dep, m_dep, opencv['core'], opencv['imgproc'], opencv['video'], opencv['calib3d'], opencv['dnn']],
   pic : true)
 
 mcvt_internal_dep = declare_dependency(link_with : mcvt_internal,
   include_directories : include_directories('.'),
-  dependencies : [fftw_dep, thread_dep, m_dep, opencv['core'], opencv['dnn']])
+  dependencies : [fftw_dep, thread_dep, m_dep, opencv['core'], opencv['imgproc'], opencv['video'], opencv['calib3d'], opencv['dnn']])
 
 libmcvt = library('mcvt', link_whole : mcvt_internal,
   version : meson.project_version(),
-  dependencies : [fftw_dep, thread_dep, m_dep, opencv['core'], opencv['dnn']],
+  dependencies : [fftw_dep, thread_dep, m_dep, opencv['core'], opencv['imgproc'], opencv['video'], opencv['calib3d'], opencv['dnn']],
   install : true)
 
 mcvt_dep = declare_dependency(link_with : libmcvt,

@@ -75,9 +75,11 @@ mcvt_params_init (McvtParams *p)
    * than 0.013 (docs/siamese.md, step 6). */
   p->hidden_score = 0.0;
   /* A lost target is looked for on every 5th frame: on ../shared/data that
-   * takes fewer network runs than letting the gate ask (102 against 144 over
-   * the 12 sequences) at the same scores, and car14's track stays lost
-   * from the frame its car leaves (docs/siamese.md, step 7). */
+   * takes fewer network runs than letting the gate ask (91 against 144 over
+   * the 12 sequences), and car14's car, which leaves the view and comes
+   * back 370 px away, is found again on its frame 322; every interval from
+   * 1 to 8 finds it, with scores within 0.015 of each other
+   * (docs/siamese.md, steps 7 and 8). */
   p->lost_check_interval = 5;
   p->external_verifier = 0;
   /* The reference keeps verifying after a failed gate until a verification

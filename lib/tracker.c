@@ -4,6 +4,7 @@
  * prediction and corrects it when verification fails, the scale filter picks
  * the size, and every filter learns at the final position (spec steps 1-9). */
 #include "mcvt.h"
+#include "camera-motion.h"
 #include "colornames.h"
 #include "error.h"
 #include "fft.h"
@@ -38,6 +39,9 @@ struct _McvtTracker {
   int doubtful;                    /* the gate failed and no verification has passed since */
   int lost;                        /* a verdict found the target hidden and none has found it since */
   int lost_frames;                 /* frames since the loss began (the checks' rhythm) */
+  McvtCameraMotion *camera;        /* measures the camera's motion while the target is lost ... */
+  McvtHomography camera_motion;    /* ... since the last frame, */
+  int camera_measured;             /* when it could be measured on this frame */
   double peak_history[MCVT_N_CUES][PEAK_HISTORY]; /* each cue's last response peaks ... */
   int n_peaks;                     /* ... how many were recorded since init */
 
@@ -135,7 +139,8 @@ mcvt_tracker_new (const McvtParams *params, McvtError *error)
   if (check_params (params, error) != MCVT_OK)
     return NULL;
   t = calloc (1, sizeof *t);
-  if (!t) {
+  if (!t || !(t->camera = mcvt_camera_motion_new ())) {
+    free (t);
     mcvt_set_error (error, MCVT_ERROR_NO_MEMORY, "out of memory for the tracker");
     return NULL;
   }
@@ -203,6 +208,7 @@ mcvt_tracker_free (McvtTracker *t)
   free_buffers (t);
   mcvt_colornames_free (t->colornames);
   mcvt_verifier_free (t->verifier);
+  mcvt_camera_motion_free (t->camera);
   free (t);
 }
 
@@ -435,7 +441,10 @@ respond (McvtTracker *t, McvtResult *result)
 
 /* Each cue's peak against the mean of its last PEAK_HISTORY peaks: a drop
  * says the filters match the patch worse than they used to. 1 until three
- * frames were seen. */
+ * frames were seen. While the target is lost the peaks are not recorded:
+ * they are the background's, and the ratio must stay that to the target's
+ * when it comes back (or a correction to it would need the peaks to drop
+ * against those of the empty ground). */
 static void
 rate_peaks (McvtTracker *t, McvtResult *result)
 {
@@ -447,9 +456,10 @@ rate_peaks (McvtTracker *t, McvtResult *result)
     for (int i = 0; i < n; i++)
       mean += t->peak_history[k][i];
     sum += n >= 3 ? peak / (mean / n) : 1.0;
-    t->peak_history[k][t->n_peaks % PEAK_HISTORY] = peak;
+    if (!t->lost)
+      t->peak_history[k][t->n_peaks % PEAK_HISTORY] = peak;
   }
-  t->n_peaks++;
+  t->n_peaks += !t->lost;
   result->peak_ratio = sum / t->n_cues;
 }
 
@@ -457,6 +467,13 @@ static double
 clamp (double v, double lo, double hi)
 {
   return v < lo ? lo : (v > hi ? hi : v);
+}
+
+static void
+move_to (McvtTracker *t, const McvtImage *im, double cx, double cy)
+{
+  t->cx = clamp (cx, 0, im->width);
+  t->cy = clamp (cy, 0, im->height);
 }
 
 /* Moves the centre to the fused map's peak. */
@@ -513,7 +530,8 @@ needs_verification (McvtTracker *t, const McvtResult *result)
 typedef enum {
   DECISION_KEEP,     /* the prediction stands */
   DECISION_CORRECT,  /* the best candidate replaces it */
-  DECISION_HIDE      /* the target is nowhere: stay, learn nothing */
+  DECISION_HIDE,     /* the target is nowhere: stay, learn nothing */
+  DECISION_HOLD      /* a lost target seen nowhere sure: stay, learn nothing */
 } Decision;
 
 /* Stage 2 (spec steps 6 and 7) on a verdict: a score of tau1 keeps the
@@ -539,6 +557,11 @@ decide (McvtTracker *t, const McvtResult *frame, const McvtVerdict *v)
     return DECISION_CORRECT;
   if (v->score < p->hidden_score && v->best_score < p->tau2)
     return DECISION_HIDE;
+  /* A lost track that neither the prediction nor a candidate confirms
+   * waits: following the filters would take it along the background the
+   * target left (car14). */
+  if (t->lost && v->score < p->tau1 && v->best_score < p->tau2)
+    return DECISION_HOLD;
   return DECISION_KEEP;
 }
 
@@ -546,11 +569,12 @@ decide (McvtTracker *t, const McvtResult *frame, const McvtVerdict *v)
  * than keeping a track takes: on car14 the empty road where the car left
  * scores up to 2.7) or a correction ends it. */
 static void
-follow_loss (McvtTracker *t, Decision decision, const McvtVerdict *v)
+follow_loss (McvtTracker *t, const McvtImage *im, Decision decision, const McvtVerdict *v)
 {
   if (decision == DECISION_HIDE && !t->lost) {
     t->lost = 1;
     t->lost_frames = 0;  /* the next frame is checked */
+    mcvt_camera_motion_start (t->camera, im);
   } else if (decision == DECISION_CORRECT
       || (decision == DECISION_KEEP && v->score >= t->params.tau2)) {
     t->lost = 0;
@@ -599,6 +623,25 @@ mcvt_tracker_init (McvtTracker *t, const McvtImage *im, const McvtBox *box,
   return MCVT_OK;
 }
 
+/* A held track of a lost target follows the camera (a UAV pans, climbs,
+ * zooms): it stays over the ground where the target was, at the size the
+ * camera's zoom gives it, so that a target which left the view is looked
+ * for where it left it (docs/siamese.md, step 8). A centre carried out of
+ * the frame stays on its edge, where a target that left the view comes
+ * back. A frame whose motion could not be measured leaves the track where
+ * it was. */
+static void
+follow_camera (McvtTracker *t, const McvtImage *im)
+{
+  double cx = t->cx, cy = t->cy, zoom;
+
+  if (!t->camera_measured)
+    return;
+  zoom = mcvt_homography_apply (&t->camera_motion, &cx, &cy);
+  move_to (t, im, cx, cy);
+  t->scale = clamp (t->scale * zoom, t->min_scale, t->max_scale);
+}
+
 McvtStatus
 mcvt_tracker_extract (McvtTracker *t, const McvtImage *im, McvtResult *result,
     McvtError *error)
@@ -616,6 +659,7 @@ mcvt_tracker_extract (McvtTracker *t, const McvtImage *im, McvtResult *result,
   for (int c = 0; c < MCVT_N_CUES; c++)
     result->peak[c] = result->islr[c] = NAN;
   result->verify_score = result->correct_score = NAN;
+  t->camera_measured = t->lost && mcvt_camera_motion_step (t->camera, im, &t->camera_motion);
   extract_features (t, im, 0);
   return MCVT_OK;
 }
@@ -649,19 +693,14 @@ mcvt_tracker_gate (McvtTracker *t, McvtResult *result)
   result->needs_verification = needs_verification (t, result);
 }
 
-static void
-move_to (McvtTracker *t, const McvtImage *im, double cx, double cy)
-{
-  t->cx = clamp (cx, 0, im->width);
-  t->cy = clamp (cy, 0, im->height);
-}
-
-/* Holds the track where this frame's search started: box, scale and filters
- * as they were. */
+/* Holds the track where this frame's search started, carried by the
+ * camera's motion when the target is lost: the filters as they were. */
 static void
 hold (McvtTracker *t, const McvtImage *im, McvtResult *result)
 {
   move_to (t, im, t->search_cx, t->search_cy);
+  if (t->lost)
+    follow_camera (t, im);
   fill_box (t, result);
 }
 
@@ -685,11 +724,11 @@ mcvt_tracker_finish (McvtTracker *t, const McvtImage *im, const McvtVerdict *ver
   if (verdict) {
     record_verdict (result, verdict, p->tau1);
     decision = decide (t, result, verdict);
-    follow_loss (t, decision, verdict);
+    follow_loss (t, im, decision, verdict);
   }
   result->lost = t->lost;
   /* A hidden verdict, or a lost frame the network did not check: hold. */
-  if (decision == DECISION_HIDE || (!verdict && t->lost)) {
+  if (decision == DECISION_HIDE || decision == DECISION_HOLD || (!verdict && t->lost)) {
     result->hidden = decision == DECISION_HIDE;
     hold (t, im, result);
     return MCVT_OK;

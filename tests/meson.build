@@ -5,6 +5,7 @@ test_env.set('MCVT_SHARED_DIR', shared_dir)
 
 unit_tests = {
   # name : [sources]
+  'camera-motion' : ['test-camera-motion.c'],
   'evaluation' : ['test-evaluation.c'],
   'features' : ['test-features.c'],
   'fhog' : ['test-fhog.c'],

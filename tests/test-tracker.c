@@ -2,6 +2,7 @@
  * twice the same, and refusing bad input with a clear error. */
 #define _POSIX_C_SOURCE 200809L  /* mkstemp */
 #include "mcvt.h"
+#include "camera-motion.h"
 #include "test-common.h"
 #include "test-image-io.h"
 
@@ -302,6 +303,42 @@ step (McvtTracker *t, const char *sequence, int i, int flip, McvtResult *result)
   return status == MCVT_OK ? 0 : -1;
 }
 
+/* Where a lost track's @box of frame @from of @sequence is carried on frame
+ * @to by the camera's motion between the two, measured on its own: the
+ * centre mapped (and kept in the frame), the size zoomed. */
+static McvtBox
+carried_box (const char *sequence, int from, int to, McvtBox box)
+{
+  McvtCameraMotion *motion = mcvt_camera_motion_new ();
+  McvtImage a, b;
+  McvtHomography m;
+  uint8_t *pa = load_frame (sequence, from, 0, &a), *pb = load_frame (sequence, to, 0, &b);
+  double cx = box.x + box.width / 2, cy = box.y + box.height / 2, zoom = 1;
+
+  if (motion && pa && pb) {
+    mcvt_camera_motion_start (motion, &a);
+    if (mcvt_camera_motion_step (motion, &b, &m))
+      zoom = mcvt_homography_apply (&m, &cx, &cy);
+    cx = fmin (fmax (cx, 0), b.width);
+    cy = fmin (fmax (cy, 0), b.height);
+  }
+  box.width *= zoom;
+  box.height *= zoom;
+  box.x = cx - box.width / 2;
+  box.y = cy - box.height / 2;
+  mcvt_camera_motion_free (motion);
+  free (pa);
+  free (pb);
+  return box;
+}
+
+static int
+same_box (const McvtBox *a, const McvtBox *b)
+{
+  return fabs (a->x - b->x) < 1e-6 && fabs (a->y - b->y) < 1e-6
+      && fabs (a->width - b->width) < 1e-6 && fabs (a->height - b->height) < 1e-6;
+}
+
 /* peak_ratio, which guards the corrections: near 1 while the filters follow
  * car14, well below once the frame under them is another scene (the frame
  * turned upside down: same size and colours, the target elsewhere). */
@@ -437,7 +474,7 @@ test_stages_equal_track (void)
  * - HELD, told "hidden" on frame 11 too and scored only tau1 on frame 12:
  *   the prediction is kept but the target stays lost, and on frame 13 (not
  *   checked: every lost_check_interval-th) the track is held at frame 12's
- *   box.
+ *   box, carried by the camera's motion from frame 12 to 13.
  * A verdict with a candidate at tau2 is not "hidden", even when it does not
  * correct (SKIPPED on frame 13). */
 static McvtResult
@@ -513,7 +550,9 @@ test_hidden_keeps_track (void)
     } else {
       r = staged_frame (t[HELD], &image, NULL);
       CHECK (!r.needs_verification);
-      CHECK (r.lost && !r.hidden && memcmp (&r.box, &after[HELD].box, sizeof r.box) == 0);
+      McvtBox carried = carried_box (sequence, 12, 13, after[HELD].box);
+      CHECK (r.lost && !r.hidden && same_box (&r.box, &carried));
+      CHECK (memcmp (&r.box, &after[HELD].box, sizeof r.box) != 0);
       /* A strong candidate the peaks do not allow to correct with: not hidden. */
       r = verdict_frame (t[SKIPPED], &image, params.hidden_score - 1, params.tau2 + 1, &asked);
       CHECK (r.peak_ratio >= params.correct_peak_ratio);
@@ -744,52 +783,78 @@ test_small_target_scale (void)
 }
 
 /* car14's car leaves the frame at the top on frame 274 and is out of view
- * until frame 299 (its ground truth is NaN). The full tracker, with its own
- * network, finds it hidden within a few frames and reports it lost through
- * frame 298: the empty road is never taken for the car (the moving track's
- * box on it used to score up to 2.7, above tau1), the network looks on the
- * frame after the loss began and then on every lost_check_interval-th, and
- * the box moves on no other.
- * The car comes back 370 px away; finding it there is not solved
- * (docs/siamese.md). */
+ * until frame 299 (its ground truth is NaN); the camera meanwhile tilts up
+ * and zooms out, and the car comes back 370 px from where it left, at half
+ * its size. The full tracker, with its own network:
+ * - finds it hidden within a few frames and reports it lost through frame
+ *   298: the empty road is never taken for the car (the moving track's box
+ *   on it used to score up to 2.7, above tau1);
+ * - looks on the frame after the loss began and then on every
+ *   lost_check_interval-th; on the others, and on those where the network
+ *   sees the car neither in the prediction (tau1) nor in a candidate
+ *   (tau2), the box is held where the camera's motion carries it;
+ * - finds the car again after frame 298 and stays on it (centre within
+ *   20 px) to frame 350, the issue's "on the target again after the
+ *   occlusion". */
 static void
-test_out_of_view_stays_lost (void)
+test_out_of_view_found_again (void)
 {
   char sequence[4096];
   McvtParams params;
   McvtError error = { 0 };
   McvtTracker *t;
   McvtBox previous = { 0 };
-  int first_lost = 0, lost = 0, checks = 0;
+  int first_lost = 0, lost = 0, checks = 0, held = 0, found = 0, on_target = 0, scored = 0;
 
   snprintf (sequence, sizeof sequence, "%s", test_shared_path ("data/UAV123_10fps/car14"));
   mcvt_params_init (&params);
   params.verify = MCVT_VERIFY_GATED;
   t = mcvt_tracker_new (&params, &error);
   CHECK (t != NULL);
-  for (int i = 1; t && i <= 298; i++) {
+  for (int i = 1; t && i <= 350; i++) {
     McvtResult r = { 0 };
+    double gt[4];
     if (step (t, sequence, i, 0, &r) != 0)
       break;
-    if (first_lost) {
-      /* the frame after the loss began, then every k-th; the others held */
+    if (first_lost && !found) {
+      /* the frame after the loss began, then every k-th; held are the
+       * others and those where the network saw nothing sure */
       CHECK (r.verified == ((i - first_lost - 1) % params.lost_check_interval == 0));
-      if (!r.verified)
-        CHECK (memcmp (&r.box, &previous, sizeof previous) == 0);
+      if (!r.verified || (r.verify_score < params.tau1 && r.correct_score < params.tau2)) {
+        McvtBox carried = carried_box (sequence, i - 1, i, previous);
+        CHECK (same_box (&r.box, &carried));
+        held += r.verified;
+      }
     }
     previous = r.box;
-    if (i == 1 || (!r.lost && !first_lost))
+    if (i == 1)
       continue;
-    if (!first_lost)
+    if (!first_lost && r.lost)
       first_lost = i;
-    lost += r.lost;
-    checks += r.verified;
+    if (first_lost && !found && i <= 298)
+      lost += r.lost;
+    if (first_lost && !found && !r.lost) {
+      found = i;
+      CHECK (r.corrected);
+    }
+    if (found && test_groundtruth (sequence, i, gt) == 0 && !isnan (gt[0])) {
+      double ex = r.box.x + r.box.width / 2 - gt[0] - gt[2] / 2;
+      double ey = r.box.y + r.box.height / 2 - gt[1] - gt[3] / 2;
+      on_target += hypot (ex, ey) <= 20;
+      scored++;
+    }
+    checks += first_lost && !found && r.verified;
   }
   mcvt_tracker_free (t);
-  printf ("car14: lost from frame %d, %d of the %d frames to 298 lost, %d checked\n",
-      first_lost, lost, 298 - first_lost + 1, checks);
+  printf ("car14: lost from frame %d, %d of the %d frames to 298 lost, %d checked (%d of "
+      "them held); found again on frame %d, on the car on %d of the %d frames from there "
+      "to 350\n", first_lost, lost, 298 - first_lost + 1, checks, held, found, on_target,
+      scored);
   CHECK (first_lost >= 274 && first_lost <= 280);
   CHECK (lost == 298 - first_lost + 1);
+  CHECK (held > 0);  /* the checked frames held, not only those between */
+  CHECK (found > 298 && found <= 330);
+  CHECK (scored > 0 && on_target >= 0.95 * scored);
 }
 
 int
@@ -808,6 +873,6 @@ main (void)
   test_fused_map ();
   test_missing_model ();
   test_small_target_scale ();
-  test_out_of_view_stays_lost ();
+  test_out_of_view_found_again ();
   return test_finish ();
 }
