@@ -422,10 +422,11 @@ gst_mcvt_features_class_init (GstMcvtFeaturesClass *klass)
       g_param_spec_uint ("lost-check-interval", "Checks of a lost target",
           "In sync mode, once the target is hidden it is lost: the verifier looks on the "
           "next frame and then on every this-many-th, whatever the gate says; on the "
-          "frames between the filters learn nothing, and on every lost frame the box "
-          "follows the camera's motion (it stays over the ground where the target was); "
-          "a prediction scoring tau2, or a correction, finds the target again (read "
-          "when the element starts)",
+          "frames between, and on those where it sees the target neither in the "
+          "prediction (tau1) nor in a candidate (tau2), the track is held: the filters "
+          "learn nothing and the box follows the camera's motion, staying over the "
+          "ground where the target was; a prediction scoring tau2, or a correction, "
+          "finds the target again (read when the element starts)",
           1, G_MAXINT, defaults.lost_check_interval, rw));
 
   /**
