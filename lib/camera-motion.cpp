@@ -1,11 +1,12 @@
 /* Global camera motion between two frames: Shi-Tomasi corners of the earlier
  * frame, followed into the later one by pyramidal Lucas-Kanade flow, and one
  * homography fitted to them by RANSAC, so that what moves on its own (the
- * target, other vehicles) is left out. Frames are measured in gray at about
- * WORK_WIDTH pixels across: the camera's motion is a property of the whole
- * picture, and at that size a step of a 1280x720 frame costs 1.2-1.6 times
- * a frame of the correlation filters (docs/siamese.md, step 8). No C++
- * exception leaves this file: a failed estimate is reported as none. */
+ * target, other vehicles) is left out. Frames are measured in gray at
+ * WORK_WIDTH pixels across (narrower ones at their own size): the camera's
+ * motion is a property of the whole picture, and at that size a step of a
+ * 1280x720 frame costs 1.2-1.6 times a frame of the correlation filters
+ * (docs/siamese.md, step 8). No C++ exception leaves this file: a failed
+ * estimate is reported as none. */
 #include "camera-motion.h"
 
 #include <opencv2/calib3d.hpp>
@@ -13,47 +14,56 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <new>
 #include <vector>
 
 namespace {
 
-constexpr int WORK_WIDTH = 320;       /* frames are decimated to about this width */
+constexpr int WORK_WIDTH = 320;       /* frames are measured at this width */
 constexpr int MAX_CORNERS = 200;
 constexpr double CORNER_QUALITY = 0.01;
 constexpr double CORNER_DISTANCE = 5; /* work pixels between corners */
 constexpr int MIN_CORNERS = 20;       /* fewer tracked corners: no estimate */
 constexpr double MIN_INLIER_SHARE = 0.5; /* less agreeing on one motion: no estimate */
 constexpr double RANSAC_THRESHOLD = 1.0; /* work pixels a corner may miss the fit by */
+/* OpenCV's default of 2000 iterations is spent in full whenever fewer than
+ * half the corners agree (a blurred frame), 20 ms and more; 500 finds a
+ * motion that half the corners share with a certainty far above 0.995. */
+constexpr int RANSAC_ITERATIONS = 500;
 /* Lucas-Kanade: a 15-pixel window on 3 pyramid levels follows a shift of
  * about 28 work pixels, 110 frame pixels of a 1280-pixel frame. */
 constexpr int FLOW_WINDOW = 15;
 constexpr int FLOW_LEVELS = 2;   /* levels above the base */
+/* Between two frames of a video the camera's zoom changes by a few per cent
+ * (0.89-1.10 over ../shared/data); a fit outside this range is wrong. */
+constexpr double MIN_ZOOM = 0.7, MAX_ZOOM = 1.4;
 
 }  // namespace
 
 struct _McvtCameraMotion {
-  cv::Mat previous;   /* the frame kept last, gray, decimated */
+  cv::Mat previous;           /* the frame kept last, gray, at work size */
   int width = 0, height = 0;  /* its size in frame pixels */
-  int factor = 1;     /* frame pixels per work pixel */
 };
 
-static int
-decimation (int width)
+/* The size frames are measured at. */
+static cv::Size
+work_size (int width, int height)
 {
-  return width > WORK_WIDTH ? width / WORK_WIDTH : 1;
+  if (width <= WORK_WIDTH)
+    return cv::Size (width, height);
+  return cv::Size (WORK_WIDTH, std::max (1, (int) std::lround ((double) height * WORK_WIDTH / width)));
 }
 
-/* @image as a gray picture decimated by @factor (Y planes are gray
- * already). Converting before decimating lets the decimation run on one
- * channel instead of three, the cheaper order. */
+/* @image as a gray picture of @size (Y planes are gray already).
+ * Converting before resizing lets the resizing run on one channel instead
+ * of three, the cheaper order. */
 static cv::Mat
-work_frame (const McvtImage *image, int factor)
+work_frame (const McvtImage *image, cv::Size size)
 {
-  cv::Size size (image->width / factor, image->height / factor);
   cv::Mat gray, full;
-  int code;
+  int code, channels = 4;
 
   switch (image->format) {
     case MCVT_FORMAT_I420:
@@ -63,18 +73,21 @@ work_frame (const McvtImage *image, int factor)
       return gray;
     case MCVT_FORMAT_RGB:
       code = cv::COLOR_RGB2GRAY;
+      channels = 3;
       break;
     case MCVT_FORMAT_BGR:
       code = cv::COLOR_BGR2GRAY;
+      channels = 3;
       break;
     case MCVT_FORMAT_RGBX:
       code = cv::COLOR_RGBA2GRAY;
       break;
-    default:
+    case MCVT_FORMAT_BGRX:
       code = cv::COLOR_BGRA2GRAY;
       break;
+    default:
+      return cv::Mat ();
   }
-  int channels = image->format == MCVT_FORMAT_RGB || image->format == MCVT_FORMAT_BGR ? 3 : 4;
   cv::cvtColor (cv::Mat (image->height, image->width, CV_8UC (channels),
           (void *) image->plane[0], image->stride[0]), full, code);
   cv::resize (full, gray, size, 0, 0, cv::INTER_AREA);
@@ -88,20 +101,48 @@ set_identity (McvtHomography *t)
     t->m[i] = i % 4 == 0;
 }
 
-/* Work pixels in OpenCV's convention (a pixel's centre at its integer
- * index) as frame pixels in the library's (pixel i covers [i, i + 1)). */
+/* A work pixel in OpenCV's convention (a pixel's centre at its integer
+ * index) in frame pixels in the library's (pixel i covers [i, i + 1)):
+ * the resizing maps work pixel x onto frame pixels [x sx, (x + 1) sx). */
 static cv::Point2f
-to_frame_pixels (const cv::Point2f &p, int factor)
+to_frame_pixels (const cv::Point2f &p, double sx, double sy)
 {
-  return cv::Point2f ((p.x + 0.5f) * factor, (p.y + 0.5f) * factor);
+  return cv::Point2f ((float) ((p.x + 0.5) * sx), (float) ((p.y + 0.5) * sy));
+}
+
+/* Whether @t is a camera's motion over a @width x @height frame: finite,
+ * in front of the camera at every corner (w > 0, so nowhere in the frame
+ * does the fit fold or reach a horizon), not mirrored, and zooming within
+ * the range a frame-to-frame motion has. */
+static bool
+plausible (const McvtHomography *t, int width, int height)
+{
+  const double *m = t->m;
+  for (int i = 0; i < 9; i++)
+    if (!std::isfinite (m[i]))
+      return false;
+  /* with w > 0 over the frame, the Jacobian's determinant has det(m)'s sign */
+  if (m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6])
+      + m[2] * (m[3] * m[7] - m[4] * m[6]) <= 0)
+    return false;
+  for (int corner = 0; corner < 4; corner++) {
+    double x = corner & 1 ? width : 0, y = corner & 2 ? height : 0;
+    if (m[6] * x + m[7] * y + m[8] <= 0)
+      return false;
+    double zoom = mcvt_homography_apply (t, &x, &y);
+    if (!(zoom >= MIN_ZOOM && zoom <= MAX_ZOOM))
+      return false;
+  }
+  return true;
 }
 
 static int
-estimate (const cv::Mat &from, const cv::Mat &to, int factor, McvtHomography *t)
+estimate (const cv::Mat &from, const cv::Mat &to, int width, int height, McvtHomography *t)
 {
   std::vector<cv::Point2f> corners, followed, p0, p1;
   std::vector<unsigned char> status, inliers;
   std::vector<float> residual;
+  double sx = (double) width / from.cols, sy = (double) height / from.rows;
 
   cv::goodFeaturesToTrack (from, corners, MAX_CORNERS, CORNER_QUALITY, CORNER_DISTANCE);
   if ((int) corners.size () < MIN_CORNERS)
@@ -110,17 +151,18 @@ estimate (const cv::Mat &from, const cv::Mat &to, int factor, McvtHomography *t)
       cv::Size (FLOW_WINDOW, FLOW_WINDOW), FLOW_LEVELS);
   for (size_t i = 0; i < corners.size (); i++)
     if (status[i]) {
-      p0.push_back (to_frame_pixels (corners[i], factor));
-      p1.push_back (to_frame_pixels (followed[i], factor));
+      p0.push_back (to_frame_pixels (corners[i], sx, sy));
+      p1.push_back (to_frame_pixels (followed[i], sx, sy));
     }
   if ((int) p0.size () < MIN_CORNERS)
     return 0;
-  cv::Mat m = cv::findHomography (p0, p1, inliers, cv::RANSAC, RANSAC_THRESHOLD * factor);
+  cv::Mat m = cv::findHomography (p0, p1, cv::RANSAC, RANSAC_THRESHOLD * std::max (sx, sy),
+      inliers, RANSAC_ITERATIONS);
   if (m.empty () || cv::countNonZero (inliers) < MIN_INLIER_SHARE * p0.size ())
     return 0;
   for (int i = 0; i < 9; i++)
     t->m[i] = m.at<double> (i / 3, i % 3);
-  return 1;
+  return plausible (t, width, height);
 }
 
 extern "C" {
@@ -141,8 +183,7 @@ void
 mcvt_camera_motion_start (McvtCameraMotion *motion, const McvtImage *image)
 {
   try {
-    motion->factor = decimation (image->width);
-    motion->previous = work_frame (image, motion->factor);
+    motion->previous = work_frame (image, work_size (image->width, image->height));
     motion->width = image->width;
     motion->height = image->height;
   } catch (...) {
@@ -163,13 +204,13 @@ mcvt_camera_motion_step (McvtCameraMotion *motion, const McvtImage *image,
       mcvt_camera_motion_start (motion, image);
       return 0;
     }
-    cv::Mat current = work_frame (image, motion->factor);
-    measured = estimate (motion->previous, current, motion->factor, transform);
+    cv::Mat current = work_frame (image, motion->previous.size ());
+    if (!current.empty ())
+      measured = estimate (motion->previous, current, image->width, image->height, transform);
     motion->previous = current;
   } catch (...) {
-    set_identity (transform);
     motion->previous.release ();
-    return 0;
+    measured = 0;
   }
   if (!measured)
     set_identity (transform);

@@ -170,7 +170,8 @@ typedef struct {
   double correct_peak_ratio;   /* ... and the filters' peak_ratio (McvtResult) is below this */
   /* The target is taken as hidden (occluded, out of view) when the prediction
    * scores below this and no candidate reaches tau2: the box stays where it
-   * was and the filters learn nothing from the frame. */
+   * was (carried by the camera's motion once the target is lost) and the
+   * filters learn nothing from the frame. */
   double hidden_score;
   /* From then on the target is lost. The network checks the next frame and
    * then every lost_check_interval-th, whatever the gate says. The track is
@@ -190,7 +191,7 @@ typedef struct {
    * verifier inside mcvt_tracker_track(). Only read when verify is not OFF. */
   int external_verifier;
   int sticky_doubt;            /* once the gate fails, verify every frame until a verification passes (the reference's rule) */
-  int dnn_threads;             /* OpenCV threads (process-wide); 0 leaves them as they are */
+  int dnn_threads;             /* OpenCV threads (process-wide: the network's and the camera motion's); 0 leaves them as they are */
 } McvtParams;
 
 /* Fills @params with the reference values of the spec, and for what is

@@ -74,11 +74,11 @@ mcvt_params_init (McvtParams *p)
    * each, with the library's decoding only; no other sequence moves by more
    * than 0.013 (docs/siamese.md, step 6). */
   p->hidden_score = 0.0;
-  /* A lost target is looked for on every 5th frame: on ../shared/data that
-   * takes fewer network runs than letting the gate ask (91 against 144 over
-   * the 12 sequences), and car14's car, which leaves the view and comes
-   * back 370 px away, is found again on its frame 322; every interval from
-   * 1 to 8 finds it, with scores within 0.015 of each other
+  /* A lost target is looked for on every 5th frame: on ../shared/data the
+   * full tracker then runs the network 91 times (166 with every lost frame
+   * checked), and car14's car, which leaves the view and comes back 370 px
+   * away, is found again on its frame 322. Each interval measured (1, 3, 5,
+   * 8) finds it, the 12 sequences' P@20 within 0.015 of each other
    * (docs/siamese.md, steps 7 and 8). */
   p->lost_check_interval = 5;
   p->external_verifier = 0;

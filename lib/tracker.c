@@ -155,7 +155,7 @@ mcvt_tracker_new (const McvtParams *params, McvtError *error)
     snprintf (t->colornames_path, sizeof t->colornames_path, "%s", path);
     t->colornames = mcvt_colornames_load (t->colornames_path, error);
     if (!t->colornames) {
-      free (t);
+      mcvt_tracker_free (t);
       return NULL;
     }
   }
@@ -557,10 +557,10 @@ decide (McvtTracker *t, const McvtResult *frame, const McvtVerdict *v)
     return DECISION_CORRECT;
   if (v->score < p->hidden_score && v->best_score < p->tau2)
     return DECISION_HIDE;
-  /* A lost track that neither the prediction nor a candidate confirms
-   * waits: following the filters would take it along the background the
-   * target left (car14). */
-  if (t->lost && v->score < p->tau1 && v->best_score < p->tau2)
+  /* A lost track that neither the prediction (below tau1 here) nor a
+   * candidate confirms waits: following the filters would take it along
+   * the background the target left (car14). */
+  if (t->lost && v->best_score < p->tau2)
     return DECISION_HOLD;
   return DECISION_KEEP;
 }
@@ -626,10 +626,12 @@ mcvt_tracker_init (McvtTracker *t, const McvtImage *im, const McvtBox *box,
 /* A held track of a lost target follows the camera (a UAV pans, climbs,
  * zooms): it stays over the ground where the target was, at the size the
  * camera's zoom gives it, so that a target which left the view is looked
- * for where it left it (docs/siamese.md, step 8). A centre carried out of
- * the frame stays on its edge, where a target that left the view comes
- * back. A frame whose motion could not be measured leaves the track where
- * it was. */
+ * for where it left it (docs/siamese.md, step 8). The track is carried at
+ * the end of a held frame, so the next frame's search starts from there
+ * (carrying it before the search too found car14's car on frame 327
+ * instead of 322). A centre carried out of the frame stays on its edge, where a
+ * target that left the view comes back. A frame whose motion could not be
+ * measured leaves the track where it was. */
 static void
 follow_camera (McvtTracker *t, const McvtImage *im)
 {

@@ -8,6 +8,7 @@
 
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 /* The frame's view of the rectangle of @zoom times its size centred at
  * (@cx, @cy), sampled back to the frame's size: a point x of the frame
@@ -29,8 +30,19 @@ zoomed_view (const uint8_t *rgb, int w, int h, double cx, double cy, double zoom
   return view;
 }
 
+/* Pastes a @w x @h block of @view, taken at (@x, @y), at (@x + @dx, @y): a
+ * part of the picture that moves on its own, as a vehicle does. */
+static void
+move_block (uint8_t *view, int width, int x, int y, int w, int h, int dx)
+{
+  for (int r = y; r < y + h; r++)
+    memmove (view + 3 * ((size_t) r * width + x + dx), view + 3 * ((size_t) r * width + x),
+        (size_t) 3 * w);
+}
+
 /* Points across the frame, mapped by the estimate, land where the view put
- * them, and the zoom is the view's. */
+ * them, and the zoom is the view's, although a block of the view moved on
+ * its own. */
 static void
 test_known_motion (void)
 {
@@ -43,11 +55,14 @@ test_known_motion (void)
   CHECK (rgb != NULL);
   if (!rgb)
     return;
-  /* the camera moved by (23.5, -14.25) pixels and zoomed out to 0.96 */
+  /* the camera moved by (23.5, -14.25) pixels and zoomed out to 0.96 (a
+   * frame-to-frame zoom on ../shared/data is 0.97-1.05) */
   double zoom = 1 / 0.96, cx = w / 2.0 + 23.5, cy = h / 2.0 - 14.25;
   double left = cx - w * zoom / 2, top = cy - h * zoom / 2;
   uint8_t *view = zoomed_view (rgb, w, h, cx, cy, zoom);
   double worst = 0;
+
+  move_block (view, w, w / 2, h / 8, w / 5, h / 5, 60);
 
   for (size_t f = 0; f < sizeof formats / sizeof formats[0]; f++) {
     McvtCameraMotion *motion = mcvt_camera_motion_new ();
@@ -64,17 +79,41 @@ test_known_motion (void)
       double z = mcvt_homography_apply (&m, &x, &y);
       double miss = hypot (x - ex, y - ey);
       worst = fmax (worst, miss);
-      CHECK (miss < 1.0);
-      CHECK_NEAR (z, 1 / zoom, 0.005);
+      CHECK (miss < 0.3);
+      CHECK_NEAR (z, 1 / zoom, 0.002);
     }
     mcvt_camera_motion_free (motion);
     free (pa);
     free (pb);
   }
-  printf ("car14 frame 300 moved by (23.5, -14.25) and zoomed to 0.96: points found "
-      "within %.2f px in all six formats\n", worst);
+  printf ("car14 frame 300 moved by (23.5, -14.25) and zoomed to 0.96, a block moved "
+      "apart: points found within %.3f px in all six formats\n", worst);
   free (view);
   free (rgb);
+}
+
+/* A homography with perspective: the point is mapped by the projection,
+ * and the zoom is that of the mapping's derivative, as finite differences
+ * give it. */
+static void
+test_homography_apply (void)
+{
+  const McvtHomography m = { { 0.97, 0.02, 12.0, -0.01, 1.01, -7.5, 2e-5, -3e-5, 1.0 } };
+  const double points[][2] = { { 0, 0 }, { 640, 360 }, { 1279, 719 }, { 100, 600 } };
+
+  for (int i = 0; i < 4; i++) {
+    double x = points[i][0], y = points[i][1], h = 1e-3;
+    double w = m.m[6] * x + m.m[7] * y + m.m[8];
+    double ex = (m.m[0] * x + m.m[1] * y + m.m[2]) / w, ey = (m.m[3] * x + m.m[4] * y + m.m[5]) / w;
+    double ax = x + h, ay = y, bx = x, by = y + h;
+    double zoom = mcvt_homography_apply (&m, &x, &y);
+    mcvt_homography_apply (&m, &ax, &ay);
+    mcvt_homography_apply (&m, &bx, &by);
+    double det = ((ax - x) * (by - y) - (ay - y) * (bx - x)) / (h * h);
+    CHECK_NEAR (x, ex, 1e-9);
+    CHECK_NEAR (y, ey, 1e-9);
+    CHECK_NEAR (zoom, sqrt (det), 1e-5);
+  }
 }
 
 /* Nothing to measure: before a start, on a uniform frame, on a frame of
@@ -115,6 +154,7 @@ test_no_estimate (void)
 int
 main (void)
 {
+  test_homography_apply ();
   test_known_motion ();
   test_no_estimate ();
   return test_finish ();

@@ -475,6 +475,9 @@ test_stages_equal_track (void)
  *   the prediction is kept but the target stays lost, and on frame 13 (not
  *   checked: every lost_check_interval-th) the track is held at frame 12's
  *   box, carried by the camera's motion from frame 12 to 13.
+ * - SEEN, told "hidden" on frame 11 too, scores below tau1 on frame 12 with
+ *   a candidate at tau2 the peaks do not allow to correct with: the network
+ *   sees the target, so the track is not held but follows the prediction.
  * A verdict with a candidate at tau2 is not "hidden", even when it does not
  * correct (SKIPPED on frame 13). */
 static McvtResult
@@ -494,7 +497,7 @@ verdict_frame (McvtTracker *t, const McvtImage *image, double score, double best
 static void
 test_hidden_keeps_track (void)
 {
-  enum { TOLD, SKIPPED, KEPT, HELD, N };
+  enum { TOLD, SKIPPED, KEPT, HELD, SEEN, N };
   char sequence[4096];
   McvtParams params;
   McvtError error = { 0 };
@@ -510,8 +513,9 @@ test_hidden_keeps_track (void)
   params.external_verifier = 1;
   for (int k = 0; k < N; k++)
     CHECK ((t[k] = mcvt_tracker_new (&params, &error)) != NULL);
-  CHECK (t[TOLD] && t[SKIPPED] && t[KEPT] && t[HELD] && test_groundtruth (sequence, 1, gt) == 0);
-  for (int i = 1; t[TOLD] && t[SKIPPED] && t[KEPT] && t[HELD] && i <= 13; i++) {
+  CHECK (t[TOLD] && t[SKIPPED] && t[KEPT] && t[HELD] && t[SEEN]
+      && test_groundtruth (sequence, 1, gt) == 0);
+  for (int i = 1; t[TOLD] && t[SKIPPED] && t[KEPT] && t[HELD] && t[SEEN] && i <= 13; i++) {
     McvtImage image;
     uint8_t *rgb = load_frame (sequence, i, i == 11, &image);
     if (!rgb)
@@ -525,8 +529,8 @@ test_hidden_keeps_track (void)
         after[k] = staged_frame (t[k], &image, NULL);
       before = after[TOLD].box;
     } else if (i == 11) {
-      const int told_hidden[] = { TOLD, HELD };
-      for (int j = 0; j < 2; j++) {
+      const int told_hidden[] = { TOLD, HELD, SEEN };
+      for (int j = 0; j < 3; j++) {
         int k = told_hidden[j];
         r = verdict_frame (t[k], &image, params.hidden_score - 1, params.tau2 - 1, &asked);
         CHECK (r.hidden && r.lost && r.verified && !r.corrected);
@@ -545,6 +549,13 @@ test_hidden_keeps_track (void)
       CHECK (fabs (after[HELD].box.x + after[HELD].box.width / 2
               - (after[HELD].predicted.x + after[HELD].predicted.width / 2)) < 1e-9);
       CHECK (memcmp (&after[HELD].box, &before, sizeof before) != 0);
+      /* a candidate at tau2 is the network seeing the target: not held,
+       * decided as on any frame (the peaks forbid the correction here) */
+      r = verdict_frame (t[SEEN], &image, params.hidden_score + 0.5, params.tau2 + 1, &asked);
+      CHECK (asked && r.lost && !r.hidden && !r.corrected);
+      CHECK (r.peak_ratio >= params.correct_peak_ratio);
+      CHECK (fabs (r.box.x + r.box.width / 2 - (r.predicted.x + r.predicted.width / 2)) < 1e-9);
+      CHECK (memcmp (&r.box, &before, sizeof before) != 0);
       after[SKIPPED] = staged_frame (t[SKIPPED], &image, NULL);
       after[KEPT] = staged_frame (t[KEPT], &image, NULL);
     } else {
