@@ -27,9 +27,12 @@ void mcvt_camera_motion_free (McvtCameraMotion *motion);
 void mcvt_camera_motion_start (McvtCameraMotion *motion, const McvtImage *image);
 
 /* The transform that maps points of the frame kept last onto @image, which
- * is kept in its place. Returns 1 when it could be measured; 0 (and the
- * identity) before any start, on a frame of another size, or when too few
- * corners were found or agreed on one motion (a blank or blurred frame). */
+ * is kept in its place (measured or not). Returns 1 when it could be
+ * measured; 0 (and the identity) before any start, on a frame of another
+ * size, when too few corners were found or agreed on one motion (a blank or
+ * blurred frame, a picture without a rigid background), or when the fit is
+ * not a camera's motion (not finite, mirrored, reaching a horizon inside
+ * the frame, or zooming outside 0.7-1.4). */
 int mcvt_camera_motion_step (McvtCameraMotion *motion, const McvtImage *image,
     McvtHomography *transform);
 

@@ -442,9 +442,9 @@ respond (McvtTracker *t, McvtResult *result)
 /* Each cue's peak against the mean of its last PEAK_HISTORY peaks: a drop
  * says the filters match the patch worse than they used to. 1 until three
  * frames were seen. While the target is lost the peaks are not recorded:
- * they are the background's, and the ratio must stay that to the target's
- * when it comes back (or a correction to it would need the peaks to drop
- * against those of the empty ground). */
+ * they are the background's, against which the peaks never drop, so the
+ * guard of corrections (correct_peak_ratio) would forbid moving onto the
+ * target when it comes back; against the target's own, they drop. */
 static void
 rate_peaks (McvtTracker *t, McvtResult *result)
 {
@@ -629,9 +629,9 @@ mcvt_tracker_init (McvtTracker *t, const McvtImage *im, const McvtBox *box,
  * for where it left it (docs/siamese.md, step 8). The track is carried at
  * the end of a held frame, so the next frame's search starts from there
  * (carrying it before the search too found car14's car on frame 327
- * instead of 322). A centre carried out of the frame stays on its edge, where a
- * target that left the view comes back. A frame whose motion could not be
- * measured leaves the track where it was. */
+ * instead of 322). A centre carried out of the frame stays on its edge,
+ * where a target that left the view comes back. A frame whose motion could
+ * not be measured leaves the track where it was. */
 static void
 follow_camera (McvtTracker *t, const McvtImage *im)
 {
@@ -729,7 +729,8 @@ mcvt_tracker_finish (McvtTracker *t, const McvtImage *im, const McvtVerdict *ver
     follow_loss (t, im, decision, verdict);
   }
   result->lost = t->lost;
-  /* A hidden verdict, or a lost frame the network did not check: hold. */
+  /* A hidden verdict, a lost frame the network did not check or did not
+   * see the target on: hold. */
   if (decision == DECISION_HIDE || decision == DECISION_HOLD || (!verdict && t->lost)) {
     result->hidden = decision == DECISION_HIDE;
     hold (t, im, result);
