@@ -136,6 +136,8 @@ plausible (const McvtHomography *t, int width, int height)
   return true;
 }
 
+/* The motion from @from to @to (work frames of a @width x @height frame)
+ * into @t; 0, and @t untouched, when there is none. */
 static int
 estimate (const cv::Mat &from, const cv::Mat &to, int width, int height, McvtHomography *t)
 {
@@ -160,9 +162,13 @@ estimate (const cv::Mat &from, const cv::Mat &to, int width, int height, McvtHom
       inliers, RANSAC_ITERATIONS);
   if (m.empty () || cv::countNonZero (inliers) < MIN_INLIER_SHARE * p0.size ())
     return 0;
+  McvtHomography fit;
   for (int i = 0; i < 9; i++)
-    t->m[i] = m.at<double> (i / 3, i % 3);
-  return plausible (t, width, height);
+    fit.m[i] = m.at<double> (i / 3, i % 3);
+  if (!plausible (&fit, width, height))
+    return 0;
+  *t = fit;
+  return 1;
 }
 
 extern "C" {
@@ -195,8 +201,6 @@ int
 mcvt_camera_motion_step (McvtCameraMotion *motion, const McvtImage *image,
     McvtHomography *transform)
 {
-  int measured = 0;
-
   set_identity (transform);
   try {
     if (motion->previous.empty () || image->width != motion->width
@@ -205,16 +209,14 @@ mcvt_camera_motion_step (McvtCameraMotion *motion, const McvtImage *image,
       return 0;
     }
     cv::Mat current = work_frame (image, motion->previous.size ());
-    if (!current.empty ())
-      measured = estimate (motion->previous, current, image->width, image->height, transform);
+    int measured = !current.empty ()
+        && estimate (motion->previous, current, image->width, image->height, transform);
     motion->previous = current;
+    return measured;
   } catch (...) {
     motion->previous.release ();
-    measured = 0;
+    return 0;
   }
-  if (!measured)
-    set_identity (transform);
-  return measured;
 }
 
 double

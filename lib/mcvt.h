@@ -318,9 +318,7 @@ McvtStatus mcvt_verifier_check (McvtVerifier *verifier, const McvtImage *image,
  * must stay valid until finish returns. */
 
 /* Step 1: samples the search patch around the last position and computes
- * the features of every cue. Clears @result. While the target is lost it
- * also measures the camera's motion since the last frame, by which finish
- * carries a held track (McvtParams.lost_check_interval). */
+ * the features of every cue. Clears @result. */
 McvtStatus mcvt_tracker_extract (McvtTracker *tracker, const McvtImage *image,
     McvtResult *result, McvtError *error);
 

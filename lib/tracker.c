@@ -39,9 +39,7 @@ struct _McvtTracker {
   int doubtful;                    /* the gate failed and no verification has passed since */
   int lost;                        /* a verdict found the target hidden and none has found it since */
   int lost_frames;                 /* frames since the loss began (the checks' rhythm) */
-  McvtCameraMotion *camera;        /* measures the camera's motion while the target is lost ... */
-  McvtHomography camera_motion;    /* ... since the last frame, */
-  int camera_measured;             /* when it could be measured on this frame */
+  McvtCameraMotion *camera;        /* the camera's motion since the last frame of a loss */
   double peak_history[MCVT_N_CUES][PEAK_HISTORY]; /* each cue's last response peaks ... */
   int n_peaks;                     /* ... how many were recorded since init */
 
@@ -635,11 +633,12 @@ mcvt_tracker_init (McvtTracker *t, const McvtImage *im, const McvtBox *box,
 static void
 follow_camera (McvtTracker *t, const McvtImage *im)
 {
+  McvtHomography motion;
   double cx = t->cx, cy = t->cy, zoom;
 
-  if (!t->camera_measured)
+  if (!mcvt_camera_motion_step (t->camera, im, &motion))
     return;
-  zoom = mcvt_homography_apply (&t->camera_motion, &cx, &cy);
+  zoom = mcvt_homography_apply (&motion, &cx, &cy);
   move_to (t, im, cx, cy);
   t->scale = clamp (t->scale * zoom, t->min_scale, t->max_scale);
 }
@@ -661,7 +660,6 @@ mcvt_tracker_extract (McvtTracker *t, const McvtImage *im, McvtResult *result,
   for (int c = 0; c < MCVT_N_CUES; c++)
     result->peak[c] = result->islr[c] = NAN;
   result->verify_score = result->correct_score = NAN;
-  t->camera_measured = t->lost && mcvt_camera_motion_step (t->camera, im, &t->camera_motion);
   extract_features (t, im, 0);
   return MCVT_OK;
 }
@@ -696,12 +694,13 @@ mcvt_tracker_gate (McvtTracker *t, McvtResult *result)
 }
 
 /* Holds the track where this frame's search started, carried by the
- * camera's motion when the target is lost: the filters as they were. */
+ * camera's motion when the target was lost before this frame: the filters
+ * as they were. */
 static void
-hold (McvtTracker *t, const McvtImage *im, McvtResult *result)
+hold (McvtTracker *t, const McvtImage *im, int carry, McvtResult *result)
 {
   move_to (t, im, t->search_cx, t->search_cy);
-  if (t->lost)
+  if (carry)
     follow_camera (t, im);
   fill_box (t, result);
 }
@@ -723,6 +722,7 @@ mcvt_tracker_finish (McvtTracker *t, const McvtImage *im, const McvtVerdict *ver
     verdict = &own;
   }
   Decision decision = DECISION_KEEP;
+  int was_lost = t->lost;
   if (verdict) {
     record_verdict (result, verdict, p->tau1);
     decision = decide (t, result, verdict);
@@ -733,9 +733,12 @@ mcvt_tracker_finish (McvtTracker *t, const McvtImage *im, const McvtVerdict *ver
    * see the target on: hold. */
   if (decision == DECISION_HIDE || decision == DECISION_HOLD || (!verdict && t->lost)) {
     result->hidden = decision == DECISION_HIDE;
-    hold (t, im, result);
+    hold (t, im, was_lost, result);
     return MCVT_OK;
   }
+  /* a kept frame of a loss: the next held frame is measured from it */
+  if (t->lost)
+    mcvt_camera_motion_start (t->camera, im);
   if (decision == DECISION_CORRECT) {
     move_to (t, im, verdict->best_box.x + verdict->best_box.width / 2,
         verdict->best_box.y + verdict->best_box.height / 2);
