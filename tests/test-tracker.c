@@ -466,7 +466,7 @@ test_stages_equal_track (void)
 /* A verdict that finds the target nowhere (prediction below hidden_score, no
  * candidate at tau2) keeps the box where it was and the filters as they
  * were, and the target is lost from then on. On car14 with frame 11 turned
- * upside down (an occluder), four trackers:
+ * upside down (an occluder), five trackers:
  * - TOLD, told "hidden" on frame 11 and on frame 12 asked whatever the gate
  *   says, found there at tau2: it gives the box and the peaks, bit for bit,
  *   of SKIPPED, which never saw frame 11;
@@ -480,6 +480,14 @@ test_stages_equal_track (void)
  *   sees the target, so the track is not held but follows the prediction.
  * A verdict with a candidate at tau2 is not "hidden", even when it does not
  * correct (SKIPPED on frame 13). */
+/* Whether the frame's box is centred where the filters predicted it. */
+static int
+at_prediction (const McvtResult *r)
+{
+  return fabs (r->box.x + r->box.width / 2 - (r->predicted.x + r->predicted.width / 2)) < 1e-9
+      && fabs (r->box.y + r->box.height / 2 - (r->predicted.y + r->predicted.height / 2)) < 1e-9;
+}
+
 static McvtResult
 verdict_frame (McvtTracker *t, const McvtImage *image, double score, double best, int *asked)
 {
@@ -511,11 +519,13 @@ test_hidden_keeps_track (void)
   mcvt_params_init (&params);
   params.verify = MCVT_VERIFY_GATED;
   params.external_verifier = 1;
-  for (int k = 0; k < N; k++)
+  int made = 1;
+  for (int k = 0; k < N; k++) {
     CHECK ((t[k] = mcvt_tracker_new (&params, &error)) != NULL);
-  CHECK (t[TOLD] && t[SKIPPED] && t[KEPT] && t[HELD] && t[SEEN]
-      && test_groundtruth (sequence, 1, gt) == 0);
-  for (int i = 1; t[TOLD] && t[SKIPPED] && t[KEPT] && t[HELD] && t[SEEN] && i <= 13; i++) {
+    made &= t[k] != NULL;
+  }
+  CHECK (made && test_groundtruth (sequence, 1, gt) == 0);
+  for (int i = 1; made && i <= 13; i++) {
     McvtImage image;
     uint8_t *rgb = load_frame (sequence, i, i == 11, &image);
     if (!rgb)
@@ -546,15 +556,14 @@ test_hidden_keeps_track (void)
       after[HELD] = verdict_frame (t[HELD], &image, params.tau1, params.tau1, &asked);
       CHECK (asked && after[HELD].lost && !after[HELD].hidden && !after[HELD].corrected);
       /* decided as any verified frame: the prediction's centre is kept */
-      CHECK (fabs (after[HELD].box.x + after[HELD].box.width / 2
-              - (after[HELD].predicted.x + after[HELD].predicted.width / 2)) < 1e-9);
+      CHECK (at_prediction (&after[HELD]));
       CHECK (memcmp (&after[HELD].box, &before, sizeof before) != 0);
       /* a candidate at tau2 is the network seeing the target: not held,
        * decided as on any frame (the peaks forbid the correction here) */
       r = verdict_frame (t[SEEN], &image, params.hidden_score + 0.5, params.tau2 + 1, &asked);
       CHECK (asked && r.lost && !r.hidden && !r.corrected);
       CHECK (r.peak_ratio >= params.correct_peak_ratio);
-      CHECK (fabs (r.box.x + r.box.width / 2 - (r.predicted.x + r.predicted.width / 2)) < 1e-9);
+      CHECK (at_prediction (&r));
       CHECK (memcmp (&r.box, &before, sizeof before) != 0);
       after[SKIPPED] = staged_frame (t[SKIPPED], &image, NULL);
       after[KEPT] = staged_frame (t[KEPT], &image, NULL);
