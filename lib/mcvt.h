@@ -169,7 +169,8 @@ typedef struct {
   double correct_margin;       /* ... and beats the prediction's score by at least this much */
   double correct_peak_ratio;   /* ... and the filters' peak_ratio (McvtResult) is below this */
   /* The target is taken as hidden (occluded, out of view) when the prediction
-   * scores below this and no candidate reaches tau2: the box stays where it
+   * scores below this and no candidate reaches tau2 (with network_interval:
+   * when the network's own box scores below this): the box stays where it
    * was (carried by the camera's motion once the target is lost) and the
    * filters learn nothing from the frame. */
   double hidden_score;
@@ -183,13 +184,21 @@ typedef struct {
    * gives it, and on the frame's edge where the target left the view. The
    * loss ends when a prediction scores tau2 (not tau1) or a correction
    * fires. Only verdicts given to mcvt_tracker_finish() (the library's own
-   * verifier, or a synchronous caller) start a loss. */
+   * verifier, or a synchronous caller) start a loss. With network_interval
+   * the network looks on every lost frame instead, and the loss ends when
+   * its box scores hidden_score again. */
   int lost_check_interval;
   /* 1: the tracker decides when to verify and takes verdicts from the
    * caller (mcvt_tracker_finish(), a McvtVerifier on another thread, as the
    * GStreamer elements do) and loads no network itself; 0: it runs its own
    * verifier inside mcvt_tracker_track(). Only read when verify is not OFF. */
   int external_verifier;
+  /* The network also runs on every network_interval-th frame since its last
+   * verdict, and tracks: its own box (McvtVerdict.tracked) replaces the
+   * prediction when its logit reaches hidden_score, otherwise the target is
+   * taken as hidden. 0: the network only verifies the frames the gate
+   * doubts, with tau1, tau2 and hidden_score deciding. */
+  int network_interval;
   int sticky_doubt;            /* once the gate fails, verify every frame until a verification passes (the reference's rule) */
   int dnn_threads;             /* OpenCV threads (process-wide: the network's and the camera motion's); 0 leaves them as they are */
 } McvtParams;
@@ -229,6 +238,11 @@ typedef struct {
   double correct_score;          /* the best correction's score (NAN when verification passed or did not run) */
   McvtBox correction;            /* that best correction; when corrected, box takes its centre (the size is the scale filter's) */
   double dnn_ms;                 /* time spent in the network this frame */
+  /* How sure the tracker is, 0..1: the probability of the network's last
+   * tracked_score (1 until it first runs); without the network (verify OFF)
+   * the logistic of gate_margin (0.5 on the gate's thresholds). mcvt-bench
+   * measures how well it predicts failure (docs/benchmark.md). */
+  double confidence;
 } McvtResult;
 
 /* ----------------------------------------------------------------- tracker */
@@ -289,6 +303,12 @@ typedef struct {
   double best_score;             /* the best candidate of the correction region */
   McvtBox best_box;              /* that candidate */
   double ms;                     /* time in the network */
+  /* NanoTrack's own tracking step on the same search crop: the box the
+   * network alone would move the target to (the best cell of the whole map
+   * after its size and motion penalties, its regressed box) and that cell's
+   * logit */
+  McvtBox tracked;
+  double tracked_score;
 } McvtVerdict;
 
 /* Loads the networks named by @params (backbone_path, head_path; NULL: the
@@ -308,6 +328,14 @@ McvtStatus mcvt_verifier_set_target (McvtVerifier *verifier, const McvtImage *im
 /* Scores @predicted in @image and finds the best correction candidate. */
 McvtStatus mcvt_verifier_check (McvtVerifier *verifier, const McvtImage *image,
     const McvtBox *predicted, McvtVerdict *verdict, McvtError *error);
+
+/* The network tracking alone, as NanoTrack does (the peer "nanotrack" of
+ * mcvt-bench): searches around *@box in @image and moves *@box to the
+ * network's box (centre kept inside the frame, sides between 10 pixels and
+ * the frame's); @score, if not NULL, receives its foreground probability,
+ * 0..1. */
+McvtStatus mcvt_verifier_track (McvtVerifier *verifier, const McvtImage *image,
+    McvtBox *box, double *score, McvtError *error);
 
 /* ------------------------------------------------------- stage by stage */
 
@@ -349,7 +377,8 @@ McvtStatus mcvt_tracker_finish (McvtTracker *tracker, const McvtImage *image,
 
 /* A verdict that arrives after its frame was finished (the verifier runs
  * asynchronously; @frame is that frame's result as finish left it): when it
- * would have corrected that frame, the track is moved now by the same offset
+ * would have corrected that frame, or moved it to the network's box away from
+ * the prediction (McvtParams.network_interval), the track is moved now by the same offset
  * (the filters keep what they learnt meanwhile: the cheap rule of
  * docs/architecture.md) and 1 is returned; otherwise 0 (a late verdict that
  * finds the target hidden changes nothing: the frames since were learnt

@@ -16,6 +16,7 @@ extern "C" {
 #include <opencv2/core/version.hpp>
 #include <opencv2/dnn.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cerrno>
 #include <cmath>
@@ -41,6 +42,10 @@ constexpr int SEARCH_SIDE = 255;    /* search crop, pixels */
 constexpr int STRIDE = 16;          /* search-crop pixels between score-map cells */
 constexpr double REGION_SIDE = 1.6; /* correction region side / target diagonal */
 constexpr size_t OPENCV_MESSAGE_MAX = 200;
+/* NanoTrack's tracking step: OpenCV TrackerNano's values, not tuned here */
+constexpr double TRACK_PENALTY_K = 0.055;        /* size and aspect change penalty */
+constexpr double TRACK_WINDOW_INFLUENCE = 0.455; /* weight of the Hann window */
+constexpr double TRACK_LR = 0.37;                /* how fast the size follows */
 
 const char *const TEMPLATE_INPUT = "input1";
 const char *const SEARCH_INPUT = "input2";
@@ -343,6 +348,58 @@ siamese_new (const char *backbone_path, const char *head_path, int threads, Mcvt
   return owner.release ();
 }
 
+/* NanoTrack's own tracking step on the last score map (SiamRPN++'s
+ * post-processing, as OpenCV's TrackerNano does it): each cell's foreground
+ * probability is damped by how much its regressed box changes the target's
+ * size and aspect, then blended with a Hann window over the map, which
+ * favours small motions; the best cell's regressed box is the target, its
+ * size taken in by the damped probability times TRACK_LR, so that a doubtful
+ * cell barely changes the size. Every cell of the map is a candidate, not only
+ * those of the correction region. */
+void
+nanotrack_step (McvtSiamese *s, const McvtBox *p, const float *l, const float *t,
+    const float *r, const float *b, McvtSiameseVerdict *out)
+{
+  int n = s->map_size, c = n / 2;
+  double step = s->crop_step;
+  double w = p->width / step, h = p->height / step;  /* the target in crop pixels */
+  double size = context_side (w, h), ratio = w / h;
+  double best = -1, best_penalty = 0, best_prob = 0;
+  int best_cell = c * n + c;
+
+  for (int i = 0; i < n * n; i++) {
+    double bw = l[i] + r[i], bh = t[i] + b[i];
+    if (!(bw > 0) || !(bh > 0))
+      continue;
+    double sc = context_side (bw, bh) / size, rc = ratio / (bw / bh);
+    sc = std::max (sc, 1 / sc);
+    rc = std::max (rc, 1 / rc);
+    double penalty = std::exp (-(rc * sc - 1) * TRACK_PENALTY_K);
+    double prob = 1 / (1 + std::exp (-(double) s->scores[i]));
+    int row = i / n, col = i % n;
+    double hann = 0.25 * (1 - std::cos (2 * M_PI * row / (n - 1)))
+        * (1 - std::cos (2 * M_PI * col / (n - 1)));
+    double pscore = penalty * prob * (1 - TRACK_WINDOW_INFLUENCE) + hann * TRACK_WINDOW_INFLUENCE;
+    if (pscore > best) {
+      best = pscore;
+      best_cell = i;
+      best_penalty = penalty;
+      best_prob = prob;
+    }
+  }
+  int i = best_cell, row = i / n, col = i % n;
+  double cx = (col - c) * STRIDE + (r[i] - l[i]) / 2.0;
+  double cy = (row - c) * STRIDE + (b[i] - t[i]) / 2.0;
+  double lr = best_penalty * best_prob * TRACK_LR;
+  double tw = (l[i] + r[i]) * step * lr + p->width * (1 - lr);
+  double th = (t[i] + b[i]) * step * lr + p->height * (1 - lr);
+  out->track_box.x = s->crop_cx + cx * step - tw / 2;
+  out->track_box.y = s->crop_cy + cy * step - th / 2;
+  out->track_box.width = tw;
+  out->track_box.height = th;
+  out->track_score = s->scores[i];
+}
+
 McvtStatus
 siamese_evaluate (McvtSiamese *s, const McvtImage *image, const McvtBox *p,
     McvtSiameseVerdict *out)
@@ -393,6 +450,7 @@ siamese_evaluate (McvtSiamese *s, const McvtImage *image, const McvtBox *p,
   double best_cy = cy + dy + (b[best] - t[best]) / 2.0 * s->crop_step;
 
   std::memset (out, 0, sizeof *out);
+  nanotrack_step (s, p, l, t, r, b, out);
   out->score = s->scores[(size_t) c * n + c];
   out->best_score = s->scores[best];
   out->best_box.x = best_cx - p->width / 2;

@@ -70,6 +70,11 @@ typedef struct {
   McvtBox best_box;   /* that cell's box: its regressed centre, the predicted size */
   int best_row, best_col;  /* that cell in the score map */
   int map_size;       /* the score map is map_size x map_size cells */
+  /* NanoTrack's own tracking step over the whole map: the box it moves the
+   * target to (its regressed centre and a size between the predicted and the
+   * regressed one) and the logit of its cell */
+  McvtBox track_box;
+  double track_score;
   double ms;          /* wall-clock time of the backbone and head passes */
 } McvtSiameseVerdict;
 

@@ -39,6 +39,9 @@ struct _McvtTracker {
   int doubtful;                    /* the gate failed and no verification has passed since */
   int lost;                        /* a verdict found the target hidden and none has found it since */
   int lost_frames;                 /* frames since the loss began (the checks' rhythm) */
+  int unchecked_frames;            /* frames since the network last gave a verdict */
+  int interval;                    /* the network's interval now: 1 after a disagreement, doubling up to network_interval */
+  double confidence;               /* the probability of the network's last logit (1 at init) */
   McvtCameraMotion *camera;        /* the camera's motion since the last frame of a loss */
   double peak_history[MCVT_N_CUES][PEAK_HISTORY]; /* each cue's last response peaks ... */
   int n_peaks;                     /* ... how many were recorded since init */
@@ -48,6 +51,7 @@ struct _McvtTracker {
   double search_cx, search_cy;     /* the centre this frame's search started from */
   double base_width, base_height;  /* size at init */
   double scale;                    /* current size / base size */
+  double aspect;                   /* (width / height) / (base width / base height): the network's */
   double min_scale, max_scale;
 
   /* the search patch: patch_width x patch_height pixels, rows x cols cells;
@@ -293,6 +297,7 @@ set_geometry (McvtTracker *t, const McvtImage *im, const McvtBox *box)
   t->cx = t->search_cx = box->x + box->width / 2;
   t->cy = t->search_cy = box->y + box->height / 2;
   t->scale = 1.0;
+  t->aspect = 1.0;
   t->patch_step = area > p->max_patch_area ? sqrt (area / p->max_patch_area) : 1.0;
   t->cols = grid_side (padded_w, t->patch_step, p->cell_size);
   t->rows = grid_side (padded_h, t->patch_step, p->cell_size);
@@ -461,6 +466,14 @@ rate_peaks (McvtTracker *t, McvtResult *result)
   result->peak_ratio = sum / t->n_cues;
 }
 
+/* NanoTrack's template side for a box: sqrt((w + p)(h + p)), p = (w + h) / 2 */
+static double
+context_side_of (const McvtBox *b)
+{
+  double p = 0.5 * (b->width + b->height);
+  return sqrt ((b->width + p) * (b->height + p));
+}
+
 static double
 clamp (double v, double lo, double hi)
 {
@@ -495,7 +508,8 @@ fuse_and_move (McvtTracker *t, const McvtImage *im, McvtResult *result)
 static void
 fill_box (const McvtTracker *t, McvtResult *result)
 {
-  double w = t->base_width * t->scale, h = t->base_height * t->scale;
+  double a = sqrt (t->aspect);
+  double w = t->base_width * t->scale * a, h = t->base_height * t->scale / a;
   result->box.x = t->cx - w / 2;
   result->box.y = t->cy - h / 2;
   result->box.width = w;
@@ -520,16 +534,31 @@ needs_verification (McvtTracker *t, const McvtResult *result)
     return 0;
   if (p->verify == MCVT_VERIFY_ALWAYS)
     return 1;
-  if (t->lost)
+  if (t->lost && p->network_interval == 0)
     return t->lost_frames++ % p->lost_check_interval == 0;
+  if (p->network_interval > 0 && (t->lost || t->unchecked_frames + 1 >= t->interval))
+    return 1;
   return result->gate == MCVT_GATE_FAIL || (p->sticky_doubt && t->doubtful);
+}
+
+/* Whether the network's box and the filters' prediction are at most one
+ * cell of the network's score map apart (a quarter of the target's size:
+ * what the network resolves). */
+static int
+network_agrees (const McvtResult *frame, const McvtVerdict *v)
+{
+  double cell = context_side_of (&frame->predicted) * 16.0 / 127.0;
+  double dx = (v->tracked.x + v->tracked.width / 2) - (frame->predicted.x + frame->predicted.width / 2);
+  double dy = (v->tracked.y + v->tracked.height / 2) - (frame->predicted.y + frame->predicted.height / 2);
+  return hypot (dx, dy) <= cell;
 }
 
 typedef enum {
   DECISION_KEEP,     /* the prediction stands */
   DECISION_CORRECT,  /* the best candidate replaces it */
   DECISION_HIDE,     /* the target is nowhere: stay, learn nothing */
-  DECISION_HOLD      /* a lost target seen nowhere sure: stay, learn nothing */
+  DECISION_HOLD,     /* a lost target seen nowhere sure: stay, learn nothing */
+  DECISION_TRACK     /* the network's own box replaces the prediction */
 } Decision;
 
 /* Stage 2 (spec steps 6 and 7) on a verdict: a score of tau1 keeps the
@@ -540,12 +569,17 @@ typedef enum {
  * (docs/siamese.md). When the prediction scores below hidden_score and no
  * candidate reaches tau2, the spec keeps the prediction; here the track
  * stays where it was instead, so that the filters neither follow nor learn
- * the occluder. */
+ * the occluder. Those are the verification-only rules (network_interval 0);
+ * when the network also tracks, its own box replaces the prediction unless
+ * its logit is below hidden_score, where the target is taken as hidden
+ * (docs/protocol.md says why no other rule is kept). */
 static Decision
 decide (McvtTracker *t, const McvtResult *frame, const McvtVerdict *v)
 {
   const McvtParams *p = &t->params;
 
+  if (p->network_interval > 0)
+    return v->tracked_score >= p->hidden_score ? DECISION_TRACK : DECISION_HIDE;
   if (v->score >= p->tau1) {
     t->doubtful = 0;
     return DECISION_KEEP;
@@ -573,7 +607,7 @@ follow_loss (McvtTracker *t, const McvtImage *im, Decision decision, const McvtV
     t->lost = 1;
     t->lost_frames = 0;  /* the next frame is checked */
     mcvt_camera_motion_start (t->camera, im);
-  } else if (decision == DECISION_CORRECT
+  } else if (decision == DECISION_CORRECT || decision == DECISION_TRACK
       || (decision == DECISION_KEEP && v->score >= t->params.tau2)) {
     t->lost = 0;
   }
@@ -618,6 +652,9 @@ mcvt_tracker_init (McvtTracker *t, const McvtImage *im, const McvtBox *box,
   t->doubtful = 0;
   t->lost = 0;
   t->n_peaks = 0;
+  t->unchecked_frames = 0;
+  t->interval = 1;
+  t->confidence = 1.0;
   return MCVT_OK;
 }
 
@@ -705,6 +742,42 @@ hold (McvtTracker *t, const McvtImage *im, int carry, McvtResult *result)
   fill_box (t, result);
 }
 
+/* The network checks the filters again on the next frame when its box and
+ * their prediction were more than one cell of its score map apart (a
+ * quarter of the target's size: what it resolves), and half as often
+ * after each frame where they agreed, down to every network_interval-th
+ * frame: the filters are left alone only where they have been right. */
+static void
+schedule_network (McvtTracker *t, const McvtResult *frame, const McvtVerdict *v)
+{
+  if (!network_agrees (frame, v))
+    t->interval = 1;
+  else
+    t->interval = t->interval * 2 < t->params.network_interval ? t->interval * 2
+        : t->params.network_interval;
+}
+
+/* The network's box: its centre, and its size as the scale and aspect, so
+ * that the filters learn at the target the network sees. */
+static void
+take_network_box (McvtTracker *t, const McvtImage *im, const McvtBox *b)
+{
+  move_to (t, im, b->x + b->width / 2, b->y + b->height / 2);
+  t->scale = clamp (sqrt (b->width * b->height / (t->base_width * t->base_height)),
+      t->min_scale, t->max_scale);
+  t->aspect = (b->width / b->height) / (t->base_width / t->base_height);
+}
+
+/* Without the network, how far the gate is from its verdict: 0.5 at its
+ * thresholds (the gate margin's logistic). */
+static double
+gate_confidence (const McvtResult *r)
+{
+  if (isnan (r->gate_margin))
+    return r->gate == MCVT_GATE_PASS ? 0.5 : 0.0;
+  return 1.0 / (1.0 + exp (-r->gate_margin));
+}
+
 McvtStatus
 mcvt_tracker_finish (McvtTracker *t, const McvtImage *im, const McvtVerdict *verdict,
     McvtResult *result, McvtError *error)
@@ -723,12 +796,18 @@ mcvt_tracker_finish (McvtTracker *t, const McvtImage *im, const McvtVerdict *ver
   }
   Decision decision = DECISION_KEEP;
   int was_lost = t->lost;
+  t->unchecked_frames++;
   if (verdict) {
     record_verdict (result, verdict, p->tau1);
     decision = decide (t, result, verdict);
     follow_loss (t, im, decision, verdict);
+    t->unchecked_frames = 0;
+    t->confidence = 1 / (1 + exp (-verdict->tracked_score));
+    if (p->network_interval > 0)
+      schedule_network (t, result, verdict);
   }
   result->lost = t->lost;
+  result->confidence = p->verify == MCVT_VERIFY_OFF ? gate_confidence (result) : t->confidence;
   /* A hidden verdict, a lost frame the network did not check or did not
    * see the target on: hold. */
   if (decision == DECISION_HIDE || decision == DECISION_HOLD || (!verdict && t->lost)) {
@@ -744,9 +823,15 @@ mcvt_tracker_finish (McvtTracker *t, const McvtImage *im, const McvtVerdict *ver
         verdict->best_box.y + verdict->best_box.height / 2);
     result->corrected = 1;
   }
-  t->scale = clamp (t->scale * mcvt_scale_filter_detect (&t->scale_filter, im,
-          t->cx, t->cy, t->base_width * t->scale, t->base_height * t->scale),
-      t->min_scale, t->max_scale);
+  if (decision == DECISION_TRACK) {
+    /* the network's size replaces the scale filter's on its frames */
+    result->corrected = !network_agrees (result, verdict);
+    take_network_box (t, im, &verdict->tracked);
+  } else {
+    t->scale = clamp (t->scale * mcvt_scale_filter_detect (&t->scale_filter, im,
+            t->cx, t->cy, t->base_width * t->scale, t->base_height * t->scale),
+        t->min_scale, t->max_scale);
+  }
   train (t, im, p->learning_rate);
   fill_box (t, result);
   return MCVT_OK;
@@ -756,12 +841,16 @@ int
 mcvt_tracker_apply_late_verdict (McvtTracker *t, const McvtImage *im,
     const McvtResult *frame, const McvtVerdict *verdict)
 {
-  if (!t || !t->initialised || !frame || !verdict
-      || decide (t, frame, verdict) != DECISION_CORRECT)
+  if (!t || !t->initialised || !frame || !verdict)
     return 0;
-  move_to (t, im, t->cx + (verdict->best_box.x + verdict->best_box.width / 2)
+  Decision decision = decide (t, frame, verdict);
+  const McvtBox *to = decision == DECISION_CORRECT ? &verdict->best_box
+      : decision == DECISION_TRACK && !network_agrees (frame, verdict) ? &verdict->tracked : NULL;
+  if (!to)
+    return 0;
+  move_to (t, im, t->cx + (to->x + to->width / 2)
       - (verdict->predicted.x + verdict->predicted.width / 2),
-      t->cy + (verdict->best_box.y + verdict->best_box.height / 2)
+      t->cy + (to->y + to->height / 2)
       - (verdict->predicted.y + verdict->predicted.height / 2));
   return 1;
 }

@@ -6,6 +6,7 @@
 #include "error.h"
 #include "siamese.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -87,6 +88,37 @@ mcvt_verifier_check (McvtVerifier *v, const McvtImage *image, const McvtBox *pre
   verdict->score = s.score;
   verdict->best_score = s.best_score;
   verdict->best_box = s.best_box;
+  verdict->tracked = s.track_box;
+  verdict->tracked_score = s.track_score;
   verdict->ms = s.ms;
+  return MCVT_OK;
+}
+
+static double
+clamp (double v, double lo, double hi)
+{
+  return v < lo ? lo : (v > hi ? hi : v);
+}
+
+/* OpenCV's TrackerNano keeps the centre in the frame and the sides between
+ * 10 pixels and the frame's. */
+McvtStatus
+mcvt_verifier_track (McvtVerifier *v, const McvtImage *image, McvtBox *box,
+    double *score, McvtError *error)
+{
+  McvtVerdict verdict;
+  McvtStatus status;
+
+  if (!box)
+    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "no box given");
+  if ((status = mcvt_verifier_check (v, image, box, &verdict, error)) != MCVT_OK)
+    return status;
+  const McvtBox *t = &verdict.tracked;
+  double cx = clamp (t->x + t->width / 2, 0, image->width);
+  double cy = clamp (t->y + t->height / 2, 0, image->height);
+  double w = clamp (t->width, 10, image->width), h = clamp (t->height, 10, image->height);
+  *box = (McvtBox) { cx - w / 2, cy - h / 2, w, h };
+  if (score)
+    *score = 1 / (1 + exp (-verdict.tracked_score));
   return MCVT_OK;
 }

@@ -16,7 +16,8 @@
  *
  * The children's main properties are the bin's own, under the same names:
  * mcvtfeatures' init-box, track-id, cues, colornames-location,
- * init-roi-type, tau1, tau2, hidden-score, lost-check-interval; mcvtfusion's
+ * init-roi-type, tau1, tau2, hidden-score, lost-check-interval,
+ * network-interval; mcvtfusion's
  * response-map; mcvtgate's gate-g1, gate-g2, gate-g3;
  * mcvtverify's backbone-location, head-location, dnn-threads and
  * verifications; mcvtupdate's mode, verdict-timeout, lost-after,
@@ -54,6 +55,7 @@ static const Proxy proxies[] = {
   {"tau2", GST_MCVT_BIN_FEATURES},
   {"hidden-score", GST_MCVT_BIN_FEATURES},
   {"lost-check-interval", GST_MCVT_BIN_FEATURES},
+  {"network-interval", GST_MCVT_BIN_FEATURES},
   {"response-map", GST_MCVT_BIN_FUSION},
   {"gate-g1", GST_MCVT_BIN_GATE},
   {"gate-g2", GST_MCVT_BIN_GATE},

@@ -53,6 +53,7 @@ enum {
   PROP_TAU2,
   PROP_HIDDEN_SCORE,
   PROP_LOST_CHECK_INTERVAL,
+  PROP_NETWORK_INTERVAL,
 };
 
 enum {
@@ -289,6 +290,7 @@ gst_mcvt_features_start (GstBaseTransform *trans)
   params.tau2 = self->tau2;
   params.hidden_score = self->hidden_score;
   params.lost_check_interval = self->lost_check_interval;
+  params.network_interval = self->network_interval;
   /* The tracker copies the path: the lock covers its only use. */
   params.colornames_path = self->props.colornames_location;
   self->ctx = gst_mcvt_context_new (&params, &error);
@@ -337,6 +339,9 @@ gst_mcvt_features_set_property (GObject *object, guint prop_id, const GValue *va
     case PROP_LOST_CHECK_INTERVAL:
       self->lost_check_interval = g_value_get_uint (value);
       break;
+    case PROP_NETWORK_INTERVAL:
+      self->network_interval = g_value_get_uint (value);
+      break;
     default:
       /* init-box, track-id, cues, colornames-location, init-roi-type */
       if (!mcvt_track_props_set (&self->props, PROP_INIT_BOX, prop_id, value))
@@ -365,6 +370,9 @@ gst_mcvt_features_get_property (GObject *object, guint prop_id, GValue *value,
       break;
     case PROP_LOST_CHECK_INTERVAL:
       g_value_set_uint (value, self->lost_check_interval);
+      break;
+    case PROP_NETWORK_INTERVAL:
+      g_value_set_uint (value, self->network_interval);
       break;
     default:
       /* init-box, track-id, cues, colornames-location, init-roi-type */
@@ -428,6 +436,15 @@ gst_mcvt_features_class_init (GstMcvtFeaturesClass *klass)
           "ground where the target was; a prediction scoring tau2, or a correction, "
           "finds the target again (read when the element starts)",
           1, G_MAXINT, defaults.lost_check_interval, rw));
+  g_object_class_install_property (gobject_class, PROP_NETWORK_INTERVAL,
+      g_param_spec_uint ("network-interval", "Longest interval of the network",
+          "The verifier also tracks: it runs on the frame after each one where its box "
+          "and the filters' disagreed by more than a quarter of the target, half as "
+          "often after each one where they agreed, and at least every this-many-th "
+          "frame; its box replaces the filters' unless its logit is below hidden-score "
+          "(the target hidden). 0: it only verifies the frames the gate doubts, with "
+          "tau1, tau2 and hidden-score deciding (read when the element starts)",
+          0, G_MAXINT, defaults.network_interval, rw));
 
   /**
    * GstMcvtFeatures::init:
@@ -472,4 +489,5 @@ gst_mcvt_features_init (GstMcvtFeatures *self)
   self->tau2 = defaults.tau2;
   self->hidden_score = defaults.hidden_score;
   self->lost_check_interval = defaults.lost_check_interval;
+  self->network_interval = defaults.network_interval;
 }

@@ -19,6 +19,7 @@ struct _GstMcvtFeatures {
   McvtTrackProps props;         /* init-box, track-id, cues, colornames-location, init-roi-type */
   gdouble tau1, tau2, hidden_score;
   guint lost_check_interval;
+  guint network_interval;
 
   /* Streaming state: the streaming thread, or start/stop. */
   GstMcvtContext *ctx;

@@ -62,7 +62,7 @@ struct _GstMcvtMeta {
   guint track_id;
   guint64 frame;          /* buffers the tracker saw before this one since start or flush */
   GstMcvtState state;
-  gdouble confidence;     /* 0..1: logistic of the ISLR gate margin in dB, 0.5 on the threshold */
+  gdouble confidence;     /* 0..1: McvtResult.confidence (the network's probability; without it the gate margin's logistic) */
   gboolean initialised;   /* the track was (re)initialised on this frame (box = the init box) */
 
   GstMcvtBox box;         /* the output */

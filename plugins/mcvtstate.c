@@ -16,10 +16,7 @@ G_STATIC_ASSERT (GST_MCVT_N_CUES == MCVT_N_CUES);
 gdouble
 mcvt_state_confidence (const McvtResult *result)
 {
-  /* The library measures how far the gate is from its verdict. */
-  if (isnan (result->gate_margin))
-    return result->gate == MCVT_GATE_PASS ? 0.5 : 0.0;
-  return 1.0 / (1.0 + exp (-result->gate_margin));
+  return result->confidence;
 }
 
 GstMcvtState

@@ -7,9 +7,10 @@
 
 G_BEGIN_DECLS
 
-/* How sure the correlation filters are, from 0 to 1: the logistic of the
- * ISLR gate's margin in dB (McvtResult.gate_margin, the library's), 0.5 on
- * the threshold; above 0.5 exactly when the gate passes. */
+/* How sure the tracker is, from 0 to 1 (McvtResult.confidence, the
+ * library's): with the verifier, the probability of the network's last
+ * logit on its box; without it (mcvttrack), the logistic of the ISLR gate's
+ * margin in dB, 0.5 on the threshold, above 0.5 exactly when the gate passes. */
 gdouble mcvt_state_confidence (const McvtResult *result);
 
 /* The state @result alone gives: corrected, verified, tracking (gate passed),

@@ -1,5 +1,6 @@
 /* The Siamese verifier on real frames: the true box outscores displaced and
- * far boxes, a displaced prediction is corrected back onto the target, bad
+ * far boxes, a displaced prediction is corrected back onto the target and
+ * tracked back by NanoTrack's own step, bad
  * model files are refused with the path in the message, two evaluations are
  * identical, and every pixel format scores alike. */
 #include "siamese.h"
@@ -171,6 +172,57 @@ test_correction (McvtSiamese *s, const char *sequence, const int *frames, int n_
   }
   printf ("%s: %d predictions %.0f+ px off corrected to at most %.1f px\n",
       sequence, 8 * n_frames, before, worst);
+}
+
+/* 2b. NanoTrack's own step: from a box displaced by half the target size
+ * and 1.3 times too large, the tracked box comes back within a quarter of
+ * the target's size of the true centre, no larger than it started, its
+ * logit the target's; from a far box the best cell of the map scores at
+ * least 3 lower.
+ * The step looks over the whole map, the correction region only near the
+ * prediction. */
+static void
+test_tracking_step (McvtSiamese *s, const char *sequence, const int *frames, int n_frames)
+{
+  McvtError error = { 0 };
+
+  if (set_template (s, sequence) != 0) {
+    CHECK (0);
+    return;
+  }
+  for (int i = 0; i < n_frames; i++) {
+    Frame f;
+    McvtSiameseVerdict v, far;
+    if (load_frame (sequence, frames[i], &f) != 0) {
+      CHECK (0);
+      continue;
+    }
+    McvtBox p = f.truth;
+    p.width *= 1.3;
+    p.height *= 1.3;
+    p.x += f.truth.width / 2 - (p.width - f.truth.width) / 2;
+    p.y -= f.truth.height / 2 + (p.height - f.truth.height) / 2;
+    McvtBox far_from = far_box (&f.truth, &f.image);
+    if (mcvt_siamese_evaluate (s, &f.image, &p, &v, &error) != MCVT_OK
+        || mcvt_siamese_evaluate (s, &f.image, &far_from, &far, &error) != MCVT_OK) {
+      fprintf (stderr, "evaluate: %s\n", error.message);
+      CHECK (0);
+      free (f.rgb);
+      continue;
+    }
+    double size = sqrt (f.truth.width * f.truth.height);
+    double err = hypot (v.track_box.x + v.track_box.width / 2 - f.truth.x - f.truth.width / 2,
+        v.track_box.y + v.track_box.height / 2 - f.truth.y - f.truth.height / 2);
+    double area = v.track_box.width * v.track_box.height;
+    printf ("%s frame %d: tracked %.1f px from the truth (target %.0f px), area %.2f of the "
+        "truth's (start 1.69), logit %.2f; from a far box %.2f\n", sequence, frames[i], err,
+        size, area / (f.truth.width * f.truth.height), v.track_score, far.track_score);
+    CHECK (err <= size / 4);
+    CHECK (area <= p.width * p.height && v.track_box.width >= 0.9 * f.truth.width);
+    CHECK (v.track_score > 4);
+    CHECK (far.track_score < v.track_score - 3);
+    free (f.rgb);
+  }
 }
 
 static void
@@ -377,6 +429,8 @@ main (void)
   test_verification (s, DEER, 10);
   test_correction (s, CAR14, car14_frames, 3);
   test_correction (s, DEER, deer_frames, 3);
+  test_tracking_step (s, CAR14, car14_frames, 3);
+  test_tracking_step (s, DEER, deer_frames, 3);
   test_formats (s, CAR14, 2);
   test_formats (s, DEER, 10);
   time_evaluations (s);

@@ -436,9 +436,17 @@ test_stages_equal_track (void)
       CHECK (mcvt_tracker_finish (t, &image, &verdict, &r, &error) == MCVT_OK);
       staged[i - 1] = r.box;
       if (i == 20) {
-        /* a verdict that passes: nothing moves */
-        CHECK (mcvt_tracker_apply_late_verdict (t, &image, &r, &verdict) == (verdict.score < params.tau1));
-        /* one that fails with a strong candidate 30 px right, on a frame whose peaks dropped */
+        /* a verdict whose network box agrees with the prediction (within
+         * one cell of its score map): nothing moves */
+        const McvtBox *p = &verdict.predicted, *n = &verdict.tracked;
+        double context = sqrt ((p->width + (p->width + p->height) / 2)
+            * (p->height + (p->width + p->height) / 2));
+        int agrees = hypot (n->x + n->width / 2 - p->x - p->width / 2,
+            n->y + n->height / 2 - p->y - p->height / 2) <= context * 16 / 127;
+        CHECK (mcvt_tracker_apply_late_verdict (t, &image, &r, &verdict) == !agrees);
+        /* one whose network box is 30 px right (and, for the verification-only
+         * rules, fails with a strong candidate there on a frame whose peaks
+         * dropped) */
         McvtResult dropped = r;
         McvtVerdict late = verdict;
         dropped.peak_ratio = 0.5;
@@ -446,6 +454,8 @@ test_stages_equal_track (void)
         late.best_score = params.tau2 + 1;
         late.best_box = late.predicted;
         late.best_box.x += 30;
+        late.tracked = late.best_box;
+        late.tracked_score = params.hidden_score + 5;
         CHECK (mcvt_tracker_apply_late_verdict (t, &image, &dropped, &late) == 1);
         McvtResult next;
         staged_predict (t, &image, &next);
@@ -496,7 +506,8 @@ verdict_frame (McvtTracker *t, const McvtImage *image, double score, double best
 
   staged_predict (t, image, &r);
   *asked = r.needs_verification;
-  McvtVerdict v = { r.predicted, score, best, r.predicted, 0 };
+  McvtVerdict v = { .predicted = r.predicted, .score = score, .best_score = best,
+    .best_box = r.predicted };
   v.best_box.x += 30;
   CHECK (mcvt_tracker_finish (t, image, &v, &r, &error) == MCVT_OK);
   return r;
@@ -518,6 +529,7 @@ test_hidden_keeps_track (void)
   snprintf (sequence, sizeof sequence, "%s", test_shared_path ("data/UAV123_10fps/car14"));
   mcvt_params_init (&params);
   params.verify = MCVT_VERIFY_GATED;
+  params.network_interval = 0;  /* the verification-only mode's rules */
   params.external_verifier = 1;
   int made = 1;
   for (int k = 0; k < N; k++) {
@@ -547,7 +559,8 @@ test_hidden_keeps_track (void)
         CHECK (memcmp (&r.box, &before, sizeof before) == 0);
         /* The same verdict late (async) changes nothing. */
         CHECK (mcvt_tracker_apply_late_verdict (t[k], &image, &r, &(McvtVerdict) {
-                r.predicted, params.hidden_score - 1, params.tau2 - 1, r.predicted, 0 }) == 0);
+                .predicted = r.predicted, .score = params.hidden_score - 1,
+                .best_score = params.tau2 - 1, .best_box = r.predicted }) == 0);
       }
       staged_frame (t[KEPT], &image, NULL);
     } else if (i == 12) {
@@ -611,6 +624,7 @@ test_occlusion_recovered (void)
   snprintf (sequence, sizeof sequence, "%s", test_shared_path ("data/UAVDT/S0601"));
   mcvt_params_init (&params);
   params.verify = MCVT_VERIFY_GATED;
+  params.network_interval = 0;  /* the verification-only mode's rules */
   t = mcvt_tracker_new (&params, &error);
   CHECK (t != NULL);
   for (int i = 1; t && i <= last; i++) {
@@ -829,6 +843,7 @@ test_out_of_view_found_again (void)
   snprintf (sequence, sizeof sequence, "%s", test_shared_path ("data/UAV123_10fps/car14"));
   mcvt_params_init (&params);
   params.verify = MCVT_VERIFY_GATED;
+  params.network_interval = 0;  /* the verification-only mode's rules */
   t = mcvt_tracker_new (&params, &error);
   CHECK (t != NULL);
   for (int i = 1; t && i <= 350; i++) {
@@ -877,6 +892,66 @@ test_out_of_view_found_again (void)
   CHECK (scored > 0 && on_target >= 0.95 * scored);
 }
 
+/* The network tracking on a schedule (McvtParams.network_interval): on
+ * boat5, which the filters alone lose (their box drifts off the boat), the
+ * network on a fraction of the frames keeps the box on it. It runs on frame
+ * 2, again on the next frame after each frame where its box and the
+ * filters' disagreed (the frames it corrected), and never waits more than
+ * network_interval frames. */
+static void
+test_network_tracks (void)
+{
+  char sequence[4096];
+  McvtParams params;
+  McvtError error = { 0 };
+  McvtTracker *t, *cf;
+  const int last = 120;
+  int on_target = 0, cf_on_target = 0, verified = 0, gap = 0, longest_gap = 0;
+  int after_correction = 0, corrections = 0, checked_after = 0;
+
+  snprintf (sequence, sizeof sequence, "%s", test_shared_path ("data/UAV123_10fps/boat5"));
+  mcvt_params_init (&params);
+  CHECK (params.network_interval > 1);
+  params.verify = MCVT_VERIFY_GATED;
+  t = mcvt_tracker_new (&params, &error);
+  params.verify = MCVT_VERIFY_OFF;
+  cf = mcvt_tracker_new (&params, &error);
+  CHECK (t != NULL && cf != NULL);
+  for (int i = 1; t && cf && i <= last; i++) {
+    McvtResult r, rc;
+    double gt[4];
+    if (step (t, sequence, i, 0, &r) != 0 || step (cf, sequence, i, 0, &rc) != 0)
+      break;
+    if (i == 1)
+      continue;
+    CHECK (test_groundtruth (sequence, i, gt) == 0);
+    on_target += hypot (r.box.x + r.box.width / 2 - gt[0] - gt[2] / 2,
+        r.box.y + r.box.height / 2 - gt[1] - gt[3] / 2) <= 20;
+    cf_on_target += hypot (rc.box.x + rc.box.width / 2 - gt[0] - gt[2] / 2,
+        rc.box.y + rc.box.height / 2 - gt[1] - gt[3] / 2) <= 20;
+    if (i == 2)
+      CHECK (r.verified);
+    if (after_correction)
+      checked_after += r.verified;
+    after_correction = r.corrected;
+    corrections += r.corrected;
+    verified += r.verified;
+    gap = r.verified ? 0 : gap + 1;
+    longest_gap = gap > longest_gap ? gap : longest_gap;
+    CHECK (r.confidence >= 0 && r.confidence <= 1);
+  }
+  printf ("boat5 frames 2-%d: within 20 px on %d (filters alone %d); the network on %d "
+      "frames, at most %d frames apart; %d corrections, each followed by a check: %d\n",
+      last, on_target, cf_on_target, verified, longest_gap + 1, corrections, checked_after);
+  CHECK (on_target >= 0.95 * (last - 1));
+  CHECK (cf_on_target < 0.5 * (last - 1));
+  CHECK (verified < 0.6 * (last - 1));
+  CHECK (longest_gap + 1 <= params.network_interval);
+  CHECK (corrections > 0 && checked_after == corrections);
+  mcvt_tracker_free (t);
+  mcvt_tracker_free (cf);
+}
+
 int
 main (void)
 {
@@ -894,5 +969,6 @@ main (void)
   test_missing_model ();
   test_small_target_scale ();
   test_out_of_view_found_again ();
+  test_network_tracks ();
   return test_finish ();
 }

@@ -23,6 +23,8 @@ MODE is one of:
   bad-line        a ground truth line that is not four numbers
   bad-frame       frames that are not JPEG images, a truncated JPEG, and a PNG
                   frame file; a JPEG with a harmless warning must run, noted
+  peers           mcvt with --param beside nanotrack (the network alone) on
+                  Gull2: network runs, confidence measures, --param errors
   pixels          --pixels bgr and i420 on wakeboard7: both run, the boxes
                   differ a little; i420 with csrt and an unknown value are
                   usage errors
@@ -454,8 +456,42 @@ def mode_pixels(bench, shared, tmp):
     check(proc.returncode == 2, f"a usage error (exit {proc.returncode})")
 
 
+def mode_peers(bench, shared, tmp):
+    """The network alone (nanotrack) beside mcvt with --param on Gull2, which
+    both lose for a while (so that there are good and bad frames): nanotrack
+    runs the network on every frame but the first, mcvt with
+    network_interval=2 on fewer, and both report a confidence whose ROC AUC
+    is a number in [0, 1];
+    the JSON records the --param; an unknown field or a fraction for a whole
+    number is a usage error."""
+    seq = os.path.join(shared, "data", "DTB70", "Gull2")
+    out = os.path.join(tmp, "peers.json")
+    proc = run(bench, ["--trackers", "mcvt,nanotrack", "--param", "network_interval=2",
+                       "--json", out, seq])
+    if not check(proc.returncode == 0, f"mcvt and nanotrack run (exit {proc.returncode})"):
+        return
+    with open(out) as f:
+        report = json.load(f)
+    nano = report["trackers"]["nanotrack"]["overall"]
+    mcvt = report["trackers"]["mcvt"]["overall"]
+    check(report["trackers"]["nanotrack"]["kind"] == "network", "nanotrack is of kind network")
+    check(nano["verified"] == 236, f"nanotrack ran the network on {nano['verified']} of 236 frames")
+    check(0 < mcvt["verified"] < 236, f"mcvt ran it on {mcvt['verified']} of 236")
+    for name, o in (("mcvt", mcvt), ("nanotrack", nano)):
+        check(0 <= o["confidence_roc_auc"] <= 1, f"{name}: confidence ROC AUC {o['confidence_roc_auc']}")
+        missed = o["missed_tracking"]  # null: no frame with IoU 0
+        check(missed is None or 0 <= missed <= 1, f"{name}: missed_tracking {missed}")
+    check("network_interval=2" in report["command"], "the JSON's command holds the --param")
+    check("Confidence: ROC AUC" in proc.stdout, "stdout has the confidence table")
+    for bad in ("no_such_field=1", "network_interval=1.5", "network_interval"):
+        proc = expect_error(bench, ["--param", bad, seq], bad.split("=")[0], f"--param {bad}",
+                            trackers="mcvt")
+        check(proc.returncode == 2, f"--param {bad}: a usage error (exit {proc.returncode})")
+
+
 MODES = {
     "run": mode_run,
+    "peers": mode_peers,
     "reference": mode_reference,
     "reference-all": mode_reference_all,
     "not-a-sequence": mode_not_a_sequence,

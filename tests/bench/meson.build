@@ -13,6 +13,12 @@ test_bench_score = executable('test-bench-score',
   dependencies : [m_dep])
 test('bench-score', test_bench_score, suite : 'unit', env : test_env)
 
+test_bench_confidence = executable('test-bench-confidence',
+  bench_confidence_sources + ['test-confidence.c', '../test-common.c'],
+  include_directories : [bench_inc, include_directories('..')],
+  dependencies : [glib_dep, m_dep])
+test('bench-confidence', test_bench_confidence, suite : 'unit', env : test_env)
+
 # frames.c against cv::imread: the same bytes on the shared sequences, one
 # buffer per sequence, clean errors for bad files.
 test_bench_frames = executable('test-bench-frames',
@@ -24,7 +30,7 @@ test('bench-frames', test_bench_frames, suite : 'unit', env : test_env, timeout 
 
 python3 = find_program('python3')
 check_bench = files('check-bench.py')
-foreach mode : ['run', 'reference', 'reference-all', 'memory', 'no-module', 'not-a-sequence',
+foreach mode : ['run', 'peers', 'reference', 'reference-all', 'memory', 'no-module', 'not-a-sequence',
                 'short-gt', 'bad-line', 'bad-frame', 'pixels']
   test('bench-' + mode, python3,
     args : [check_bench, mode, mcvt_bench, shared_dir],

@@ -30,9 +30,13 @@ done
 [ "$(wc -l < "$tmp/ball.jsonl")" -eq 60 ] || fail "ball.jsonl does not have 60 lines"
 [ "$(head -n 1 "$tmp/ball.txt")" = "135,95,50,50" ] || fail "ball.txt does not start with the init box"
 [ "$(wc -l < "$tmp/ball-bin.txt")" -eq 60 ] || fail "ball-bin.txt does not have 60 lines"
-# The staged tracker in sync mode gives mcvttrack's boxes where no frame is
-# verified: the ball's gate passes on all 60 frames at these thresholds.
-cmp -s "$tmp/ball.txt" "$tmp/ball-bin.txt" || fail "mcvtbin's boxes differ from mcvttrack's"
+# The staged tracker with its verifier follows the ball as mcvttrack does:
+# every box within 5 px of mcvttrack's (the network also tracks, so the
+# boxes are not the same bit for bit).
+paste -d, "$tmp/ball.txt" "$tmp/ball-bin.txt" | awk -F, '
+  { dx = ($1 + $3 / 2) - ($5 + $7 / 2); dy = ($2 + $4 / 2) - ($6 + $8 / 2)
+    if (dx * dx + dy * dy > 25) { print "frame " NR ": " $0; bad = 1 } }
+  END { exit bad }' >&2 || fail "mcvtbin's boxes are more than 5 px from mcvttrack's"
 pngs=("$tmp"/ball-*.png)
 [ ${#pngs[@]} -eq 60 ] || fail "${#pngs[@]} PNG frames, not 60"
 echo "ok"

@@ -385,11 +385,12 @@ s0601_states (const gchar *props)
  * later frame the network finds the car nowhere (McvtResult.hidden). With
  * lost-after=0 the track is reported lost from that alone, then re-acquired
  * when the car is confirmed again, then tracking; one message per change.
- * hidden-score reaches the tracker: at -100 nothing is hidden, never lost. */
+ * hidden-score reaches the tracker: at -100 nothing is hidden, never lost.
+ * These are the verification-only rules (network-interval=0). */
 GST_START_TEST (test_hidden_target_lost_and_reacquired)
 {
-  gchar *states = s0601_states ("");
-  gchar *without = s0601_states ("hidden-score=-100");
+  gchar *states = s0601_states ("network-interval=0");
+  gchar *without = s0601_states ("network-interval=0 hidden-score=-100");
   const gchar *lost = strstr (states, "lost@");
 
   GST_INFO ("S0601 states: %s; with hidden-score=-100: %s", states, without);
@@ -698,7 +699,8 @@ response_maps (const gchar *desc, GPtrArray *frames, GstCaps *caps, guint *corre
 
 /* mcvtbin response-map=true (mcvtfusion's, through the tee and mcvtupdate)
  * gives the maps mcvttrack gives on the same frames, value for value: the
- * same tracker up to the verifier, which corrects nothing here. */
+ * same tracker up to the verifier, which, verifying only (network-interval=0),
+ * corrects nothing here. */
 GST_START_TEST (test_response_map_through_bin)
 {
   GstCaps *caps;
@@ -706,7 +708,7 @@ GST_START_TEST (test_response_map_through_bin)
   gdouble gt[4];
   gchar *init = gt_text ("data/OTB100/Deer", 1, gt);
   gchar *bin_desc = g_strdup_printf ("mcvtbin mode=sync init-box=%s track-id=3 "
-      "response-map=true", init);
+      "response-map=true network-interval=0", init);
   gchar *track_desc = g_strdup_printf ("mcvttrack init-box=%s track-id=3 response-map=true",
       init);
   guint corrected = 0;

@@ -10,6 +10,7 @@
 #include "boxfile.h"
 #include "error.h"
 #include "opencv.h"
+#include "overrides.h"
 #include "plot.h"
 #include "progress.h"
 #include "report.h"
@@ -37,6 +38,7 @@ typedef struct {
   const char *plots_dir;
   BenchPixels pixels;
   int threads;
+  BenchOverrides *overrides;  /* --param */
   char **paths;
   int n_paths;
 } Options;
@@ -74,6 +76,8 @@ print_help (FILE *out)
       "                       `multifilesrc ! jpegdec` pipeline; MCVT trackers only\n"
       "      --threads N      threads OpenCV may use when it is loaded (default 1: each\n"
       "                       tracker runs on one thread, as on the target board)\n"
+      "      --param NAME=VALUE  set an McvtParams field of every MCVT tracker\n"
+      "                       (repeatable; the names are listed below)\n"
       "  -h, --help           print this help and exit\n"
       "\n"
       "Trackers:\n", out);
@@ -83,6 +87,9 @@ print_help (FILE *out)
     fprintf (out, "  %-15s%s\n", name, table[i].summary);
     g_free (name);
   }
+  char *names = bench_overrides_names ();
+  fprintf (out, "\n--param names: %s\n", names);
+  g_free (names);
   fputs (
       "\n"
       "Scoring (the OTB toolkit's OPE; frames whose ground truth is NaN or has zero\n"
@@ -135,7 +142,7 @@ parse_int (const char *text, int *value)
 static int
 parse_options (int argc, char **argv, Options *opt)
 {
-  enum { OPT_THREADS = 1000, OPT_PIXELS };
+  enum { OPT_THREADS = 1000, OPT_PIXELS, OPT_PARAM };
   static const struct option longopts[] = {
     { "trackers", required_argument, NULL, 't' },
     { "json", required_argument, NULL, 'j' },
@@ -143,12 +150,14 @@ parse_options (int argc, char **argv, Options *opt)
     { "plots", required_argument, NULL, 'p' },
     { "threads", required_argument, NULL, OPT_THREADS },
     { "pixels", required_argument, NULL, OPT_PIXELS },
+    { "param", required_argument, NULL, OPT_PARAM },
     { "help", no_argument, NULL, 'h' },
     { NULL, 0, NULL, 0 },
   };
   int c;
 
-  *opt = (Options) { .trackers = DEFAULT_TRACKERS, .threads = 1 };
+  *opt = (Options) { .trackers = DEFAULT_TRACKERS, .threads = 1,
+    .overrides = bench_overrides_new () };
   while ((c = getopt_long (argc, argv, "t:j:r:p:h", longopts, NULL)) != -1) {
     switch (c) {
       case 't': opt->trackers = optarg; break;
@@ -165,6 +174,15 @@ parse_options (int argc, char **argv, Options *opt)
           return EXIT_USAGE;
         }
         break;
+      case OPT_PARAM: {
+        GError *error = NULL;
+        if (!bench_overrides_add (opt->overrides, optarg, &error)) {
+          fprintf (stderr, "mcvt-bench: %s\n", error->message);
+          g_error_free (error);
+          return EXIT_USAGE;
+        }
+        break;
+      }
       case OPT_THREADS:
         if (!parse_int (optarg, &opt->threads)) {
           fprintf (stderr, "mcvt-bench: --threads wants a whole number from 1, not \"%s\"\n", optarg);
@@ -440,6 +458,8 @@ main (int argc, char **argv)
     status = EXIT_USAGE;
     goto out;
   }
+  for (guint t = 0; t < trackers->len; t++)
+    ((BenchTrackerSpec *) trackers->pdata[t])->overrides = opt.overrides;
   if (!check_pixels (&opt, trackers, &error)) {
     status = EXIT_USAGE;
     goto out;
@@ -482,5 +502,6 @@ out:
   g_ptr_array_unref (sequences);
   if (trackers)
     g_ptr_array_unref (trackers);
+  bench_overrides_free (opt.overrides);
   return status;
 }

@@ -3,9 +3,11 @@
 # looks for the module first.
 bench_sources = files(
   'boxfile.c',     # x,y,w,h box files: ground truth, stored and written results
+  'confidence.c',  # how well a tracker's confidence predicts its failures
   'error.c',       # the GError domain
   'frames.c',      # decoding JPEG frames with libjpeg into BGR
   'json.c',        # a small JSON writer
+  'overrides.c',   # --param NAME=VALUE on McvtParams
   'main.c',        # command line and orchestration
   'opencv.c',      # finding and loading mcvt-bench-opencv.so
   'progress.c',    # progress on stderr
@@ -27,9 +29,10 @@ bench_opencv_sources = files(
 )
 
 # score.c depends on nothing else, so tests/bench builds its unit test from
-# it; frames.c needs only error.c and libjpeg, and its test compares it with
+# it (and confidence.c's from the two); frames.c needs only error.c and libjpeg, and its test compares it with
 # cv::imread.
 bench_score_sources = files('score.c')
+bench_confidence_sources = files('confidence.c', 'score.c')
 bench_frames_sources = files('frames.c', 'error.c')
 bench_inc = include_directories('.')
 

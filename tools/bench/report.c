@@ -39,6 +39,8 @@
  * decode_ms and track_ms are null for stored results. */
 #include "report.h"
 
+#include "confidence.h"
+
 #include "error.h"
 #include "json.h"
 
@@ -125,6 +127,26 @@ print_header (FILE *out, const BenchResults *results, const BenchReportContext *
       n_seqs, n_seqs == 1 ? "" : "s", frames, scored, n_trackers, n_trackers == 1 ? "" : "s",
       opencv, ctx->peak_rss_mb, ctx->wall_s);
   g_free (opencv);
+}
+
+/* How far each tracker's confidence can be trusted (confidence.h). */
+static void
+print_confidence (FILE *out, const BenchResults *results)
+{
+  int w = label_width (results, (int) strlen ("tracker"));
+
+  fprintf (out, "Confidence: ROC AUC of the confidence against IoU > %.1f, and the share\n"
+      "of frames with IoU 0 reported as tracking (not lost)\n", BENCH_CONFIDENCE_GOOD_IOU);
+  fprintf (out, "%-*s  ROC AUC  IoU-0 tracking\n", w, "tracker");
+  for (guint t = 0; t < results->trackers->len; t++) {
+    const BenchTrackerSpec *spec = results->trackers->pdata[t];
+    BenchTotals tot;
+    if (spec->info->kind == BENCH_KIND_STORED)
+      continue;
+    bench_results_totals (results, t, &tot);
+    fprintf (out, "%-*s  %7.3f  %14.3f\n", w, spec->label, tot.confidence_auc, tot.missed_tracking);
+  }
+  fputc ('\n', out);
 }
 
 static void
@@ -298,6 +320,7 @@ bench_report_print (FILE *out, const BenchResults *results,
 {
   print_header (out, results, context);
   print_overall (out, results);
+  print_confidence (out, results);
   print_sequences (out, results);
   print_attributes (out, results);
   fflush (out);
@@ -311,6 +334,7 @@ kind_name (BenchKind kind)
   switch (kind) {
     case BENCH_KIND_MCVT: return "mcvt";
     case BENCH_KIND_OPENCV: return "opencv";
+    case BENCH_KIND_NETWORK: return "network";
     case BENCH_KIND_STORED: return "stored";
   }
   return "unknown";
@@ -374,6 +398,10 @@ json_overall (BenchJson *j, const BenchTotals *tot)
   json_ms (j, "decode_ms", tot->timed, tot->decode_s);
   json_ms (j, "track_ms", tot->timed, tot->track_s);
   json_stages (j, &tot->stages);
+  bench_json_key (j, "confidence_roc_auc");
+  bench_json_number (j, tot->confidence_auc);
+  bench_json_key (j, "missed_tracking");
+  bench_json_number (j, tot->missed_tracking);
   bench_json_end_object (j);
 }
 

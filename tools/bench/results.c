@@ -1,6 +1,8 @@
 /* The table of runs and the totals computed from it. */
 #include "results.h"
 
+#include "confidence.h"
+
 #include <math.h>
 #include <string.h>
 
@@ -85,7 +87,10 @@ bench_results_totals (const BenchResults *results, int tracker, BenchTotals *tot
   int n = results->sequences->len;
   const BenchCurves **scored = g_new (const BenchCurves *, n);
 
+  BenchConfidence confidence;
+
   memset (totals, 0, sizeof *totals);
+  bench_confidence_init (&confidence);
   totals->timed = true;
   for (int s = 0; s < n; s++) {
     const BenchCell *cell = bench_results_cell (results, tracker, s);
@@ -103,7 +108,14 @@ bench_results_totals (const BenchResults *results, int tracker, BenchTotals *tot
     totals->stages.lost += cell->run.stages.lost;
     totals->stages.network_s += cell->run.stages.network_s;
     totals->timed = totals->timed && cell->run.timed;
+    if (cell->run.confidence)
+      bench_confidence_add (&confidence, (const BenchBox *) cell->run.boxes->data,
+          (const BenchBox *) ((BenchSequence *) results->sequences->pdata[s])->truth->data, (const double *) cell->run.confidence->data,
+          (const bool *) cell->run.lost->data, cell->run.boxes->len);
   }
+  totals->confidence_auc = bench_confidence_roc_auc (&confidence);
+  totals->missed_tracking = bench_confidence_missed_tracking (&confidence);
+  bench_confidence_clear (&confidence);
   totals->timed = totals->timed && totals->sequences > 0;
   bench_curves_seq_mean (scored, totals->sequences, &totals->p20_seq_mean,
       &totals->auc_seq_mean);

@@ -28,6 +28,8 @@ typedef struct {
   double fps;             /* frames / seconds in the tracker's calls; NaN if unknown */
   double track_s, decode_s;
   BenchStages stages;
+  double confidence_auc;  /* bench_confidence_roc_auc() over all its frames */
+  double missed_tracking; /* bench_confidence_missed_tracking() */
 } BenchTotals;
 
 typedef struct {

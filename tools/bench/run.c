@@ -20,6 +20,10 @@ bench_run_clear (BenchRun *run)
 {
   if (run->boxes)
     g_array_free (run->boxes, TRUE);
+  if (run->confidence)
+    g_array_free (run->confidence, TRUE);
+  if (run->lost)
+    g_array_free (run->lost, TRUE);
   g_free (run->note);
   memset (run, 0, sizeof *run);
 }
@@ -49,10 +53,12 @@ run_live (const BenchTrackerSpec *spec, const BenchSequence *seq, BenchPixels pi
 
   run->timed = true;
   run->boxes = g_array_sized_new (FALSE, FALSE, sizeof (BenchBox), n);
+  run->confidence = g_array_sized_new (FALSE, FALSE, sizeof (double), n);
+  run->lost = g_array_sized_new (FALSE, FALSE, sizeof (bool), n);
 
   /* Created outside the timed region: reading the Colour-Names table or
    * building OpenCV's objects is set-up, not tracking. */
-  if (!(tracker = bench_tracker_new (spec->info, error)))
+  if (!(tracker = bench_tracker_new (spec, error)))
     goto out;
 
   if (!load_frame (frame, seq->frames->pdata[0], run, error))
@@ -64,7 +70,11 @@ run_live (const BenchTrackerSpec *spec, const BenchSequence *seq, BenchPixels pi
     g_prefix_error (error, "%s: ", seq->path);
     goto out;
   }
+  double confidence = 1;
+  bool lost = false;
   g_array_append_val (run->boxes, box);
+  g_array_append_val (run->confidence, confidence);
+  g_array_append_val (run->lost, lost);
 
   for (int i = 1; i < n; i++) {
     GError *frame_error = NULL;
@@ -73,7 +83,8 @@ run_live (const BenchTrackerSpec *spec, const BenchSequence *seq, BenchPixels pi
     if (!load_frame (frame, seq->frames->pdata[i], run, error))
       goto out;
     t0 = now_s ();
-    bool tracked = bench_tracker_track (tracker, frame, &box, &run->stages, &frame_error);
+    bool tracked = bench_tracker_track (tracker, frame, &box, &confidence, &lost,
+        &run->stages, &frame_error);
     run->track_s += now_s () - t0;
 
     /* The box was left as it was: the previous frame's box stands. */
@@ -84,6 +95,8 @@ run_live (const BenchTrackerSpec *spec, const BenchSequence *seq, BenchPixels pi
     }
     g_clear_error (&frame_error);
     g_array_append_val (run->boxes, box);
+    g_array_append_val (run->confidence, confidence);
+    g_array_append_val (run->lost, lost);
   }
   ok = true;
 

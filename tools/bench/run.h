@@ -14,6 +14,9 @@
 
 typedef struct {
   GArray *boxes;       /* BenchBox per frame, frame 1 = the start box; NULL if skipped */
+  GArray *confidence;  /* double per frame, the tracker's confidence (NaN: it gives none);
+                        * NULL for stored results */
+  GArray *lost;        /* bool per frame: the tracker said it lost the target */
   bool skipped;        /* stored results: no file for this sequence */
   bool timed;          /* track_s and decode_s were measured (live trackers) */
   int failures;        /* frames where the tracker failed and its previous box was kept */

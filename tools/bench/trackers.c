@@ -6,6 +6,7 @@
 #include "error.h"
 #include "opencv.h"
 
+#include <math.h>
 #include <string.h>
 
 /* ------------------------------------------------------------------ table */
@@ -63,6 +64,7 @@ static const BenchTrackerInfo table[] = {
   { "mcvt-hog", BENCH_KIND_MCVT, "MCVT's correlation filter on the fHOG cue alone", cue_hog, NULL },
   { "mcvt-gray", BENCH_KIND_MCVT, "MCVT's correlation filter on the grayscale cue alone", cue_gray, NULL },
   { "mcvt-cn", BENCH_KIND_MCVT, "MCVT's correlation filter on the Colour-Names cue alone", cue_cn, NULL },
+  { "nanotrack", BENCH_KIND_NETWORK, "NanoTrack v2 alone on every frame, through the library's network code", NULL, NULL },
   { "csrt", BENCH_KIND_OPENCV, "OpenCV CSRT (cv::TrackerCSRT)", NULL, "csrt" },
   { "kcf", BENCH_KIND_OPENCV, "OpenCV KCF (cv::TrackerKCF); stalls after a reported loss", NULL, "kcf" },
   { "kcf-ungated", BENCH_KIND_OPENCV, "OpenCV KCF, loss check off (detect_thresh -inf), as published", NULL, "kcf-ungated" },
@@ -202,6 +204,8 @@ fail:
 struct _BenchTracker {
   const BenchTrackerInfo *info;
   McvtTracker *mcvt;
+  McvtVerifier *network;            /* NETWORK: the verifier and ... */
+  McvtBox network_box;              /* ... where it has the target */
   const BenchOpencvModule *opencv;  /* with peer */
   BenchPeer *peer;
 };
@@ -223,8 +227,9 @@ image_of (McvtImage *image, const BenchFrame *frame)
 }
 
 BenchTracker *
-bench_tracker_new (const BenchTrackerInfo *info, GError **error)
+bench_tracker_new (const BenchTrackerSpec *spec, GError **error)
 {
+  const BenchTrackerInfo *info = spec->info;
   BenchTracker *tracker = g_new0 (BenchTracker, 1);
   tracker->info = info;
 
@@ -233,10 +238,20 @@ bench_tracker_new (const BenchTrackerInfo *info, GError **error)
     McvtError mcvt_error = { 0 };
     mcvt_params_init (&params);
     info->setup (&params);
+    bench_overrides_apply (spec->overrides, &params);
     tracker->mcvt = mcvt_tracker_new (&params, &mcvt_error);
     if (!tracker->mcvt) {
       g_set_error (error, BENCH_ERROR, BENCH_ERROR_TRACKER, "%s: %s", info->name,
           mcvt_error.message[0] ? mcvt_error.message : "cannot create the tracker");
+      g_free (tracker);
+      return NULL;
+    }
+  } else if (info->kind == BENCH_KIND_NETWORK) {
+    McvtError mcvt_error = { 0 };
+    tracker->network = mcvt_verifier_new (NULL, &mcvt_error);
+    if (!tracker->network) {
+      g_set_error (error, BENCH_ERROR, BENCH_ERROR_TRACKER, "%s: %s", info->name,
+          mcvt_error.message[0] ? mcvt_error.message : "cannot load the network");
       g_free (tracker);
       return NULL;
     }
@@ -267,17 +282,43 @@ bench_tracker_init (BenchTracker *tracker, const BenchFrame *frame,
   McvtBox start = { box->x, box->y, box->w, box->h };
   McvtError mcvt_error = { 0 };
   image_of (&image, frame);
-  if (mcvt_tracker_init (tracker->mcvt, &image, &start, &mcvt_error) == MCVT_OK)
+  if (tracker->network) {
+    tracker->network_box = start;
+    if (mcvt_verifier_set_target (tracker->network, &image, &start, &mcvt_error) == MCVT_OK)
+      return true;
+  } else if (mcvt_tracker_init (tracker->mcvt, &image, &start, &mcvt_error) == MCVT_OK) {
     return true;
+  }
   g_set_error (error, BENCH_ERROR, BENCH_ERROR_TRACKER, "%s: %s",
       tracker->info->name, mcvt_error.message[0] ? mcvt_error.message : "init failed");
   return false;
 }
 
+static bool
+network_track (BenchTracker *tracker, const McvtImage *image, BenchBox *box,
+    double *confidence, BenchStages *stages, GError **error)
+{
+  McvtError mcvt_error = { 0 };
+  McvtBox *b = &tracker->network_box;
+  double t0 = g_get_monotonic_time ();
+
+  if (mcvt_verifier_track (tracker->network, image, b, confidence, &mcvt_error) != MCVT_OK) {
+    g_set_error (error, BENCH_ERROR, BENCH_ERROR_TRACKER, "%s: %s",
+        tracker->info->name, mcvt_error.message[0] ? mcvt_error.message : "track failed");
+    return false;
+  }
+  *box = (BenchBox) { b->x, b->y, b->width, b->height };
+  stages->verified++;
+  stages->network_s += (g_get_monotonic_time () - t0) / 1e6;
+  return true;
+}
+
 bool
 bench_tracker_track (BenchTracker *tracker, const BenchFrame *frame,
-    BenchBox *box, BenchStages *stages, GError **error)
+    BenchBox *box, double *confidence, bool *lost, BenchStages *stages, GError **error)
 {
+  *confidence = NAN;
+  *lost = false;
   if (tracker->peer)
     return tracker->opencv->peer_update (tracker->peer, frame, box, error);
 
@@ -285,12 +326,16 @@ bench_tracker_track (BenchTracker *tracker, const BenchFrame *frame,
   McvtResult result;
   McvtError mcvt_error = { 0 };
   image_of (&image, frame);
+  if (tracker->network)
+    return network_track (tracker, &image, box, confidence, stages, error);
   if (mcvt_tracker_track (tracker->mcvt, &image, &result, &mcvt_error) != MCVT_OK) {
     g_set_error (error, BENCH_ERROR, BENCH_ERROR_TRACKER, "%s: %s",
         tracker->info->name, mcvt_error.message[0] ? mcvt_error.message : "track failed");
     return false;
   }
   *box = (BenchBox) { result.box.x, result.box.y, result.box.width, result.box.height };
+  *confidence = result.confidence;
+  *lost = result.lost;
   stages->gated += result.gate == MCVT_GATE_FAIL;
   stages->verified += result.verified;
   stages->corrected += result.corrected;
@@ -306,6 +351,7 @@ bench_tracker_free (BenchTracker *tracker)
   if (!tracker)
     return;
   mcvt_tracker_free (tracker->mcvt);
+  mcvt_verifier_free (tracker->network);
   if (tracker->peer)
     tracker->opencv->peer_free (tracker->peer);
   g_free (tracker);

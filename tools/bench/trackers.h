@@ -9,6 +9,7 @@
 #include "box.h"
 #include "frames.h"
 #include "mcvt.h"
+#include "overrides.h"
 
 #include <glib.h>
 #include <stdbool.h>
@@ -16,6 +17,7 @@
 typedef enum {
   BENCH_KIND_MCVT,    /* lib/mcvt.h with parameters set by the entry */
   BENCH_KIND_OPENCV,  /* an OpenCV tracker from peers.h, in mcvt-bench-opencv.so */
+  BENCH_KIND_NETWORK, /* lib/mcvt.h's verifier tracking alone (mcvt_verifier_track) */
   BENCH_KIND_STORED,  /* result files DIR/<sequence>.txt; takes "=DIR" */
 } BenchKind;
 
@@ -34,6 +36,7 @@ typedef struct {
                   * folders and in the stdout tables */
   const BenchTrackerInfo *info;
   char *dir;     /* STORED: the folder of result files */
+  const BenchOverrides *overrides;  /* MCVT: --param changes, not owned (NULL: none) */
 } BenchTrackerSpec;
 
 /* The table, for --help: @n receives its length. */
@@ -47,11 +50,11 @@ GPtrArray *bench_tracker_specs_parse (const char *list, GError **error);
 /* A running tracker on one sequence. */
 typedef struct _BenchTracker BenchTracker;
 
-/* Creates the tracker of @info (not STORED). For MCVT this reads the
+/* Creates the tracker of @spec (not STORED), with its overrides. For MCVT this reads the
  * Colour-Names table when the CN cue is on; errors carry the library's
  * message. For OpenCV this loads mcvt-bench-opencv.so if no one has yet
  * (main() does it first, to set OpenCV's threads). */
-BenchTracker *bench_tracker_new (const BenchTrackerInfo *info, GError **error);
+BenchTracker *bench_tracker_new (const BenchTrackerSpec *spec, GError **error);
 
 /* Starts the track on @box in @frame; false with @error when the tracker
  * refuses (fatal for the benchmark). */
@@ -68,11 +71,13 @@ typedef struct {
   double network_s;     /* seconds in the network */
 } BenchStages;
 
-/* Tracks into @frame and writes the new box to @box; adds what MCVT's
+/* Tracks into @frame and writes the new box to @box, the tracker's
+ * confidence in it to @confidence (NaN when it gives none: OpenCV's) and
+ * whether it says it lost the target to @lost (MCVT only); adds what MCVT's
  * stages did to @stages. Returns false when the tracker failed on this frame
  * (@box is then left as it was); @error, if set, says why. */
 bool bench_tracker_track (BenchTracker *tracker, const BenchFrame *frame,
-    BenchBox *box, BenchStages *stages, GError **error);
+    BenchBox *box, double *confidence, bool *lost, BenchStages *stages, GError **error);
 
 /* Frees @tracker (NULL is allowed). */
 void bench_tracker_free (BenchTracker *tracker);
