@@ -193,11 +193,16 @@ typedef struct {
    * GStreamer elements do) and loads no network itself; 0: it runs its own
    * verifier inside mcvt_tracker_track(). Only read when verify is not OFF. */
   int external_verifier;
-  /* The network also runs on every network_interval-th frame since its last
-   * verdict, and tracks: its own box (McvtVerdict.tracked) replaces the
-   * prediction when its logit reaches hidden_score, otherwise the target is
-   * taken as hidden. 0: the network only verifies the frames the gate
-   * doubts, with tau1, tau2 and hidden_score deciding. */
+  /* The network also tracks, on a schedule of its own beside the frames the
+   * gate doubts: on the frame after each one where its box and the filters'
+   * prediction disagreed (more than one cell of its score map apart, about a
+   * quarter of the target), then half as often after each one where they
+   * agreed, at least every network_interval-th frame, and on every frame of
+   * a loss. Its own box (McvtVerdict.tracked) replaces the prediction, the
+   * filters learning there, when its logit reaches hidden_score; otherwise
+   * the target is taken as hidden. 0: the network only verifies the frames
+   * the gate doubts, with tau1, tau2 and hidden_score deciding. Default 4
+   * (docs/protocol.md). */
   int network_interval;
   int sticky_doubt;            /* once the gate fails, verify every frame until a verification passes (the reference's rule) */
   int dnn_threads;             /* OpenCV threads (process-wide: the network's and the camera motion's); 0 leaves them as they are */

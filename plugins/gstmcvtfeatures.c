@@ -17,9 +17,9 @@
  * event "mcvt-init" (double fields x, y, w, h, optionally a uint track-id).
  * A flush or a state change to READY drops the track.
  *
- * tau1, tau2, hidden-score and lost-check-interval are here because the
- * tracker decides on the verifier's verdicts with them (mcvt_tracker_finish,
- * mcvt_tracker_gate). The gate's thresholds are
+ * tau1, tau2, hidden-score, lost-check-interval and network-interval are
+ * here because the tracker decides with them when to ask the verifier and
+ * what its verdicts do (mcvt_tracker_finish, mcvt_tracker_gate). The gate's thresholds are
  * mcvtgate's properties: this element asks the stages downstream for them
  * (a custom "mcvt-params" query) when it starts, before it makes the tracker.
  *
@@ -38,8 +38,9 @@ GST_DEBUG_CATEGORY_STATIC (gst_mcvt_features_debug);
 #define GST_CAT_DEFAULT gst_mcvt_features_debug
 
 /* init-box, track-id, cues, colornames-location, init-roi-type: specs and
- * defaults shared with mcvttrack (mcvtprops.c); tau1, tau2, hidden-score and
- * lost-check-interval default to the library's values (mcvt_params_init). */
+ * defaults shared with mcvttrack (mcvtprops.c); tau1, tau2, hidden-score,
+ * lost-check-interval and network-interval default to the library's values
+ * (mcvt_params_init). */
 
 enum {
   PROP_0,

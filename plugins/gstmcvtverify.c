@@ -338,8 +338,10 @@ gst_mcvt_verify_class_init (GstMcvtVerifyClass *klass)
 
   gst_element_class_set_static_metadata (element_class, "MCVT Siamese verifier",
       "Filter/Analyzer/Video",
-      "Verifies the MCVT predictions the gate doubts with a Siamese network, on its own "
-      "branch, and posts the verdicts to the stages' shared context. Example: "
+      "Runs the Siamese network on the MCVT frames the tracker sends it (those the gate "
+      "doubts and those of the network's schedule), on its own branch, and posts the "
+      "verdicts (its score of the prediction and its own tracked box) to the stages' "
+      "shared context. Example: "
       "gst-launch-1.0 videotestsrc num-buffers=60 pattern=ball ! video/x-raw,width=320,"
       "height=240,framerate=120/1 ! mcvtfeatures init-box=135,95,50,50 ! mcvtcftrack ! "
       "mcvtfusion ! mcvtgate gate-g1=100 ! tee name=t ! queue ! mcvtverify dnn-threads=1 "
