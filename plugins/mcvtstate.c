@@ -1,8 +1,6 @@
 /* Track state and confidence from an McvtResult. */
 #include "mcvtstate.h"
 
-#include <math.h>
-
 #ifdef HAVE_GST_ANALYTICS
 #include "mcvtanalytics.h"
 #endif

@@ -76,7 +76,7 @@ print_help (FILE *out)
       "                       `multifilesrc ! jpegdec` pipeline; MCVT trackers only\n"
       "      --threads N      threads OpenCV may use when it is loaded (default 1: each\n"
       "                       tracker runs on one thread, as on the target board)\n"
-      "      --param NAME=VALUE  set an McvtParams field of every MCVT tracker\n"
+      "      --param N=V      set the McvtParams field N to V on every MCVT tracker\n"
       "                       (repeatable; the names are listed below)\n"
       "  -h, --help           print this help and exit\n"
       "\n"

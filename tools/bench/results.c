@@ -86,7 +86,6 @@ bench_results_totals (const BenchResults *results, int tracker, BenchTotals *tot
 {
   int n = results->sequences->len;
   const BenchCurves **scored = g_new (const BenchCurves *, n);
-
   BenchConfidence confidence;
 
   memset (totals, 0, sizeof *totals);
@@ -108,10 +107,12 @@ bench_results_totals (const BenchResults *results, int tracker, BenchTotals *tot
     totals->stages.lost += cell->run.stages.lost;
     totals->stages.network_s += cell->run.stages.network_s;
     totals->timed = totals->timed && cell->run.timed;
-    if (cell->run.confidence)
+    if (cell->run.confidence) {
+      const BenchSequence *seq = results->sequences->pdata[s];
       bench_confidence_add (&confidence, (const BenchBox *) cell->run.boxes->data,
-          (const BenchBox *) ((BenchSequence *) results->sequences->pdata[s])->truth->data, (const double *) cell->run.confidence->data,
+          (const BenchBox *) seq->truth->data, (const double *) cell->run.confidence->data,
           (const bool *) cell->run.lost->data, cell->run.boxes->len);
+    }
   }
   totals->confidence_auc = bench_confidence_roc_auc (&confidence);
   totals->missed_tracking = bench_confidence_missed_tracking (&confidence);

@@ -58,8 +58,8 @@ cue_cn (McvtParams *params)
  * say as much about that check as about the filters. kcf-ungated turns the
  * check off. */
 static const BenchTrackerInfo table[] = {
-  { "mcvt", BENCH_KIND_MCVT, "MCVT: fused filters, ISLR gate, Siamese verification and correction", mcvt_full, NULL },
-  { "mcvt-always", BENCH_KIND_MCVT, "MCVT with verification on every frame (gate bypassed)", mcvt_always, NULL },
+  { "mcvt", BENCH_KIND_MCVT, "MCVT: fused filters, ISLR gate, the Siamese network tracking on its schedule", mcvt_full, NULL },
+  { "mcvt-always", BENCH_KIND_MCVT, "MCVT with the network on every frame (gate bypassed)", mcvt_always, NULL },
   { "mcvt-cf", BENCH_KIND_MCVT, "MCVT's correlation filters on fHOG, gray and CN, fused", cues_all, NULL },
   { "mcvt-hog", BENCH_KIND_MCVT, "MCVT's correlation filter on the fHOG cue alone", cue_hog, NULL },
   { "mcvt-gray", BENCH_KIND_MCVT, "MCVT's correlation filter on the grayscale cue alone", cue_gray, NULL },
