@@ -13,6 +13,10 @@
  * frame before mcvtupdate waits for its verdict; its queue holds one frame
  * and drops the older one when a newer comes, so in async mode at most one
  * verification runs and the frames that come meanwhile are not verified.
+ * The branch's fakesink is kept in PLAYING whatever the bin's state: a sink
+ * in PAUSED holds its first buffer until the pipeline plays, and a
+ * downstream that prerolls late (x264enc's lookahead, a muxer) would keep
+ * the verifier from giving the verdicts mcvtupdate waits for in sync mode.
  *
  * The children's main properties are the bin's own, under the same names:
  * mcvtfeatures' init-box, track-id, cues, colornames-location,
@@ -201,6 +205,25 @@ gst_mcvt_bin_init_action (GstMcvtBin *self, gdouble x, gdouble y, gdouble w, gdo
   return ok;
 }
 
+/* The verifier's fakesink plays from the bin's READY -> PAUSED on, before
+ * any frame flows, and stops with the bin (see the section comment). */
+static GstStateChangeReturn
+gst_mcvt_bin_change_state (GstElement *element, GstStateChange transition)
+{
+  GstMcvtBin *self = GST_MCVT_BIN (element);
+  GstStateChangeReturn ret;
+
+  if (transition == GST_STATE_CHANGE_READY_TO_PAUSED
+      && gst_element_set_state (self->verify_sink, GST_STATE_PLAYING) == GST_STATE_CHANGE_FAILURE)
+    return GST_STATE_CHANGE_FAILURE;
+  ret = GST_ELEMENT_CLASS (gst_mcvt_bin_parent_class)->change_state (element, transition);
+  if (transition == GST_STATE_CHANGE_PAUSED_TO_READY)
+    gst_element_set_state (self->verify_sink, GST_STATE_READY);
+  else if (transition == GST_STATE_CHANGE_READY_TO_NULL)
+    gst_element_set_state (self->verify_sink, GST_STATE_NULL);
+  return ret;
+}
+
 /* ------------------------------------------------------------- class */
 
 static void
@@ -211,6 +234,7 @@ gst_mcvt_bin_class_init (GstMcvtBinClass *klass)
 
   gobject_class->set_property = gst_mcvt_bin_set_property;
   gobject_class->get_property = gst_mcvt_bin_get_property;
+  element_class->change_state = gst_mcvt_bin_change_state;
   install_proxies (gobject_class);
 
   /**
@@ -276,6 +300,8 @@ gst_mcvt_bin_init (GstMcvtBin *self)
       "max-size-time", (guint64) 0, NULL);
   /* The last sample would keep a frame, and with it the context, alive. */
   g_object_set (sink, "sync", FALSE, "async", FALSE, "enable-last-sample", FALSE, NULL);
+  gst_element_set_locked_state (sink, TRUE);
+  self->verify_sink = sink;
   /* The verifier's branch first: the tee pushes to its pads in this order. */
   if (!gst_element_link_many (features, cftrack, fusion, gate, tee, queue, verify, sink, NULL)
       || !gst_element_link (tee, update))

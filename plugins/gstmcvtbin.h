@@ -23,6 +23,7 @@ struct _GstMcvtBin {
   GstBin parent;
 
   GstElement *proxied[GST_MCVT_BIN_N_PROXIED];  /* owned by the bin */
+  GstElement *verify_sink;  /* the verifier branch's fakesink, kept PLAYING (owned by the bin) */
 };
 
 GST_ELEMENT_REGISTER_DECLARE (mcvtbin);

@@ -39,14 +39,22 @@ grep -q '^[0-9]' <(sed -n 2p "$tmp/csrt/results.txt") || fail "cvtracker's boxes
 "$script" --tracker none "$crossing" "$tmp/none" > /dev/null
 [ ! -e "$tmp/none/results.txt" ] || fail "--tracker none wrote results"
 
-# Without x264enc the overlay is PNG frames.
-"$script" --overlay "$tmp/overlay/crossing.mp4" "$crossing" "$tmp/overlay" > /dev/null 2>&1
-if gst-inspect-1.0 x264enc > /dev/null 2>&1; then
-  [ -s "$tmp/overlay/crossing.mp4" ] || fail "no video written"
-else
-  pngs=("$tmp"/overlay/crossing/*.png)
-  [ ${#pngs[@]} -eq 120 ] || fail "${#pngs[@]} overlay frames, not 120"
-fi
+# The overlay recorded to H.264 in sync mode (mcvtbin waits for each verdict
+# while x264enc holds its lookahead of frames and the sink has not
+# prerolled; issue 12): the video is written and the boxes are those of the
+# run without the overlay. setup.sh installs x264enc
+# (gstreamer1.0-plugins-ugly).
+gst-inspect-1.0 x264enc > /dev/null 2>&1 \
+  || fail "x264enc is missing (setup.sh installs gstreamer1.0-plugins-ugly)"
+"$script" --mode sync --overlay "$tmp/overlay/crossing.mp4" "$crossing" "$tmp/overlay" > /dev/null 2>&1 \
+  || fail "the sync pipeline into x264enc failed: $(tail -n 3 "$tmp/overlay/gst-launch.log")"
+[ -s "$tmp/overlay/crossing.mp4" ] || fail "no video written"
+cmp -s "$tmp/overlay/results.txt" "$tmp/mcvt/results.txt" \
+  || fail "the boxes with the H.264 overlay differ from those without"
+# An overlay FILE that is not .mp4 is a folder of PNG frames.
+"$script" --overlay "$tmp/overlay/frames" "$crossing" "$tmp/overlay-png" > /dev/null 2>&1
+pngs=("$tmp"/overlay/frames/*.png)
+[ ${#pngs[@]} -eq 120 ] || fail "${#pngs[@]} overlay frames, not 120"
 
 # Bad input: a non-zero exit and a message naming the folder.
 for bad in "$tmp/no-such-sequence" "$tmp"; do
