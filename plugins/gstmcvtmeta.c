@@ -274,6 +274,12 @@ gst_mcvt_meta_add_roi (GstBuffer *buffer, const GstMcvtMeta *meta, gint width,
   roi = gst_buffer_add_video_region_of_interest_meta (buffer, GST_MCVT_ROI_TYPE,
       (guint) x0, (guint) y0, (guint) (x1 - x0), (guint) (y1 - y0));
   roi->id = (gint) meta->track_id;
+  /* A consumer that reads only the ROI meta (a gimbal follower) must tell a
+   * held box of a lost target from a tracked one. */
+  gst_video_region_of_interest_meta_add_param (roi, gst_structure_new (GST_MCVT_ROI_PARAMS,
+          "state", G_TYPE_STRING, gst_mcvt_state_get_name (meta->state),
+          "confidence", G_TYPE_DOUBLE, meta->confidence,
+          "lost", G_TYPE_BOOLEAN, meta->state == GST_MCVT_STATE_LOST, NULL));
   return roi;
 }
 

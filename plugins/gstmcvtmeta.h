@@ -148,10 +148,16 @@ GstMcvtResponseMeta *gst_buffer_add_mcvt_response_meta (GstBuffer *buffer, guint
 
 /* ------------------------------------------------------------ ROI mirror */
 
+/* The name of the parameter structure of the ROI mirror. */
+#define GST_MCVT_ROI_PARAMS "mcvt-track"
+
 /* Adds the GstVideoRegionOfInterestMeta that mirrors @meta to @buffer:
  * roi_type GST_MCVT_ROI_TYPE, id = the track id, the box rounded to whole
- * pixels and clipped to @width x @height. Returns NULL when nothing of the
- * box is inside the frame. */
+ * pixels and clipped to @width x @height, and a parameter structure named
+ * GST_MCVT_ROI_PARAMS with "state" (string, gst_mcvt_state_get_name()),
+ * "confidence" (double, 0..1) and "lost" (boolean: the box is held, the
+ * target not seen). Returns NULL when nothing of the box is inside the
+ * frame. */
 GstVideoRegionOfInterestMeta *gst_mcvt_meta_add_roi (GstBuffer *buffer,
     const GstMcvtMeta *meta, gint width, gint height);
 

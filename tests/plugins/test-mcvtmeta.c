@@ -63,6 +63,21 @@ GST_START_TEST (test_defaults_and_mirror)
   fail_unless_equals_int (roi->w, 32);
   fail_unless_equals_int (roi->h, 18);
   fail_unless (gst_mcvt_meta_roi_is_mirror (buf, roi));
+  /* The state and confidence ride along for consumers of the ROI meta alone. */
+  const GstStructure *p = gst_video_region_of_interest_meta_get_param (roi, GST_MCVT_ROI_PARAMS);
+  gdouble confidence = 0;
+  gboolean lost = TRUE;
+  fail_unless (p != NULL);
+  fail_unless_equals_string (gst_structure_get_string (p, "state"), "not-initialised");
+  fail_unless (gst_structure_get_double (p, "confidence", &confidence) && isnan (confidence));
+  fail_unless (gst_structure_get_boolean (p, "lost", &lost) && !lost);
+  m->state = GST_MCVT_STATE_LOST;
+  m->confidence = 0.25;
+  roi = gst_mcvt_meta_add_roi (buf, m, 32, 24);
+  p = gst_video_region_of_interest_meta_get_param (roi, GST_MCVT_ROI_PARAMS);
+  fail_unless_equals_string (gst_structure_get_string (p, "state"), "lost");
+  fail_unless (gst_structure_get_double (p, "confidence", &confidence) && confidence == 0.25);
+  fail_unless (gst_structure_get_boolean (p, "lost", &lost) && lost);
 
   /* Nothing inside the frame: no region. */
   m->box = (GstMcvtBox) { 100, 100, 10, 10 };
