@@ -24,7 +24,7 @@
  * network-interval; mcvtfusion's
  * response-map; mcvtgate's gate-g1, gate-g2, gate-g3;
  * mcvtverify's backbone-location, head-location, dnn-threads and
- * verifications; mcvtupdate's mode, verdict-timeout, lost-after,
+ * verifications; mcvtupdate's mode, verdict-timeout, lost-after, lost-roi,
  * active-mode, waits, verdicts and late-corrections. The "init" action
  * signal and the "mcvt-init" event reach mcvtfeatures.
  *
@@ -60,6 +60,7 @@ static const Proxy proxies[] = {
   {"hidden-score", GST_MCVT_BIN_FEATURES},
   {"lost-check-interval", GST_MCVT_BIN_FEATURES},
   {"network-interval", GST_MCVT_BIN_FEATURES},
+  {"lost-roi", GST_MCVT_BIN_UPDATE},
   {"response-map", GST_MCVT_BIN_FUSION},
   {"gate-g1", GST_MCVT_BIN_GATE},
   {"gate-g2", GST_MCVT_BIN_GATE},

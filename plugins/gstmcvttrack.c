@@ -64,6 +64,7 @@ enum {
   PROP_COLORNAMES_LOCATION,
   PROP_INIT_ROI_TYPE,
   PROP_LOST_AFTER,
+  PROP_LOST_ROI,
   PROP_GATE_G1,
   PROP_GATE_G2,
   PROP_GATE_G3,
@@ -155,13 +156,14 @@ gst_mcvt_track_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame)
   McvtImage image;
   GstFlowReturn ret = GST_FLOW_OK;
   guint track_id, lost_after;
-  gboolean restart, response_map;
+  gboolean restart, response_map, lost_roi;
 
   if (!mcvt_image_from_video_frame_or_error (GST_ELEMENT (self), &image, frame))
     return GST_FLOW_NOT_NEGOTIATED;
   GST_OBJECT_LOCK (self);
   track_id = self->props.track_id;
   lost_after = self->lost_after;
+  lost_roi = self->lost_roi;
   response_map = self->response_map;
   GST_OBJECT_UNLOCK (self);
 
@@ -190,7 +192,7 @@ gst_mcvt_track_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame)
     self->last_box = tmp.box;
     tmp.track_id = track_id;
     tmp.frame = self->frame;
-    mcvt_state_attach (GST_ELEMENT (self), buf, &tmp, image.width, image.height,
+    mcvt_state_attach (GST_ELEMENT (self), buf, &tmp, image.width, image.height, lost_roi,
         &self->state_run);
     /* On the frame a track starts on the tracker has no fused map yet, and
      * nothing is attached. */
@@ -278,6 +280,9 @@ gst_mcvt_track_set_property (GObject *object, guint prop_id, const GValue *value
     case PROP_LOST_AFTER:
       self->lost_after = g_value_get_uint (value);
       break;
+    case PROP_LOST_ROI:
+      self->lost_roi = g_value_get_boolean (value);
+      break;
     case PROP_GATE_G1:
     case PROP_GATE_G2:
     case PROP_GATE_G3:
@@ -305,6 +310,9 @@ gst_mcvt_track_get_property (GObject *object, guint prop_id, GValue *value,
   switch (prop_id) {
     case PROP_LOST_AFTER:
       g_value_set_uint (value, self->lost_after);
+      break;
+    case PROP_LOST_ROI:
+      g_value_set_boolean (value, self->lost_roi);
       break;
     case PROP_GATE_G1:
     case PROP_GATE_G2:
@@ -351,6 +359,7 @@ gst_mcvt_track_class_init (GstMcvtTrackClass *klass)
       g_param_spec_uint ("lost-after", "Lost after",
           "The state becomes lost on this many doubtful frames in a row (0: never)",
           0, G_MAXUINT, DEFAULT_PROP_LOST_AFTER, rw | GST_PARAM_MUTABLE_PLAYING));
+  g_object_class_install_property (gobject_class, PROP_LOST_ROI, mcvt_state_param_lost_roi ());
   for (guint i = 0; i < 3; i++)
     g_object_class_install_property (gobject_class, PROP_GATE_G1 + i, mcvt_state_param_gate (i));
   g_object_class_install_property (gobject_class, PROP_RESPONSE_MAP,
@@ -397,6 +406,7 @@ gst_mcvt_track_init (GstMcvtTrack *self)
   mcvt_image_reader_init (GST_BASE_TRANSFORM (self));
   mcvt_track_props_init (&self->props);
   self->lost_after = DEFAULT_PROP_LOST_AFTER;
+  self->lost_roi = TRUE;
   mcvt_state_default_gate (self->gate);
   self->response_map = DEFAULT_PROP_RESPONSE_MAP;
   self->posted_state = GST_MCVT_STATE_NOT_INITIALISED;

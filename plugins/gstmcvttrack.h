@@ -20,6 +20,7 @@ struct _GstMcvtTrack {
   /* Properties and the pending init: under the object lock. */
   McvtTrackProps props;         /* init-box, track-id, cues, colornames-location, init-roi-type */
   guint lost_after;
+  gboolean lost_roi;
   gdouble gate[3];              /* ISLR gate thresholds g1, g2, g3 (dB) */
   gboolean response_map;        /* attach GstMcvtResponseMeta */
 

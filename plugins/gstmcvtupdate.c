@@ -49,6 +49,7 @@ enum {
   PROP_MODE,
   PROP_VERDICT_TIMEOUT,
   PROP_LOST_AFTER,
+  PROP_LOST_ROI,
   PROP_ACTIVE_MODE,
   PROP_WAITS,
   PROP_VERDICTS,
@@ -281,9 +282,14 @@ gst_mcvt_update_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame
   /* The stage meta has done its work; downstream, it would only keep the
    * context alive. */
   gst_buffer_remove_meta (buf, (GstMeta *) meta);
-  if (out.state != GST_MCVT_STATE_NOT_INITIALISED)
-    mcvt_state_attach (GST_ELEMENT (self), buf, &out, image.width, image.height,
+  if (out.state != GST_MCVT_STATE_NOT_INITIALISED) {
+    gboolean lost_roi;
+    GST_OBJECT_LOCK (self);
+    lost_roi = self->lost_roi;
+    GST_OBJECT_UNLOCK (self);
+    mcvt_state_attach (GST_ELEMENT (self), buf, &out, image.width, image.height, lost_roi,
         &self->state_run);
+  }
   mcvt_state_post (GST_ELEMENT (self), &self->posted_state, out.state, out.track_id,
       out.frame, GST_BUFFER_PTS (buf), out.confidence, &out.box);
   return GST_FLOW_OK;
@@ -376,6 +382,9 @@ gst_mcvt_update_set_property (GObject *object, guint prop_id, const GValue *valu
     case PROP_LOST_AFTER:
       self->lost_after = g_value_get_uint (value);
       break;
+    case PROP_LOST_ROI:
+      self->lost_roi = g_value_get_boolean (value);
+      break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
       break;
@@ -399,6 +408,9 @@ gst_mcvt_update_get_property (GObject *object, guint prop_id, GValue *value,
       break;
     case PROP_LOST_AFTER:
       g_value_set_uint (value, self->lost_after);
+      break;
+    case PROP_LOST_ROI:
+      g_value_set_boolean (value, self->lost_roi);
       break;
     case PROP_ACTIVE_MODE:
       g_value_set_enum (value, self->active_mode);
@@ -463,6 +475,7 @@ gst_mcvt_update_class_init (GstMcvtUpdateClass *klass)
           "The state becomes lost on this many doubtful frames in a row (0: never; "
           "in sync mode a target the verifier finds hidden is lost at once)",
           0, G_MAXUINT, DEFAULT_PROP_LOST_AFTER, rw | GST_PARAM_MUTABLE_PLAYING));
+  g_object_class_install_property (gobject_class, PROP_LOST_ROI, mcvt_state_param_lost_roi ());
   g_object_class_install_property (gobject_class, PROP_ACTIVE_MODE,
       g_param_spec_enum ("active-mode", "Active mode",
           "The mode in use (sync or async; auto until the first frame)",
@@ -508,5 +521,6 @@ gst_mcvt_update_init (GstMcvtUpdate *self)
   self->mode = DEFAULT_PROP_MODE;
   self->verdict_timeout = DEFAULT_PROP_VERDICT_TIMEOUT;
   self->lost_after = DEFAULT_PROP_LOST_AFTER;
+  self->lost_roi = TRUE;
   self->posted_state = GST_MCVT_STATE_NOT_INITIALISED;
 }

@@ -30,6 +30,7 @@ struct _GstMcvtUpdate {
   GstMcvtUpdateMode mode;
   guint verdict_timeout;        /* ms */
   guint lost_after;
+  gboolean lost_roi;
   GstMcvtUpdateMode active_mode;  /* AUTO until the first frame resolves it */
   guint64 waits, verdicts, late_corrections;
   GstMcvtContext *ctx;          /* the last buffer's context (a reference), for wake-ups */

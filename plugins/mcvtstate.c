@@ -77,11 +77,16 @@ mcvt_state_fill_meta (GstMcvtMeta *m, const McvtResult *r)
 
 void
 mcvt_state_attach (GstElement *element, GstBuffer *buf, const GstMcvtMeta *meta,
-    gint width, gint height, McvtStateRun *run)
+    gint width, gint height, gboolean lost_roi, McvtStateRun *run)
 {
   GstVideoRegionOfInterestMeta *roi G_GNUC_UNUSED;  /* read by the analytics metas only */
+  const GstMcvtMeta *added = gst_buffer_add_mcvt_meta_from (buf, meta);
 
-  roi = gst_mcvt_meta_add_roi (buf, gst_buffer_add_mcvt_meta_from (buf, meta), width, height);
+  /* A consumer that follows any ROI (a gimbal) may want no box at all
+   * rather than a held one. */
+  if (meta->state == GST_MCVT_STATE_LOST && !lost_roi)
+    return;
+  roi = gst_mcvt_meta_add_roi (buf, added, width, height);
 #ifdef HAVE_GST_ANALYTICS
   if (!mcvt_analytics_add (buf, roi, meta, &run->first_seen))
     GST_WARNING_OBJECT (element, "the analytics metas were not attached");
@@ -112,6 +117,16 @@ mcvt_state_post (GstElement *element, GstMcvtState *posted, GstMcvtState state,
   gst_structure_take_value (s, "box", &array);
   g_value_unset (&v);
   gst_element_post_message (element, gst_message_new_element (GST_OBJECT (element), s));
+}
+
+GParamSpec *
+mcvt_state_param_lost_roi (void)
+{
+  return g_param_spec_boolean ("lost-roi", "ROI meta on lost frames",
+      "Attach the region-of-interest meta (and the analytics metas) on lost frames "
+      "too, with the held box (its \"mcvt-track\" params say lost); FALSE: lost "
+      "frames carry only GstMcvtMeta", TRUE,
+      G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING);
 }
 
 GParamSpec *

@@ -24,6 +24,10 @@ GstMcvtState mcvt_state_of_result (const McvtResult *result, const McvtParams *p
  * default. */
 GParamSpec *mcvt_state_param_gate (guint index);
 
+/* "lost-roi", mcvttrack's and mcvtupdate's: whether a lost frame's held box
+ * goes into the ROI meta (and the analytics metas) too. Default TRUE. */
+GParamSpec *mcvt_state_param_lost_roi (void);
+
 /* The library's gate thresholds into @gate[3]: an element's initial values. */
 void mcvt_state_default_gate (gdouble gate[3]);
 
@@ -59,9 +63,10 @@ void mcvt_state_fill_tracked (GstMcvtMeta *meta, const McvtResult *result,
 /* What a tracked frame leaves with: a GstMcvtMeta copied from @meta, its ROI
  * mirror (gst_mcvt_meta_add_roi(), on a @width x @height frame) and, when
  * built with them, the GstAnalytics metas (mcvtanalytics.h; their first-seen
- * time is kept in @run). A failure of the latter is a warning on @element. */
+ * time is kept in @run). A failure of the latter is a warning on @element.
+ * A lost frame gets only the GstMcvtMeta unless @lost_roi. */
 void mcvt_state_attach (GstElement *element, GstBuffer *buf, const GstMcvtMeta *meta,
-    gint width, gint height, McvtStateRun *run);
+    gint width, gint height, gboolean lost_roi, McvtStateRun *run);
 
 /* Posts the element message "mcvt-state" (state, track-id, frame, pts,
  * confidence, box) from @element when @state differs from *@posted, the
