@@ -336,10 +336,34 @@ GST_START_TEST (test_eos_with_verification_in_flight)
 }
 GST_END_TEST;
 
+/* Lost frames that leave with and without a ROI meta. */
+typedef struct {
+  guint lost, lost_with_roi, tracked, tracked_with_roi;
+} RoiCounts;
+
+static GstPadProbeReturn
+count_rois (GstPad *pad, GstPadProbeInfo *info, gpointer data)
+{
+  RoiCounts *c = data;
+  GstBuffer *buf = GST_PAD_PROBE_INFO_BUFFER (info);
+  GstMcvtMeta *m = gst_buffer_get_mcvt_meta (buf);
+  GstVideoRegionOfInterestMeta *roi = gst_buffer_get_video_region_of_interest_meta (buf);
+
+  if (m && m->state == GST_MCVT_STATE_LOST) {
+    c->lost++;
+    c->lost_with_roi += roi != NULL;
+  } else if (m) {
+    c->tracked++;
+    c->tracked_with_roi += roi != NULL;
+  }
+  return GST_PAD_PROBE_OK;
+}
+
 /* The states mcvtbin (sync, lost-after=0, @props) posts on the first 50
- * frames of S0601, as "state@frame " words. */
+ * frames of S0601, as "state@frame " words; with @rois, what its frames
+ * leave with too. */
 static gchar *
-s0601_states (const gchar *props)
+s0601_run (const gchar *props, RoiCounts *rois)
 {
   const gchar *sequence = "data/UAVDT/S0601";
   gchar *seq = tp_shared_path (sequence);
@@ -347,13 +371,20 @@ s0601_states (const gchar *props)
   gchar *init = gt_text (sequence, 1, gt);
   gchar *desc = g_strdup_printf ("multifilesrc location=%s/img/img%%06d.jpg index=1 "
       "stop-index=50 caps=image/jpeg,framerate=10/1 ! jpegdec ! mcvtbin mode=sync "
-      "lost-after=0 init-box=%s %s ! fakesink", seq, init, props);
+      "lost-after=0 init-box=%s %s ! fakesink name=out", seq, init, props);
   GstElement *pipeline = gst_parse_launch (desc, NULL);
   GstBus *bus = gst_element_get_bus (pipeline);
   GString *states = g_string_new (NULL);
   GstMessage *msg;
 
   fail_unless (pipeline != NULL, "cannot build %s", desc);
+  if (rois) {
+    GstElement *out = gst_bin_get_by_name (GST_BIN (pipeline), "out");
+    GstPad *pad = gst_element_get_static_pad (out, "sink");
+    gst_pad_add_probe (pad, GST_PAD_PROBE_TYPE_BUFFER, count_rois, rois, NULL);
+    gst_object_unref (pad);
+    gst_object_unref (out);
+  }
   fail_unless (gst_element_set_state (pipeline, GST_STATE_PLAYING) != GST_STATE_CHANGE_FAILURE);
   while ((msg = gst_bus_timed_pop_filtered (bus, 120 * GST_SECOND,
               GST_MESSAGE_EOS | GST_MESSAGE_ERROR | GST_MESSAGE_ELEMENT))
@@ -378,6 +409,12 @@ s0601_states (const gchar *props)
   g_free (init);
   g_free (seq);
   return g_string_free (states, FALSE);
+}
+
+static gchar *
+s0601_states (const gchar *props)
+{
+  return s0601_run (props, NULL);
 }
 
 /* A target the verifier finds hidden, through the bin: on S0601 a gantry
@@ -407,72 +444,15 @@ GST_START_TEST (test_hidden_target_lost_and_reacquired)
 }
 GST_END_TEST;
 
-/* Lost frames that leave with and without a ROI meta. */
-typedef struct {
-  guint lost, lost_with_roi, tracked, tracked_with_roi;
-} RoiCounts;
-
-static GstPadProbeReturn
-count_rois (GstPad *pad, GstPadProbeInfo *info, gpointer data)
-{
-  RoiCounts *c = data;
-  GstBuffer *buf = GST_PAD_PROBE_INFO_BUFFER (info);
-  GstMcvtMeta *m = gst_buffer_get_mcvt_meta (buf);
-  GstVideoRegionOfInterestMeta *roi = gst_buffer_get_video_region_of_interest_meta (buf);
-
-  if (m && m->state == GST_MCVT_STATE_LOST) {
-    c->lost++;
-    c->lost_with_roi += roi != NULL;
-  } else if (m) {
-    c->tracked++;
-    c->tracked_with_roi += roi != NULL;
-  }
-  return GST_PAD_PROBE_OK;
-}
-
-/* The frames S0601's held track leaves with (the verification-only rules,
- * lost-after=0, first 50 frames), with mcvtbin's @props. */
-static RoiCounts
-s0601_rois (const gchar *props)
-{
-  const gchar *sequence = "data/UAVDT/S0601";
-  gchar *seq = tp_shared_path (sequence);
-  gdouble gt[4];
-  gchar *init = gt_text (sequence, 1, gt);
-  gchar *desc = g_strdup_printf ("multifilesrc location=%s/img/img%%06d.jpg index=1 "
-      "stop-index=50 caps=image/jpeg,framerate=10/1 ! jpegdec ! mcvtbin name=bin mode=sync "
-      "network-interval=0 lost-after=0 init-box=%s %s ! fakesink name=out", seq, init, props);
-  GstElement *pipeline = gst_parse_launch (desc, NULL);
-  RoiCounts counts = { 0 };
-
-  fail_unless (pipeline != NULL, "cannot build %s", desc);
-  GstElement *out = gst_bin_get_by_name (GST_BIN (pipeline), "out");
-  GstPad *pad = gst_element_get_static_pad (out, "sink");
-  gst_pad_add_probe (pad, GST_PAD_PROBE_TYPE_BUFFER, count_rois, &counts, NULL);
-  gst_object_unref (pad);
-  gst_object_unref (out);
-  GstBus *bus = gst_element_get_bus (pipeline);
-  fail_unless (gst_element_set_state (pipeline, GST_STATE_PLAYING) != GST_STATE_CHANGE_FAILURE);
-  GstMessage *msg = gst_bus_timed_pop_filtered (bus, 120 * GST_SECOND,
-      GST_MESSAGE_EOS | GST_MESSAGE_ERROR);
-  fail_unless (msg && GST_MESSAGE_TYPE (msg) == GST_MESSAGE_EOS, "no EOS: %s",
-      msg ? tp_message_text (msg) : "(timed out)");
-  gst_message_unref (msg);
-  gst_element_set_state (pipeline, GST_STATE_NULL);
-  gst_object_unref (bus);
-  gst_object_unref (pipeline);
-  g_free (desc);
-  g_free (init);
-  g_free (seq);
-  return counts;
-}
-
 /* lost-roi=false: the lost frames leave with GstMcvtMeta alone, so that a
  * consumer of ROI metas follows no held box; the others keep their ROI
  * meta. By default (true) every frame has one. */
 GST_START_TEST (test_lost_roi)
 {
-  RoiCounts on = s0601_rois (""), off = s0601_rois ("lost-roi=false");
+  RoiCounts on = { 0 }, off = { 0 };
+
+  g_free (s0601_run ("network-interval=0", &on));
+  g_free (s0601_run ("network-interval=0 lost-roi=false", &off));
 
   GST_INFO ("S0601: %u lost frames (%u with a ROI meta), lost-roi=false: %u (%u)", on.lost,
       on.lost_with_roi, off.lost, off.lost_with_roi);
