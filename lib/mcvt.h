@@ -314,6 +314,7 @@ typedef struct {
    * logit */
   McvtBox tracked;
   double tracked_score;
+  double cell;                   /* frame pixels between two cells of the network's score map */
 } McvtVerdict;
 
 /* Loads the networks named by @params (backbone_path, head_path; NULL: the

@@ -146,6 +146,7 @@ struct _McvtSiamese {
 
   /* the last evaluation */
   std::vector<float> scores;             /* map_size^2 logits */
+  std::vector<double> window;            /* map_size^2 Hann window of NanoTrack's step */
   bool has_map = false;
   double crop_cx = 0, crop_cy = 0;       /* frame position of the crop centre */
   double crop_step = 0;                  /* frame pixels per search-crop pixel */
@@ -345,6 +346,11 @@ siamese_new (const char *backbone_path, const char *head_path, int threads, Mcvt
   if (check_networks (s, error) != MCVT_OK)
     return nullptr;
   s->scores.resize ((size_t) s->map_size * s->map_size);
+  int n = s->map_size;
+  for (int row = 0; row < n; row++)
+    for (int col = 0; col < n; col++)
+      s->window.push_back (0.25 * (1 - std::cos (2 * M_PI * row / (n - 1)))
+          * (1 - std::cos (2 * M_PI * col / (n - 1))));
   return owner.release ();
 }
 
@@ -376,10 +382,8 @@ nanotrack_step (McvtSiamese *s, const McvtBox *p, const float *l, const float *t
     rc = std::max (rc, 1 / rc);
     double penalty = std::exp (-(rc * sc - 1) * TRACK_PENALTY_K);
     double prob = 1 / (1 + std::exp (-(double) s->scores[i]));
-    int row = i / n, col = i % n;
-    double hann = 0.25 * (1 - std::cos (2 * M_PI * row / (n - 1)))
-        * (1 - std::cos (2 * M_PI * col / (n - 1)));
-    double pscore = penalty * prob * (1 - TRACK_WINDOW_INFLUENCE) + hann * TRACK_WINDOW_INFLUENCE;
+    double pscore = penalty * prob * (1 - TRACK_WINDOW_INFLUENCE)
+        + s->window[i] * TRACK_WINDOW_INFLUENCE;
     if (pscore > best) {
       best = pscore;
       best_cell = i;
@@ -460,6 +464,7 @@ siamese_evaluate (McvtSiamese *s, const McvtImage *image, const McvtBox *p,
   out->best_row = row;
   out->best_col = col;
   out->map_size = n;
+  out->cell = STRIDE * s->crop_step;
   out->ms = t1 - t0;
   return MCVT_OK;
 }

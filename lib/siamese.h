@@ -69,7 +69,8 @@ typedef struct {
   double best_score;  /* logit of the best cell in the correction region */
   McvtBox best_box;   /* that cell's box: its regressed centre, the predicted size */
   int best_row, best_col;  /* that cell in the score map */
-  int map_size;       /* the score map is map_size x map_size cells */
+  int map_size;       /* the score map is map_size x map_size cells ... */
+  double cell;        /* ... this many frame pixels apart: what the network resolves */
   /* NanoTrack's own tracking step over the whole map: the box it moves the
    * target to (its regressed centre and a size between the predicted and the
    * regressed one) and the logit of its cell */

@@ -466,14 +466,6 @@ rate_peaks (McvtTracker *t, McvtResult *result)
   result->peak_ratio = sum / t->n_cues;
 }
 
-/* NanoTrack's template side for a box: sqrt((w + p)(h + p)), p = (w + h) / 2 */
-static double
-context_side_of (const McvtBox *b)
-{
-  double p = 0.5 * (b->width + b->height);
-  return sqrt ((b->width + p) * (b->height + p));
-}
-
 static double
 clamp (double v, double lo, double hi)
 {
@@ -541,16 +533,15 @@ needs_verification (McvtTracker *t, const McvtResult *result)
   return result->gate == MCVT_GATE_FAIL || (p->sticky_doubt && t->doubtful);
 }
 
-/* Whether the network's box and the filters' prediction are at most one
- * cell of the network's score map apart (a quarter of the target's size:
- * what the network resolves). */
+/* Whether the network's box and the prediction it checked are at most one
+ * cell of its score map apart (about a quarter of the target's size: what
+ * the network resolves). */
 static int
-network_agrees (const McvtResult *frame, const McvtVerdict *v)
+network_agrees (const McvtVerdict *v)
 {
-  double cell = context_side_of (&frame->predicted) * 16.0 / 127.0;
-  double dx = (v->tracked.x + v->tracked.width / 2) - (frame->predicted.x + frame->predicted.width / 2);
-  double dy = (v->tracked.y + v->tracked.height / 2) - (frame->predicted.y + frame->predicted.height / 2);
-  return hypot (dx, dy) <= cell;
+  double dx = (v->tracked.x + v->tracked.width / 2) - (v->predicted.x + v->predicted.width / 2);
+  double dy = (v->tracked.y + v->tracked.height / 2) - (v->predicted.y + v->predicted.height / 2);
+  return hypot (dx, dy) <= v->cell;
 }
 
 typedef enum {
@@ -748,9 +739,9 @@ hold (McvtTracker *t, const McvtImage *im, int carry, McvtResult *result)
  * after each frame where they agreed, down to every network_interval-th
  * frame: the filters are left alone only where they have been right. */
 static void
-schedule_network (McvtTracker *t, const McvtResult *frame, const McvtVerdict *v)
+schedule_network (McvtTracker *t, const McvtVerdict *v)
 {
-  if (!network_agrees (frame, v))
+  if (!network_agrees (v))
     t->interval = 1;
   else
     t->interval = t->interval * 2 < t->params.network_interval ? t->interval * 2
@@ -768,14 +759,20 @@ take_network_box (McvtTracker *t, const McvtImage *im, const McvtBox *b)
   t->aspect = (b->width / b->height) / (t->base_width / t->base_height);
 }
 
+static double
+logistic (double x)
+{
+  return 1.0 / (1.0 + exp (-x));
+}
+
 /* Without the network, how far the gate is from its verdict: 0.5 at its
- * thresholds (the gate margin's logistic). */
+ * thresholds. */
 static double
 gate_confidence (const McvtResult *r)
 {
   if (isnan (r->gate_margin))
     return r->gate == MCVT_GATE_PASS ? 0.5 : 0.0;
-  return 1.0 / (1.0 + exp (-r->gate_margin));
+  return logistic (r->gate_margin);
 }
 
 McvtStatus
@@ -802,9 +799,9 @@ mcvt_tracker_finish (McvtTracker *t, const McvtImage *im, const McvtVerdict *ver
     decision = decide (t, result, verdict);
     follow_loss (t, im, decision, verdict);
     t->unchecked_frames = 0;
-    t->confidence = 1 / (1 + exp (-verdict->tracked_score));
+    t->confidence = logistic (verdict->tracked_score);
     if (p->network_interval > 0)
-      schedule_network (t, result, verdict);
+      schedule_network (t, verdict);
   }
   result->lost = t->lost;
   result->confidence = p->verify == MCVT_VERIFY_OFF ? gate_confidence (result) : t->confidence;
@@ -825,7 +822,7 @@ mcvt_tracker_finish (McvtTracker *t, const McvtImage *im, const McvtVerdict *ver
   }
   if (decision == DECISION_TRACK) {
     /* the network's size replaces the scale filter's on its frames */
-    result->corrected = !network_agrees (result, verdict);
+    result->corrected = !network_agrees (verdict);
     take_network_box (t, im, &verdict->tracked);
   } else {
     t->scale = clamp (t->scale * mcvt_scale_filter_detect (&t->scale_filter, im,
@@ -845,7 +842,7 @@ mcvt_tracker_apply_late_verdict (McvtTracker *t, const McvtImage *im,
     return 0;
   Decision decision = decide (t, frame, verdict);
   const McvtBox *to = decision == DECISION_CORRECT ? &verdict->best_box
-      : decision == DECISION_TRACK && !network_agrees (frame, verdict) ? &verdict->tracked : NULL;
+      : decision == DECISION_TRACK && !network_agrees (verdict) ? &verdict->tracked : NULL;
   if (!to)
     return 0;
   move_to (t, im, t->cx + (to->x + to->width / 2)

@@ -90,6 +90,7 @@ mcvt_verifier_check (McvtVerifier *v, const McvtImage *image, const McvtBox *pre
   verdict->best_box = s.best_box;
   verdict->tracked = s.track_box;
   verdict->tracked_score = s.track_score;
+  verdict->cell = s.cell;
   verdict->ms = s.ms;
   return MCVT_OK;
 }

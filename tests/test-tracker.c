@@ -439,10 +439,8 @@ test_stages_equal_track (void)
         /* a verdict whose network box agrees with the prediction (within
          * one cell of its score map): nothing moves */
         const McvtBox *p = &verdict.predicted, *n = &verdict.tracked;
-        double context = sqrt ((p->width + (p->width + p->height) / 2)
-            * (p->height + (p->width + p->height) / 2));
         int agrees = hypot (n->x + n->width / 2 - p->x - p->width / 2,
-            n->y + n->height / 2 - p->y - p->height / 2) <= context * 16 / 127;
+            n->y + n->height / 2 - p->y - p->height / 2) <= verdict.cell;
         CHECK (mcvt_tracker_apply_late_verdict (t, &image, &r, &verdict) == !agrees);
         /* one whose network box is 30 px right (and, for the verification-only
          * rules, fails with a strong candidate there on a frame whose peaks
