@@ -11,12 +11,6 @@ G_STATIC_ASSERT (GST_MCVT_CUE_GRAY == MCVT_CUE_BIT (MCVT_CUE_GRAY));
 G_STATIC_ASSERT (GST_MCVT_CUE_CN == MCVT_CUE_BIT (MCVT_CUE_CN));
 G_STATIC_ASSERT (GST_MCVT_N_CUES == MCVT_N_CUES);
 
-gdouble
-mcvt_state_confidence (const McvtResult *result)
-{
-  return result->confidence;
-}
-
 GstMcvtState
 mcvt_state_of_result (const McvtResult *r, const McvtParams *p)
 {
@@ -175,6 +169,6 @@ mcvt_state_fill_tracked (GstMcvtMeta *meta, const McvtResult *result,
     const McvtParams *params, McvtStateRun *run, guint lost_after)
 {
   mcvt_state_fill_meta (meta, result);
-  meta->confidence = mcvt_state_confidence (result);
+  meta->confidence = result->confidence;
   meta->state = mcvt_state_follow (mcvt_state_of_result (result, params), run, lost_after);
 }

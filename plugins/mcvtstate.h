@@ -7,12 +7,6 @@
 
 G_BEGIN_DECLS
 
-/* How sure the tracker is, from 0 to 1 (McvtResult.confidence, the
- * library's): with the verifier, the probability of the network's last
- * logit on its box; without it (mcvttrack), the logistic of the ISLR gate's
- * margin in dB, 0.5 on the threshold, above 0.5 exactly when the gate passes. */
-gdouble mcvt_state_confidence (const McvtResult *result);
-
 /* The state @result alone gives: corrected, verified, tracking (gate passed),
  * doubtful, or lost from the frame the verifier found the target hidden on
  * until it finds it again (McvtResult.lost). Never re-acquired or
