@@ -221,7 +221,7 @@ finish (GstMcvtUpdate *self, GstMcvtContext *ctx, const GstMcvtStageMeta *meta,
 /* Call with the context locked: @out describes the frame for the metas. */
 static GstFlowReturn
 update_frame (GstMcvtUpdate *self, GstMcvtContext *ctx, const GstMcvtStageMeta *meta,
-    const McvtImage *image, GstMcvtUpdateMode mode, GstMcvtMeta *out)
+    const McvtImage *image, GstMcvtUpdateMode mode, guint lost_after, GstMcvtMeta *out)
 {
   static const McvtStage before[] = {
     [MCVT_FRAME_UNTRACKED] = MCVT_STAGE_UNTRACKED,
@@ -230,7 +230,6 @@ update_frame (GstMcvtUpdate *self, GstMcvtContext *ctx, const GstMcvtStageMeta *
   };
   const McvtParams *params = mcvt_tracker_get_params (ctx->tracker);
   GstFlowReturn ret;
-  guint lost_after;
 
   if (!gst_mcvt_stage_check (GST_ELEMENT (self), ctx, meta, before[meta->kind]))
     return GST_FLOW_ERROR;
@@ -243,9 +242,6 @@ update_frame (GstMcvtUpdate *self, GstMcvtContext *ctx, const GstMcvtStageMeta *
   } else if (meta->kind == MCVT_FRAME_TRACKED) {
     if ((ret = finish (self, ctx, meta, image, mode)) != GST_FLOW_OK)
       return ret;
-    GST_OBJECT_LOCK (self);
-    lost_after = self->lost_after;
-    GST_OBJECT_UNLOCK (self);
     mcvt_state_fill_tracked (out, &ctx->result, params, &self->state_run, lost_after);
   }
   ctx->stage = MCVT_STAGE_IDLE;
@@ -263,6 +259,8 @@ gst_mcvt_update_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame
   GstMcvtMeta out;
   McvtImage image;
   GstFlowReturn ret;
+  guint lost_after;
+  gboolean lost_roi;
 
   if (!meta)
     return GST_FLOW_OK;         /* not from mcvtfeatures: nothing to finish */
@@ -270,11 +268,15 @@ gst_mcvt_update_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame
     return GST_FLOW_NOT_NEGOTIATED;
   /* Resolved before the context is locked: it may query upstream. */
   mode = active_mode (self);
+  GST_OBJECT_LOCK (self);
+  lost_after = self->lost_after;
+  lost_roi = self->lost_roi;
+  GST_OBJECT_UNLOCK (self);
   /* The stage meta holds the context until it is removed below. */
   ctx = meta->ctx;
   gst_mcvt_context_follow (GST_OBJECT (self), &self->ctx, ctx);
   g_mutex_lock (&ctx->lock);
-  ret = update_frame (self, ctx, meta, &image, mode, &out);
+  ret = update_frame (self, ctx, meta, &image, mode, lost_after, &out);
   g_mutex_unlock (&ctx->lock);
   if (ret != GST_FLOW_OK)
     return ret;
@@ -282,14 +284,9 @@ gst_mcvt_update_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame
   /* The stage meta has done its work; downstream, it would only keep the
    * context alive. */
   gst_buffer_remove_meta (buf, (GstMeta *) meta);
-  if (out.state != GST_MCVT_STATE_NOT_INITIALISED) {
-    gboolean lost_roi;
-    GST_OBJECT_LOCK (self);
-    lost_roi = self->lost_roi;
-    GST_OBJECT_UNLOCK (self);
+  if (out.state != GST_MCVT_STATE_NOT_INITIALISED)
     mcvt_state_attach (GST_ELEMENT (self), buf, &out, image.width, image.height, lost_roi,
         &self->state_run);
-  }
   mcvt_state_post (GST_ELEMENT (self), &self->posted_state, out.state, out.track_id,
       out.frame, GST_BUFFER_PTS (buf), out.confidence, &out.box);
   return GST_FLOW_OK;
