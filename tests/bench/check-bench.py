@@ -25,6 +25,10 @@ MODE is one of:
                   frame file; a JPEG with a harmless warning must run, noted
   peers           mcvt with --param beside nanotrack (the network alone) on
                   Gull2: network runs, confidence measures, --param errors
+  bad-tree        frames that do not belong (an unnumbered name among numbered
+                  ones, a frame of another size): refused naming the file when
+                  the sequence is given, skipped and reported when it is one of
+                  the folders of a tree, whose good sequences still run
   pixels          --pixels bgr and i420 on wakeboard7: both run, the boxes
                   differ a little; i420 with csrt and an unknown value are
                   usage errors
@@ -387,6 +391,35 @@ def mode_bad_frame(bench, shared, tmp):
     check("only JPEG frames" in proc.stderr, "a .png frame: the message says only JPEG")
 
 
+def mode_bad_tree(bench, shared, tmp):
+    tree = os.path.join(tmp, "tree")
+    good = make_sequence(shared, tree, "good", 5, 5)
+    stray = make_sequence(shared, tree, "stray-frame", 5, 5)
+    cover = os.path.join(stray, "img", "cover.jpg")
+    os.symlink(os.path.join(stray, "img", "000002.jpg"), cover)
+    resized = make_sequence(shared, tree, "other-size", 5, 5)
+    other = replace_frame(resized, "000004.jpg",
+                          open(os.path.join(shared, "data", SEQUENCES["Deer"], "img", "img00004.jpg"), "rb").read())
+
+    proc = expect_error(bench, [stray], cover, "an unnumbered frame among numbered ones", trackers="mcvt-cf")
+    check("no frame number" in proc.stderr, "an unnumbered frame: the message says why")
+    proc = expect_error(bench, [resized], other, "a frame of another size", trackers="mcvt-cf")
+    check("frame 4 is 704x400" in proc.stderr and "1280x720" in proc.stderr,
+          "a frame of another size: both sizes are given")
+
+    report = os.path.join(tmp, "tree.json")
+    proc = run(bench, ["--trackers", "mcvt-cf", "--json", report, tree])
+    check(proc.returncode == 0, f"a tree with two bad sequences still runs (exit {proc.returncode})")
+    for path in (cover, other):
+        check(f"skipped: {path}" in proc.stderr, f"the skipped folder is said at once on stderr: {path}")
+        check(path in proc.stdout, f"the report lists the skipped folder: {path}")
+    data = json.load(open(report))
+    check(list(data["sequences"]) == ["good"], f"only the good sequence is scored: {list(data['sequences'])}")
+    check(len(data["skipped_sequences"]) == 2 and all(
+        any(p in m for m in data["skipped_sequences"]) for p in (cover, other)),
+        f"the JSON lists both skipped folders with their reasons: {data['skipped_sequences']}")
+
+
 def mode_memory(bench, shared, tmp):
     out_json = os.path.join(tmp, "bench.json")
     proc = run(bench, ["--trackers", "mcvt-cf", "--json", out_json,
@@ -498,6 +531,7 @@ MODES = {
     "short-gt": mode_short_gt,
     "bad-line": mode_bad_line,
     "bad-frame": mode_bad_frame,
+    "bad-tree": mode_bad_tree,
     "memory": mode_memory,
     "no-module": mode_no_module,
     "pixels": mode_pixels,

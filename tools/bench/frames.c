@@ -365,3 +365,37 @@ bench_frame_load (BenchFrame *frame, const char *path, GError **error)
   frame->warning = d->err.warning[0] ? d->err.warning : NULL;
   return true;
 }
+
+bool
+bench_frame_read_size (BenchFrame *frame, const char *path, int *width, int *height,
+    GError **error)
+{
+  Decoder *d = frame->priv;
+  struct jpeg_decompress_struct *cinfo = &d->cinfo;
+  FILE *f;
+
+  if (!(f = fopen (path, "rb"))) {
+    g_set_error (error, BENCH_ERROR, BENCH_ERROR_IO, "%s: cannot open this frame: %s",
+        path, g_strerror (errno));
+    return false;
+  }
+  if (!check_jpeg (f, path, error)) {
+    fclose (f);
+    return false;
+  }
+  d->err.message[0] = '\0';
+  if (setjmp (d->err.jump)) {
+    jpeg_abort_decompress (cinfo);
+    fclose (f);
+    g_set_error (error, BENCH_ERROR, BENCH_ERROR_BAD_FILE,
+        "%s: cannot read this JPEG frame's header: %s", path, d->err.message);
+    return false;
+  }
+  jpeg_stdio_src (cinfo, f);
+  jpeg_read_header (cinfo, TRUE);
+  *width = (int) cinfo->image_width;
+  *height = (int) cinfo->image_height;
+  jpeg_abort_decompress (cinfo);
+  fclose (f);
+  return true;
+}

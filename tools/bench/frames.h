@@ -52,6 +52,13 @@ BenchFrame *bench_frame_new (BenchPixels pixels);
  * @frame holds no pixels. */
 bool bench_frame_load (BenchFrame *frame, const char *path, GError **error);
 
+/* The size of the JPEG file @path from its header alone, without decoding
+ * it (@frame's decoder is used; its pixels are left as they are). Fails,
+ * naming @path, as bench_frame_load() does on a file that is not a JPEG or
+ * whose header is damaged. */
+bool bench_frame_read_size (BenchFrame *frame, const char *path, int *width, int *height,
+    GError **error);
+
 /* Frees @frame and its pixels; NULL is allowed. */
 void bench_frame_free (BenchFrame *frame);
 

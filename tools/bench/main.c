@@ -383,12 +383,15 @@ needs_opencv (const Options *opt, GPtrArray *trackers)
   return false;
 }
 
+/* The skipped folders are said at once, not only in the report at the end. */
 static bool
-find_sequences (const Options *opt, GPtrArray *sequences, GError **error)
+find_sequences (const Options *opt, GPtrArray *sequences, GPtrArray *skipped, GError **error)
 {
   for (int i = 0; i < opt->n_paths; i++)
-    if (!bench_sequences_find (opt->paths[i], sequences, error))
+    if (!bench_sequences_find (opt->paths[i], sequences, skipped, error))
       return false;
+  for (guint i = 0; i < skipped->len; i++)
+    fprintf (stderr, "mcvt-bench: skipped: %s\n", (const char *) skipped->pdata[i]);
   bench_sequences_name (sequences);
   return true;
 }
@@ -446,6 +449,7 @@ main (int argc, char **argv)
   const BenchOpencvModule *opencv = NULL;
   int opencv_threads = 0;
   GPtrArray *sequences = g_ptr_array_new_with_free_func ((GDestroyNotify) bench_sequence_free);
+  GPtrArray *skipped = g_ptr_array_new_with_free_func (g_free);
   BenchResults *results = NULL;
   int status = parse_options (argc, argv, &opt);
   gint64 start = g_get_monotonic_time ();
@@ -474,7 +478,7 @@ main (int argc, char **argv)
       goto out;
     opencv_threads = opencv->set_threads (opt.threads);
   }
-  if (!find_sequences (&opt, sequences, &error))
+  if (!find_sequences (&opt, sequences, skipped, &error))
     goto out;
 
   results = bench_results_new (trackers, sequences);
@@ -483,7 +487,7 @@ main (int argc, char **argv)
 
   BenchReportContext context = { argc, argv, opt.threads,
       opencv ? opencv->version : NULL, opencv_threads,
-      peak_rss_mb (), (g_get_monotonic_time () - start) / 1e6 };
+      peak_rss_mb (), (g_get_monotonic_time () - start) / 1e6, skipped };
   bench_report_print (stdout, results, &context);
   if (opt.json && !bench_report_write_json (opt.json, results, &context, &error))
     goto out;
@@ -500,6 +504,7 @@ out:
   }
   bench_results_free (results);
   g_ptr_array_unref (sequences);
+  g_ptr_array_unref (skipped);
   if (trackers)
     g_ptr_array_unref (trackers);
   bench_overrides_free (opt.overrides);

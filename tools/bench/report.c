@@ -15,6 +15,8 @@
  *                              ru_maxrss without /proc); OpenCV included when
  *                              it was loaded
  *   "wall_s": S,
+ *   "skipped_sequences": [MESSAGE...],  folders below a PATH that did not
+ *                              load, each with its reason (sequence.h)
  *   "sequences": {SEQ: {"path", "frames", "scored_frames", "attributes": [...] or null}},
  *   "trackers": {
  *     NAME: {                  NAME exactly as given in --trackers
@@ -127,6 +129,13 @@ print_header (FILE *out, const BenchResults *results, const BenchReportContext *
       n_seqs, n_seqs == 1 ? "" : "s", frames, scored, n_trackers, n_trackers == 1 ? "" : "s",
       opencv, ctx->peak_rss_mb, ctx->wall_s);
   g_free (opencv);
+  if (ctx->skipped && ctx->skipped->len) {
+    fprintf (out, "Skipped %u sequence folder%s that did not load:\n", ctx->skipped->len,
+        ctx->skipped->len == 1 ? "" : "s");
+    for (guint i = 0; i < ctx->skipped->len; i++)
+      fprintf (out, "  %s\n", (const char *) ctx->skipped->pdata[i]);
+    fputc ('\n', out);
+  }
 }
 
 /* How far each tracker's confidence can be trusted (confidence.h). */
@@ -559,6 +568,11 @@ json_report (BenchJson *j, const BenchResults *results, const BenchReportContext
   bench_json_number (j, ctx->peak_rss_mb);
   bench_json_key (j, "wall_s");
   bench_json_number (j, ctx->wall_s);
+  bench_json_key (j, "skipped_sequences");
+  bench_json_begin_array (j);
+  for (guint i = 0; ctx->skipped && i < ctx->skipped->len; i++)
+    bench_json_string (j, ctx->skipped->pdata[i]);
+  bench_json_end_array (j);
   json_sequences (j, results);
   bench_json_key (j, "trackers");
   bench_json_begin_object (j);

@@ -19,6 +19,8 @@ typedef struct {
                           * not loaded */
   double peak_rss_mb;    /* peak resident memory of the whole run, MB (VmHWM) */
   double wall_s;         /* wall-clock seconds of the whole run */
+  const GPtrArray *skipped;  /* char *: why each skipped sequence folder did
+                              * not load; NULL or empty: none */
 } BenchReportContext;
 
 /* Prints to @out the overall table (a row per tracker), the per-sequence

@@ -3,6 +3,7 @@
 
 #include "boxfile.h"
 #include "error.h"
+#include "frames.h"
 #include "score.h"
 
 #include <ctype.h>
@@ -88,6 +89,63 @@ compare_frames (gconstpointer a, gconstpointer b)
   return ka < kb ? -1 : ka > kb ? 1 : strcmp (na, nb);
 }
 
+/* The frames are in the order of their numbers, so a file without one among
+ * numbered frames (a stray copy, "cover.jpg") would be scored as the last
+ * frame against a ground-truth line meant for another. All numbered or none.
+ * Two files with one number would leave their order to their names: refused
+ * too. */
+static bool
+check_numbering (GPtrArray *frames, GError **error)
+{
+  const char *first = frames->pdata[0];
+  bool numbered = bench_frame_number (file_name_of (first)) >= 0;
+  for (guint i = 1; i < frames->len; i++) {
+    const char *frame = frames->pdata[i], *previous = frames->pdata[i - 1];
+    gint64 number = bench_frame_number (file_name_of (frame));
+    /* unnumbered names sort last, so a mix shows as an unnumbered frame */
+    if (numbered && number < 0) {
+      g_set_error (error, BENCH_ERROR, BENCH_ERROR_BAD_FILE,
+          "%s: no frame number in its name, while %s has one; the frames must "
+          "all be numbered or none", frame, first);
+      return false;
+    }
+    if (numbered && number == bench_frame_number (file_name_of (previous))) {
+      g_set_error (error, BENCH_ERROR, BENCH_ERROR_BAD_FILE,
+          "%s and %s have the same frame number %" G_GINT64_FORMAT, previous, frame, number);
+      return false;
+    }
+  }
+  return true;
+}
+
+/* Every frame the size of the first, from the JPEG headers, before anything
+ * runs: a tracker fed a frame of another size mid-sequence would be scored
+ * on boxes in another frame's coordinates. */
+static bool
+check_sizes (GPtrArray *frames, GError **error)
+{
+  BenchFrame *probe = bench_frame_new (BENCH_PIXELS_BGR);
+  int width0 = 0, height0 = 0;
+  bool ok = true;
+  for (guint i = 0; i < frames->len && ok; i++) {
+    int width, height;
+    if (!(ok = bench_frame_read_size (probe, frames->pdata[i], &width, &height, error)))
+      break;
+    if (i == 0) {
+      width0 = width;
+      height0 = height;
+    } else if (width != width0 || height != height0) {
+      g_set_error (error, BENCH_ERROR, BENCH_ERROR_BAD_FILE,
+          "%s: frame %u is %dx%d, the sequence's first frame (%s) is %dx%d",
+          (const char *) frames->pdata[i], i + 1, width, height,
+          (const char *) frames->pdata[0], width0, height0);
+      ok = false;
+    }
+  }
+  bench_frame_free (probe);
+  return ok;
+}
+
 static GPtrArray *
 list_frames (const char *img_dir, GError **error)
 {
@@ -124,6 +182,10 @@ list_frames (const char *img_dir, GError **error)
       g_ptr_array_unref (frames);
       return NULL;
     }
+  }
+  if (!check_numbering (frames, error) || !check_sizes (frames, error)) {
+    g_ptr_array_unref (frames);
+    return NULL;
   }
   return frames;
 }
@@ -331,16 +393,27 @@ compare_names (gconstpointer a, gconstpointer b)
   return order;
 }
 
+/* A sequence named on the command line (depth 0) that fails to load fails
+ * the run; one found in a tree below it is skipped, its reason added to
+ * @skipped, so that one bad folder among many does not cost the others. */
 static bool
-walk (const char *path, int depth, GPtrArray *sequences, GError **error)
+walk (const char *path, int depth, GPtrArray *sequences, GPtrArray *skipped, GError **error)
 {
   if (has_img_dir (path)) {
     if (already_found (sequences, path))
       return true;
-    BenchSequence *seq = bench_sequence_load (path, error);
-    if (!seq)
+    GError *load_error = NULL;
+    BenchSequence *seq = bench_sequence_load (path, &load_error);
+    if (seq) {
+      g_ptr_array_add (sequences, seq);
+      return true;
+    }
+    if (depth == 0) {
+      g_propagate_error (error, load_error);
       return false;
-    g_ptr_array_add (sequences, seq);
+    }
+    g_ptr_array_add (skipped, g_strdup (load_error->message));
+    g_error_free (load_error);
     return true;
   }
   if (depth >= MAX_DEPTH)
@@ -361,7 +434,7 @@ walk (const char *path, int depth, GPtrArray *sequences, GError **error)
   for (guint i = 0; i < names->len && ok; i++) {
     char *child = g_build_filename (path, names->pdata[i], NULL);
     if (g_file_test (child, G_FILE_TEST_IS_DIR))
-      ok = walk (child, depth + 1, sequences, error);
+      ok = walk (child, depth + 1, sequences, skipped, error);
     g_free (child);
   }
   g_ptr_array_unref (names);
@@ -369,7 +442,8 @@ walk (const char *path, int depth, GPtrArray *sequences, GError **error)
 }
 
 bool
-bench_sequences_find (const char *path, GPtrArray *sequences, GError **error)
+bench_sequences_find (const char *path, GPtrArray *sequences, GPtrArray *skipped,
+    GError **error)
 {
   if (!g_file_test (path, G_FILE_TEST_EXISTS)) {
     g_set_error (error, BENCH_ERROR, BENCH_ERROR_IO, "%s: no such file or folder", path);
@@ -391,14 +465,19 @@ bench_sequences_find (const char *path, GPtrArray *sequences, GError **error)
     return false;
   }
 
-  guint before = sequences->len;
+  guint before = sequences->len, skipped_before = skipped->len;
   gboolean was_known = already_found (sequences, path);
-  if (!walk (path, 0, sequences, error))
+  if (!walk (path, 0, sequences, skipped, error))
     return false;
   if (sequences->len == before && !was_known) {
-    g_set_error (error, BENCH_ERROR, BENCH_ERROR_NOT_A_SEQUENCE,
-        "%s: not a sequence folder (it has no img/) and no "
-        "sequence folder below it", path);
+    if (skipped->len > skipped_before)
+      g_set_error (error, BENCH_ERROR, BENCH_ERROR_BAD_FILE,
+          "%s: no sequence below it loads; the first one failed: %s", path,
+          (const char *) skipped->pdata[skipped_before]);
+    else
+      g_set_error (error, BENCH_ERROR, BENCH_ERROR_NOT_A_SEQUENCE,
+          "%s: not a sequence folder (it has no img/) and no "
+          "sequence folder below it", path);
     return false;
   }
   return true;
