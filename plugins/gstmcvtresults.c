@@ -11,7 +11,10 @@
  *
  * Each line is flushed to the file as its frame passes, so the lines of the
  * frames already through are on disk whatever happens next; the files are
- * closed at EOS. Buffers pass unchanged.
+ * closed at EOS. Buffers pass unchanged. The element refuses to start when
+ * json-location names the file of location (the two would interleave) and
+ * when a location is a FIFO that no process reads yet (it would otherwise
+ * wait for a reader).
  *
  * ## Example launch line
  * |[
@@ -19,10 +22,16 @@
  * ]|
  * Writes 60 lines to ball.txt and 60 JSON objects to ball.jsonl.
  */
+/* open(), fcntl(), fdopen(), fileno() under -std=c11 */
+#define _XOPEN_SOURCE 700
+
 #include "gstmcvtresults.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <glib/gstdio.h>
 
@@ -54,12 +63,44 @@ GST_ELEMENT_REGISTER_DEFINE (mcvtresults, "mcvtresults", GST_RANK_NONE,
 
 /* ---------------------------------------------------------------- files */
 
+/* A FIFO is opened without waiting for a reader: a plain open would block
+ * start() (and the state change) until one comes, for ever if none does. */
+static FILE *
+open_fifo (const gchar *path)
+{
+  int fd = open (path, O_WRONLY | O_NONBLOCK | O_CLOEXEC);
+  FILE *file;
+
+  if (fd < 0)
+    return NULL;
+  /* writes block again once there is a reader, as in a file */
+  if (fcntl (fd, F_SETFL, fcntl (fd, F_GETFL) & ~O_NONBLOCK) < 0
+      || !(file = fdopen (fd, "w"))) {
+    int saved = errno;
+    close (fd);
+    errno = saved;
+    return NULL;
+  }
+  return file;
+}
+
 static gboolean
 open_file (GstMcvtResults *self, GstMcvtResultsFile *f, const gchar *path)
 {
+  GStatBuf st;
+
   f->path = g_strdup (path);
   if (!path)
     return TRUE;
+  if (g_stat (path, &st) == 0 && S_ISFIFO (st.st_mode)) {
+    if (!(f->file = open_fifo (path))) {
+      GST_ELEMENT_ERROR (self, RESOURCE, OPEN_WRITE, ("Cannot open the FIFO %s for "
+              "writing: %s", path, errno == ENXIO ? "no process has it open for reading"
+              : g_strerror (errno)), (NULL));
+      return FALSE;
+    }
+    return TRUE;
+  }
   f->file = g_fopen (path, "w");
   if (!f->file) {
     GST_ELEMENT_ERROR (self, RESOURCE, OPEN_WRITE, ("Cannot open %s for writing: %s",
@@ -67,6 +108,22 @@ open_file (GstMcvtResults *self, GstMcvtResultsFile *f, const gchar *path)
     return FALSE;
   }
   return TRUE;
+}
+
+/* Whether the JSON file would be the results file (the same name, or a
+ * link to it): their lines would interleave in one file. */
+static gboolean
+is_results_file (GstMcvtResults *self, const gchar *json_location)
+{
+  GStatBuf json_st, otb_st;
+
+  if (!self->otb.file || !json_location)
+    return FALSE;
+  if (strcmp (json_location, self->otb.path) == 0)
+    return TRUE;
+  return g_stat (json_location, &json_st) == 0
+      && fstat (fileno (self->otb.file), &otb_st) == 0
+      && json_st.st_dev == otb_st.st_dev && json_st.st_ino == otb_st.st_ino;
 }
 
 /* Writes @s as one line and pushes it to the kernel: a crash or an
@@ -158,7 +215,13 @@ gst_mcvt_results_start (GstBaseTransform *trans)
         ("set location and/or json-location"));
     return FALSE;
   }
-  ok = open_file (self, &self->otb, location) && open_file (self, &self->json, json_location);
+  ok = open_file (self, &self->otb, location);
+  if (ok && is_results_file (self, json_location)) {
+    GST_ELEMENT_ERROR (self, RESOURCE, OPEN_WRITE, ("json-location %s is the file of "
+            "location: the two formats would interleave in it", json_location), (NULL));
+    ok = FALSE;
+  }
+  ok = ok && open_file (self, &self->json, json_location);
   if (!ok) {
     close_file (self, &self->otb);
     close_file (self, &self->json);

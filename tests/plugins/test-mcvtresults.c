@@ -1,9 +1,15 @@
 /* mcvtresults: one line per frame in mcvt-bench's format, each on disk as
  * soon as its frame has passed, everything on disk at EOS, a clear error
- * when the file cannot be opened. */
+ * when the file cannot be opened, is the other file or is a FIFO without a
+ * reader. */
+/* symlink(), mkfifo() under -std=c11 */
+#define _XOPEN_SOURCE 700
+
 #include "test-plugins-common.h"
 
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <glib/gstdio.h>
 
@@ -208,6 +214,44 @@ GST_START_TEST (test_open_failure_names_path)
 }
 GST_END_TEST;
 
+/* The two files in one would interleave; refused before the first frame,
+ * by name and through a link. */
+GST_START_TEST (test_one_file_for_both_refused)
+{
+  gchar *path = temp_path ("results.txt");
+  gchar *link = g_strconcat (path, ".link", NULL);
+  gchar *desc = g_strdup_printf ("videotestsrc num-buffers=3 ! mcvtresults location=%s "
+      "json-location=%s ! fakesink", path, path);
+
+  tp_expect_error (desc, TRUE, "would interleave");
+  g_free (desc);
+  fail_unless (g_file_set_contents (path, "", 0, NULL));
+  fail_unless (symlink (path, link) == 0);
+  desc = g_strdup_printf ("videotestsrc num-buffers=3 ! mcvtresults location=%s "
+      "json-location=%s ! fakesink", path, link);
+  tp_expect_error (desc, TRUE, link);
+  g_free (desc);
+  g_unlink (link);
+  g_free (link);
+  remove_temp (path);
+}
+GST_END_TEST;
+
+/* A FIFO nobody reads: a clear error at start instead of a start() that
+ * waits for a reader for ever (the test's timeout would catch the hang). */
+GST_START_TEST (test_fifo_without_reader_refused)
+{
+  gchar *path = temp_path ("results.fifo");
+  gchar *desc = g_strdup_printf ("videotestsrc num-buffers=3 ! mcvtresults location=%s "
+      "! fakesink", path);
+
+  fail_unless (mkfifo (path, 0600) == 0);
+  tp_expect_error (desc, TRUE, "no process has it open for reading");
+  g_free (desc);
+  remove_temp (path);
+}
+GST_END_TEST;
+
 static Suite *
 mcvtresults_suite (void)
 {
@@ -220,6 +264,8 @@ mcvtresults_suite (void)
   tcase_add_test (tc, test_nan_and_roi_lines);
   tcase_add_test (tc, test_complete_at_eos);
   tcase_add_test (tc, test_open_failure_names_path);
+  tcase_add_test (tc, test_one_file_for_both_refused);
+  tcase_add_test (tc, test_fifo_without_reader_refused);
   return s;
 }
 
