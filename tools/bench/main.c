@@ -385,12 +385,24 @@ needs_opencv (const Options *opt, GPtrArray *trackers)
   return false;
 }
 
+/* Whether a tracker of the run decodes the frames (stored results do not). */
+static bool
+decodes_frames (GPtrArray *trackers)
+{
+  for (guint t = 0; t < trackers->len; t++)
+    if (((BenchTrackerSpec *) trackers->pdata[t])->info->kind != BENCH_KIND_STORED)
+      return true;
+  return false;
+}
+
 /* The skipped folders are said at once, not only in the report at the end. */
 static bool
-find_sequences (const Options *opt, GPtrArray *sequences, GPtrArray *skipped, GError **error)
+find_sequences (const Options *opt, GPtrArray *trackers, GPtrArray *sequences,
+    GPtrArray *skipped, GError **error)
 {
+  bool decoded = decodes_frames (trackers);
   for (int i = 0; i < opt->n_paths; i++)
-    if (!bench_sequences_find (opt->paths[i], sequences, skipped, error))
+    if (!bench_sequences_find (opt->paths[i], decoded, sequences, skipped, error))
       return false;
   for (guint i = 0; i < skipped->len; i++)
     fprintf (stderr, "mcvt-bench: skipped: %s\n", (const char *) skipped->pdata[i]);
@@ -480,7 +492,7 @@ main (int argc, char **argv)
       goto out;
     opencv_threads = opencv->set_threads (opt.threads);
   }
-  if (!find_sequences (&opt, sequences, skipped, &error))
+  if (!find_sequences (&opt, trackers, sequences, skipped, &error))
     goto out;
 
   results = bench_results_new (trackers, sequences);

@@ -147,7 +147,7 @@ check_sizes (GPtrArray *frames, GError **error)
 }
 
 static GPtrArray *
-list_frames (const char *img_dir, GError **error)
+list_frames (const char *img_dir, bool decoded, GError **error)
 {
   GError *dir_error = NULL;
   GDir *dir = g_dir_open (img_dir, 0, &dir_error);
@@ -183,7 +183,7 @@ list_frames (const char *img_dir, GError **error)
       return NULL;
     }
   }
-  if (!check_numbering (frames, error) || !check_sizes (frames, error)) {
+  if (!check_numbering (frames, error) || (decoded && !check_sizes (frames, error))) {
     g_ptr_array_unref (frames);
     return NULL;
   }
@@ -318,7 +318,7 @@ bench_sequence_free (BenchSequence *sequence)
 }
 
 BenchSequence *
-bench_sequence_load (const char *path, GError **error)
+bench_sequence_load (const char *path, bool decoded, GError **error)
 {
   BenchSequence *seq = g_new0 (BenchSequence, 1);
   char *img = g_build_filename (path, "img", NULL);
@@ -345,7 +345,7 @@ bench_sequence_load (const char *path, GError **error)
         "%s: not a sequence folder: it has img/ but no groundtruth_rect.txt", path);
     goto fail;
   }
-  if (!(seq->frames = list_frames (img, error)))
+  if (!(seq->frames = list_frames (img, decoded, error)))
     goto fail;
   if (!(seq->truth = load_truth (gt, seq->frames->len, error)))
     goto fail;
@@ -397,13 +397,14 @@ compare_names (gconstpointer a, gconstpointer b)
  * the run; one found in a tree below it is skipped, its reason added to
  * @skipped, so that one bad folder among many does not cost the others. */
 static bool
-walk (const char *path, int depth, GPtrArray *sequences, GPtrArray *skipped, GError **error)
+walk (const char *path, int depth, bool decoded, GPtrArray *sequences, GPtrArray *skipped,
+    GError **error)
 {
   if (has_img_dir (path)) {
     if (already_found (sequences, path))
       return true;
     GError *load_error = NULL;
-    BenchSequence *seq = bench_sequence_load (path, &load_error);
+    BenchSequence *seq = bench_sequence_load (path, decoded, &load_error);
     if (seq) {
       g_ptr_array_add (sequences, seq);
       return true;
@@ -434,7 +435,7 @@ walk (const char *path, int depth, GPtrArray *sequences, GPtrArray *skipped, GEr
   for (guint i = 0; i < names->len && ok; i++) {
     char *child = g_build_filename (path, names->pdata[i], NULL);
     if (g_file_test (child, G_FILE_TEST_IS_DIR))
-      ok = walk (child, depth + 1, sequences, skipped, error);
+      ok = walk (child, depth + 1, decoded, sequences, skipped, error);
     g_free (child);
   }
   g_ptr_array_unref (names);
@@ -442,8 +443,8 @@ walk (const char *path, int depth, GPtrArray *sequences, GPtrArray *skipped, GEr
 }
 
 bool
-bench_sequences_find (const char *path, GPtrArray *sequences, GPtrArray *skipped,
-    GError **error)
+bench_sequences_find (const char *path, bool decoded, GPtrArray *sequences,
+    GPtrArray *skipped, GError **error)
 {
   if (!g_file_test (path, G_FILE_TEST_EXISTS)) {
     g_set_error (error, BENCH_ERROR, BENCH_ERROR_IO, "%s: no such file or folder", path);
@@ -467,7 +468,7 @@ bench_sequences_find (const char *path, GPtrArray *sequences, GPtrArray *skipped
 
   guint before = sequences->len, skipped_before = skipped->len;
   gboolean was_known = already_found (sequences, path);
-  if (!walk (path, 0, sequences, skipped, error))
+  if (!walk (path, 0, decoded, sequences, skipped, error))
     return false;
   if (sequences->len == before && !was_known) {
     if (skipped->len > skipped_before)

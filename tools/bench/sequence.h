@@ -30,12 +30,13 @@ typedef struct {
  * attributes. Fails, naming the file, when img/ or groundtruth_rect.txt is
  * missing, img/ holds no frame or an image that is not a .jpg or .jpeg
  * (.png, .bmp, ...), a frame without a number in its name among numbered
- * ones or two frames with one number, a frame whose size (read from its JPEG
- * header) is not the first frame's, the ground truth has fewer boxes than there
+ * ones or two frames with one number, when @decoded (a tracker will decode
+ * the frames; stored results need none) a frame whose size, read from its
+ * JPEG header, is not the first frame's, the ground truth has fewer boxes than there
  * are frames or a line that is not a box, the first box is not a valid start
  * box, or attributes.txt is malformed. Extra ground-truth lines are dropped
  * with a note on stderr. */
-BenchSequence *bench_sequence_load (const char *path, GError **error);
+BenchSequence *bench_sequence_load (const char *path, bool decoded, GError **error);
 
 /* Frees @sequence and all it holds; NULL is allowed. */
 void bench_sequence_free (BenchSequence *sequence);
@@ -44,12 +45,12 @@ void bench_sequence_free (BenchSequence *sequence);
  * sequence in the tree below @path when @path itself has no img/ (a folder
  * without img/ is not a sequence and is walked into; hidden folders are
  * skipped). A folder found twice, through two PATHs or a link, is loaded
- * once. A sequence below @path that fails to load is skipped: the reason,
+ * once, as bench_sequence_load() with @decoded. A sequence below @path that fails to load is skipped: the reason,
  * naming the file, is appended to @skipped (of char *). Fails when @path is
  * not a folder, is a sequence that fails to load, or holds no sequence that
  * loads. */
-bool bench_sequences_find (const char *path, GPtrArray *sequences, GPtrArray *skipped,
-    GError **error);
+bool bench_sequences_find (const char *path, bool decoded, GPtrArray *sequences,
+    GPtrArray *skipped, GError **error);
 
 /* Gives every sequence in @sequences a unique name: the base name where it is
  * unique, otherwise as many trailing path components as make it unique. */
