@@ -1,4 +1,4 @@
-/* "x,y,w,h" in and out. */
+/* Boxes in and out, and their overlap (mcvtbox.h). */
 #include "mcvtbox.h"
 
 #include <math.h>
@@ -56,4 +56,30 @@ mcvt_box_append (GString *s, const GstMcvtBox *box)
   mcvt_box_append_number (s, b->width);
   g_string_append_c (s, ',');
   mcvt_box_append_number (s, b->height);
+}
+
+void
+mcvt_box_to_value (const GstMcvtBox *box, GValue *array)
+{
+  const gdouble coords[4] = { box->x, box->y, box->width, box->height };
+  GValue v = G_VALUE_INIT;
+
+  gst_value_array_init (array, 4);
+  g_value_init (&v, G_TYPE_DOUBLE);
+  for (int i = 0; i < 4; i++) {
+    g_value_set_double (&v, coords[i]);
+    gst_value_array_append_value (array, &v);
+  }
+  g_value_unset (&v);
+}
+
+gdouble
+mcvt_box_iou (const GstMcvtBox *a, const GstMcvtBox *b)
+{
+  gdouble iw = fmin (a->x + a->width, b->x + b->width) - fmax (a->x, b->x);
+  gdouble ih = fmin (a->y + a->height, b->y + b->height) - fmax (a->y, b->y);
+  gdouble inter = iw > 0 && ih > 0 ? iw * ih : 0;
+  gdouble uni = a->width * a->height + b->width * b->height - inter;
+
+  return uni > 0 ? inter / uni : 0;
 }

@@ -1,4 +1,5 @@
-/* Boxes as text: the "x,y,w,h" the elements read and write. */
+/* Boxes: the "x,y,w,h" text the elements read and write, the array the
+ * bus messages carry, and how much two boxes overlap. */
 #ifndef MCVT_BOX_H
 #define MCVT_BOX_H
 
@@ -18,6 +19,14 @@ void mcvt_box_append_number (GString *s, gdouble v);
 /* Appends "x,y,w,h" with mcvt_box_append_number(); @box NULL gives
  * "NaN,NaN,NaN,NaN" (a frame without a box). */
 void mcvt_box_append (GString *s, const GstMcvtBox *box);
+
+/* Initialises @array (an unset GValue) to a GstValueArray of the four
+ * doubles x, y, w, h: the "box" field of the elements' bus messages. */
+void mcvt_box_to_value (const GstMcvtBox *box, GValue *array);
+
+/* Intersection over union of @a and @b: 0 (apart, or a box without area)
+ * .. 1 (the same box). */
+gdouble mcvt_box_iou (const GstMcvtBox *a, const GstMcvtBox *b);
 
 G_END_DECLS
 

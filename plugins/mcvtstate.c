@@ -1,6 +1,8 @@
 /* Track state and confidence from an McvtResult. */
 #include "mcvtstate.h"
 
+#include "mcvtbox.h"
+
 #ifdef HAVE_GST_ANALYTICS
 #include "mcvtanalytics.h"
 #endif
@@ -92,24 +94,17 @@ mcvt_state_post (GstElement *element, GstMcvtState *posted, GstMcvtState state,
     guint track_id, guint64 frame, GstClockTime pts, gdouble confidence,
     const GstMcvtBox *box)
 {
-  GValue array = G_VALUE_INIT, v = G_VALUE_INIT;
-  const gdouble coords[4] = { box->x, box->y, box->width, box->height };
+  GValue array = G_VALUE_INIT;
   GstStructure *s;
 
   if (state == *posted)
     return;
   *posted = state;
-  gst_value_array_init (&array, 4);
-  g_value_init (&v, G_TYPE_DOUBLE);
-  for (int i = 0; i < 4; i++) {
-    g_value_set_double (&v, coords[i]);
-    gst_value_array_append_value (&array, &v);
-  }
+  mcvt_box_to_value (box, &array);
   s = gst_structure_new ("mcvt-state", "state", GST_TYPE_MCVT_STATE, state,
       "track-id", G_TYPE_UINT, track_id, "frame", G_TYPE_UINT64, frame,
       "pts", G_TYPE_UINT64, pts, "confidence", G_TYPE_DOUBLE, confidence, NULL);
   gst_structure_take_value (s, "box", &array);
-  g_value_unset (&v);
   gst_element_post_message (element, gst_message_new_element (GST_OBJECT (element), s));
 }
 
