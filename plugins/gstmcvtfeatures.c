@@ -13,9 +13,14 @@
  *
  * The track starts, or starts again, on the next frame exactly as with
  * mcvttrack: the init-box property, a region-of-interest meta of roi_type
- * init-roi-type, the "init" action signal, or a serialized custom downstream
- * event "mcvt-init" (double fields x, y, w, h, optionally a uint track-id).
- * A flush or a state change to READY drops the track.
+ * init-roi-type that init-roi-policy accepts, the "init" action signal, or a
+ * serialized custom downstream event "mcvt-init" (double fields x, y, w, h,
+ * optionally a uint track-id); and it stops on the "cancel" action signal
+ * or when init-box is set to NULL or "". This element posts "mcvt-init" on
+ * each frame a track starts on and "mcvt-cancel" on the one a cancel stops
+ * it on; mcvtupdate posts "mcvt-state". init-roi-policy judges a meta
+ * against the state mcvtupdate reported on the frame before and its box. A
+ * flush or a state change to READY drops the track.
  *
  * tau1, tau2, hidden-score, lost-check-interval and network-interval are
  * here because the tracker decides with them when to ask the verifier and
@@ -37,19 +42,22 @@
 GST_DEBUG_CATEGORY_STATIC (gst_mcvt_features_debug);
 #define GST_CAT_DEFAULT gst_mcvt_features_debug
 
-/* init-box, track-id, cues, colornames-location, init-roi-type: specs and
- * defaults shared with mcvttrack (mcvtprops.c); tau1, tau2, hidden-score,
+/* init-box, track-id, cues, colornames-location, init-roi-type,
+ * init-roi-policy, init-roi-iou: specs and defaults shared with mcvttrack
+ * (mcvtprops.c); tau1, tau2, hidden-score,
  * lost-check-interval and network-interval default to the library's values
  * (mcvt_params_init). */
 
 enum {
   PROP_0,
-  /* mcvtprops.h's five, in its order */
+  /* mcvtprops.h's seven, in its order */
   PROP_INIT_BOX,
   PROP_TRACK_ID,
   PROP_CUES,
   PROP_COLORNAMES_LOCATION,
   PROP_INIT_ROI_TYPE,
+  PROP_INIT_ROI_POLICY,
+  PROP_INIT_ROI_IOU,
   PROP_TAU1,
   PROP_TAU2,
   PROP_HIDDEN_SCORE,
@@ -59,6 +67,7 @@ enum {
 
 enum {
   SIGNAL_INIT,
+  SIGNAL_CANCEL,
   LAST_SIGNAL,
 };
 
@@ -75,6 +84,12 @@ gst_mcvt_features_init_action (GstMcvtFeatures *self, gdouble x, gdouble y, gdou
     gdouble h)
 {
   return mcvt_init_routes_signal (GST_OBJECT (self), &self->props.routes, x, y, w, h);
+}
+
+static void
+gst_mcvt_features_cancel_action (GstMcvtFeatures *self)
+{
+  mcvt_init_routes_cancel (GST_OBJECT (self), &self->props.routes);
 }
 
 /* Forgets the track; init-box, when set, starts it again on the next frame. */
@@ -118,16 +133,29 @@ start_track (GstMcvtFeatures *self, GstVideoFrame *frame, const McvtImage *image
 }
 
 /* Call with the context locked: what the frame is to the track, after
- * starting it or extracting its features. */
+ * starting it, stopping it (*@cancelled, with the track's last box in
+ * @last) or extracting its features. */
 static GstFlowReturn
 run_frame (GstMcvtFeatures *self, GstVideoFrame *frame, const McvtImage *image,
-    const McvtInitRequest *init, gboolean restart, McvtFrameKind *kind)
+    const McvtInitRequest *init, gboolean restart, McvtFrameKind *kind,
+    gboolean *cancelled, GstMcvtBox *last)
 {
   GstMcvtContext *ctx = self->ctx;
   McvtError error = { 0 };
 
   *kind = MCVT_FRAME_UNTRACKED;
-  if (restart) {
+  *cancelled = FALSE;
+  if (restart && init->cancel) {
+    if (self->tracking) {
+      GST_DEBUG_OBJECT (self, "track cancelled");
+      *last = (GstMcvtBox) { ctx->result.box.x, ctx->result.box.y, ctx->result.box.width,
+        ctx->result.box.height };
+      /* A new epoch: verdicts still coming for the old track are dropped. */
+      gst_mcvt_context_reset (ctx);
+      self->tracking = FALSE;
+      *cancelled = TRUE;
+    }
+  } else if (restart) {
     self->tracking = start_track (self, frame, image, init);
     if (self->tracking)
       *kind = MCVT_FRAME_INIT;
@@ -162,13 +190,28 @@ check_idle (GstMcvtFeatures *self)
   return FALSE;
 }
 
+/* The track as mcvtupdate left it on the last frame, for init-roi-policy. */
+static McvtInitTrack
+last_track (GstMcvtFeatures *self)
+{
+  const McvtBox *b = &self->ctx->result.box;
+  McvtInitTrack track;
+
+  g_mutex_lock (&self->ctx->lock);
+  track = (McvtInitTrack) { self->tracking ? self->ctx->reported
+        : GST_MCVT_STATE_NOT_INITIALISED, { b->x, b->y, b->width, b->height } };
+  g_mutex_unlock (&self->ctx->lock);
+  return track;
+}
+
 static gboolean
 take_request (GstMcvtFeatures *self, GstBuffer *buf, const McvtImage *image,
     McvtInitRequest *init)
 {
+  McvtInitTrack track = last_track (self);
   GstMcvtBox last;
 
-  if (mcvt_init_routes_take (GST_OBJECT (self), &self->props.routes, buf, init))
+  if (mcvt_init_routes_take (GST_OBJECT (self), &self->props.routes, buf, &track, init))
     return TRUE;
   if (!self->tracking || (image->width == self->track_width
           && image->height == self->track_height))
@@ -189,25 +232,27 @@ gst_mcvt_features_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *fra
   GstMcvtContext *ctx = self->ctx;
   GstBuffer *buf = frame->buffer;
   McvtInitRequest init;
-  McvtFrameKind kind;
+  McvtFrameKind kind = MCVT_FRAME_UNTRACKED;
   GstMcvtStageMeta *meta;
   McvtImage image;
   GstFlowReturn ret;
-  gboolean restart;
+  GstMcvtBox last;
+  gboolean restart, cancelled = FALSE;
+  guint track_id = 0;
 
   if (!mcvt_image_from_video_frame_or_error (GST_ELEMENT (self), &image, frame))
     return GST_FLOW_NOT_NEGOTIATED;
   restart = take_request (self, buf, &image, &init);
 
   g_mutex_lock (&ctx->lock);
-  ret = check_idle (self) ? run_frame (self, frame, &image, &init, restart, &kind)
-      : GST_FLOW_ERROR;
+  ret = check_idle (self) ? run_frame (self, frame, &image, &init, restart, &kind,
+      &cancelled, &last) : GST_FLOW_ERROR;
   if (ret == GST_FLOW_OK) {
     meta = gst_buffer_add_mcvt_stage_meta (buf, ctx);
     meta->epoch = ctx->epoch;
     meta->frame = self->frame;
     GST_OBJECT_LOCK (self);
-    meta->track_id = self->props.track_id;
+    meta->track_id = track_id = self->props.track_id;
     GST_OBJECT_UNLOCK (self);
     meta->kind = kind;
     meta->box = ctx->result.box;
@@ -219,6 +264,14 @@ gst_mcvt_features_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *fra
       gst_buffer_replace (&ctx->init_buffer, buf);
   }
   g_mutex_unlock (&ctx->lock);
+  /* Posted without the context's lock: a synchronous bus handler may call
+   * back into the stages. */
+  if (ret == GST_FLOW_OK && kind == MCVT_FRAME_INIT)
+    mcvt_init_post_started (GST_ELEMENT (self), &init, track_id, self->frame,
+        GST_BUFFER_PTS (buf));
+  else if (ret == GST_FLOW_OK && cancelled)
+    mcvt_init_post_cancelled (GST_ELEMENT (self), &init, track_id, self->frame,
+        GST_BUFFER_PTS (buf), &last);
   mcvt_init_request_clear (&init);
   if (ret != GST_FLOW_OK)
     return ret;
@@ -344,7 +397,7 @@ gst_mcvt_features_set_property (GObject *object, guint prop_id, const GValue *va
       self->network_interval = g_value_get_uint (value);
       break;
     default:
-      /* init-box, track-id, cues, colornames-location, init-roi-type */
+      /* init-box, track-id, cues, colornames-location, init-roi-* */
       if (!mcvt_track_props_set (&self->props, PROP_INIT_BOX, prop_id, value))
         G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
       break;
@@ -376,7 +429,7 @@ gst_mcvt_features_get_property (GObject *object, guint prop_id, GValue *value,
       g_value_set_uint (value, self->network_interval);
       break;
     default:
-      /* init-box, track-id, cues, colornames-location, init-roi-type */
+      /* init-box, track-id, cues, colornames-location, init-roi-* */
       if (!mcvt_track_props_get (&self->props, PROP_INIT_BOX, prop_id, value))
         G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
       break;
@@ -457,6 +510,17 @@ gst_mcvt_features_class_init (GstMcvtFeaturesClass *klass)
    */
   gst_mcvt_features_signals[SIGNAL_INIT] = mcvt_init_signal_new (G_TYPE_FROM_CLASS (klass),
       G_CALLBACK (gst_mcvt_features_init_action));
+  /**
+   * GstMcvtFeatures::cancel:
+   * @self: the element
+   *
+   * Stops the track on the next frame, which passes untracked through the
+   * stages, as do the following ones until a new box is given; posts
+   * "mcvt-cancel". init-box, if still set, starts it again after a flush
+   * or a restart.
+   */
+  gst_mcvt_features_signals[SIGNAL_CANCEL] = mcvt_init_cancel_signal_new (G_TYPE_FROM_CLASS
+      (klass), G_CALLBACK (gst_mcvt_features_cancel_action));
 
   gst_element_class_set_static_metadata (element_class, "MCVT features stage",
       "Filter/Analyzer/Video",
@@ -474,6 +538,8 @@ gst_mcvt_features_class_init (GstMcvtFeaturesClass *klass)
   trans_class->sink_event = GST_DEBUG_FUNCPTR (gst_mcvt_features_sink_event);
   filter_class->transform_frame_ip = GST_DEBUG_FUNCPTR (gst_mcvt_features_transform_frame_ip);
 
+  gst_type_mark_as_plugin_api (GST_TYPE_MCVT_INIT_ROI_POLICY, 0);
+  gst_type_mark_as_plugin_api (GST_TYPE_MCVT_INIT_SOURCE, 0);
   GST_DEBUG_CATEGORY_INIT (gst_mcvt_features_debug, "mcvtfeatures", 0,
       "MCVT features stage");
 }

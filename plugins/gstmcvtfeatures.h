@@ -16,7 +16,7 @@ struct _GstMcvtFeatures {
   GstVideoFilter parent;
 
   /* Properties and the pending init: under the object lock. */
-  McvtTrackProps props;         /* init-box, track-id, cues, colornames-location, init-roi-type */
+  McvtTrackProps props;         /* init-box, track-id, cues, colornames-location, init-roi-* */
   gdouble tau1, tau2, hidden_score;
   guint lost_check_interval;
   guint network_interval;

@@ -16,15 +16,26 @@
  * state is).
  *
  * The track starts, or starts again, on the next frame after any of: the
- * init-box property is set; a region-of-interest meta of roi_type
- * init-roi-type arrives on a buffer; the "init" action signal; a serialized
- * custom downstream event "mcvt-init" with double fields x, y, w, h (and
- * optionally a uint track-id naming the track it is for). A flush or a
- * state change to READY drops the track; init-box, when set, then starts it
- * again on the next frame.
+ * init-box property is set; the "init" action signal; a serialized custom
+ * downstream event "mcvt-init" with double fields x, y, w, h (and
+ * optionally a uint track-id naming the track it is for), sent into the
+ * element's sink pad or with gst_element_send_event() on the element (one
+ * sent to a pipeline reaches it only through sources that push, not
+ * through filesrc ! decodebin, docs/plugins.md); a region-of-interest meta
+ * of roi_type init-roi-type arrives on a buffer and init-roi-policy accepts
+ * it: by default (on-disagreement) when there is no track, when the last
+ * frame was doubtful or lost, or when the meta's intersection over union
+ * with the track's box is below init-roi-iou. The "cancel" action signal,
+ * or setting init-box to NULL or "" while tracking, stops the track on the
+ * next frame: the frames pass untracked, without metas, as before any init.
+ * A flush or a state change to READY drops the track; init-box, when set,
+ * then starts it again on the next frame.
  *
- * An element message "mcvt-state" (state, track-id, frame, pts, confidence,
- * box) is posted when the state changes, not on every frame.
+ * Element messages: "mcvt-state" (state, track-id, frame, pts, confidence,
+ * box) when the state changes, not on every frame; "mcvt-init" (track-id,
+ * frame, pts, box, source: property, signal, event, roi-meta or resize)
+ * on every frame a track (re)starts on; "mcvt-cancel" (the same fields, box
+ * the track's last) on the frame a cancel stops it.
  *
  * With response-map, every frame tracked after the first of a track also
  * carries a #GstMcvtResponseMeta: the fused response map, centred and at
@@ -50,19 +61,22 @@
 GST_DEBUG_CATEGORY_STATIC (gst_mcvt_track_debug);
 #define GST_CAT_DEFAULT gst_mcvt_track_debug
 
-/* init-box, track-id, cues, colornames-location, init-roi-type: their specs
- * and defaults are shared with mcvtfeatures (mcvtprops.c). */
+/* init-box, track-id, cues, colornames-location, init-roi-type,
+ * init-roi-policy, init-roi-iou: their specs and defaults are shared with
+ * mcvtfeatures (mcvtprops.c). */
 #define DEFAULT_PROP_LOST_AFTER 10
 #define DEFAULT_PROP_RESPONSE_MAP MCVT_RESPONSE_MAP_DEFAULT
 
 enum {
   PROP_0,
-  /* mcvtprops.h's five, in its order */
+  /* mcvtprops.h's seven, in its order */
   PROP_INIT_BOX,
   PROP_TRACK_ID,
   PROP_CUES,
   PROP_COLORNAMES_LOCATION,
   PROP_INIT_ROI_TYPE,
+  PROP_INIT_ROI_POLICY,
+  PROP_INIT_ROI_IOU,
   PROP_LOST_AFTER,
   PROP_LOST_ROI,
   PROP_GATE_G1,
@@ -73,6 +87,7 @@ enum {
 
 enum {
   SIGNAL_INIT,
+  SIGNAL_CANCEL,
   LAST_SIGNAL,
 };
 
@@ -91,6 +106,13 @@ gst_mcvt_track_init_action (GstMcvtTrack *self, gdouble x, gdouble y, gdouble w,
   return mcvt_init_routes_signal (GST_OBJECT (self), &self->props.routes, x, y, w, h);
 }
 
+/* The "cancel" action signal. */
+static void
+gst_mcvt_track_cancel_action (GstMcvtTrack *self)
+{
+  mcvt_init_routes_cancel (GST_OBJECT (self), &self->props.routes);
+}
+
 /* Forgets the track; init-box, when set, starts it again on the next frame. */
 static void
 reset_track (GstMcvtTrack *self)
@@ -106,7 +128,7 @@ reset_track (GstMcvtTrack *self)
 
 static GstFlowReturn
 start_track (GstMcvtTrack *self, GstBuffer *buf, const McvtImage *image,
-    McvtInitRequest *init, GstMcvtMeta *meta)
+    McvtInitRequest *init, guint track_id, GstMcvtMeta *meta)
 {
   McvtBox box = { init->box.x, init->box.y, init->box.width, init->box.height };
   McvtError error = { 0 };
@@ -126,7 +148,22 @@ start_track (GstMcvtTrack *self, GstBuffer *buf, const McvtImage *image,
   GST_DEBUG_OBJECT (self, "track starts on %s", init->text);
   self->tracking = TRUE;
   mcvt_state_fill_init (meta, &init->box, &self->state_run);
+  mcvt_init_post_started (GST_ELEMENT (self), init, track_id, self->frame,
+      GST_BUFFER_PTS (buf));
   return GST_FLOW_OK;
+}
+
+/* A cancel: the frame and the next ones pass untracked, as before any init. */
+static void
+cancel_track (GstMcvtTrack *self, GstBuffer *buf, const McvtInitRequest *cancel,
+    guint track_id)
+{
+  if (!self->tracking)
+    return;
+  GST_DEBUG_OBJECT (self, "track cancelled");
+  self->tracking = FALSE;
+  mcvt_init_post_cancelled (GST_ELEMENT (self), cancel, track_id, self->frame,
+      GST_BUFFER_PTS (buf), &self->last_box);
 }
 
 static GstFlowReturn
@@ -152,6 +189,7 @@ gst_mcvt_track_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame)
   GstMcvtTrack *self = GST_MCVT_TRACK (filter);
   GstBuffer *buf = frame->buffer;
   McvtInitRequest init;
+  McvtInitTrack track;
   GstMcvtMeta tmp;
   McvtImage image;
   GstFlowReturn ret = GST_FLOW_OK;
@@ -167,7 +205,14 @@ gst_mcvt_track_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame)
   response_map = self->response_map;
   GST_OBJECT_UNLOCK (self);
 
-  restart = mcvt_init_routes_take (GST_OBJECT (self), &self->props.routes, buf, &init);
+  /* The last frame's state is the one last posted. */
+  track = (McvtInitTrack) { self->posted_state, self->last_box };
+  restart = mcvt_init_routes_take (GST_OBJECT (self), &self->props.routes, buf, &track,
+      &init);
+  if (restart && init.cancel) {
+    cancel_track (self, buf, &init, track_id);
+    restart = FALSE;
+  }
   if (!restart && self->tracking && (image.width != self->track_width
           || image.height != self->track_height)) {
     mcvt_init_after_resize (GST_ELEMENT (self), &self->last_box, self->track_width,
@@ -179,7 +224,7 @@ gst_mcvt_track_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame)
    * a frame the track does not cover. */
   gst_mcvt_meta_clear (&tmp);
   if (restart)
-    ret = start_track (self, buf, &image, &init, &tmp);
+    ret = start_track (self, buf, &image, &init, track_id, &tmp);
   else if (self->tracking)
     ret = continue_track (self, &image, lost_after, &tmp);
   mcvt_init_request_clear (&init);
@@ -292,7 +337,7 @@ gst_mcvt_track_set_property (GObject *object, guint prop_id, const GValue *value
       self->response_map = g_value_get_boolean (value);
       break;
     default:
-      /* init-box, track-id, cues, colornames-location, init-roi-type */
+      /* init-box, track-id, cues, colornames-location, init-roi-* */
       if (!mcvt_track_props_set (&self->props, PROP_INIT_BOX, prop_id, value))
         G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
       break;
@@ -323,7 +368,7 @@ gst_mcvt_track_get_property (GObject *object, guint prop_id, GValue *value,
       g_value_set_boolean (value, self->response_map);
       break;
     default:
-      /* init-box, track-id, cues, colornames-location, init-roi-type */
+      /* init-box, track-id, cues, colornames-location, init-roi-* */
       if (!mcvt_track_props_get (&self->props, PROP_INIT_BOX, prop_id, value))
         G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
       break;
@@ -376,6 +421,16 @@ gst_mcvt_track_class_init (GstMcvtTrackClass *klass)
    */
   gst_mcvt_track_signals[SIGNAL_INIT] = mcvt_init_signal_new (G_TYPE_FROM_CLASS (klass),
       G_CALLBACK (gst_mcvt_track_init_action));
+  /**
+   * GstMcvtTrack::cancel:
+   * @self: the element
+   *
+   * Stops the track on the next frame, which passes untracked (no metas),
+   * as do the following ones until a new box is given; posts "mcvt-cancel".
+   * init-box, if still set, starts it again after a flush or a restart.
+   */
+  gst_mcvt_track_signals[SIGNAL_CANCEL] = mcvt_init_cancel_signal_new (G_TYPE_FROM_CLASS
+      (klass), G_CALLBACK (gst_mcvt_track_cancel_action));
 
   gst_element_class_set_static_metadata (element_class, "MCVT tracker",
       "Filter/Analyzer/Video",
@@ -395,6 +450,8 @@ gst_mcvt_track_class_init (GstMcvtTrackClass *klass)
 
   gst_type_mark_as_plugin_api (GST_TYPE_MCVT_CUES, 0);
   gst_type_mark_as_plugin_api (GST_TYPE_MCVT_STATE, 0);
+  gst_type_mark_as_plugin_api (GST_TYPE_MCVT_INIT_ROI_POLICY, 0);
+  gst_type_mark_as_plugin_api (GST_TYPE_MCVT_INIT_SOURCE, 0);
   GST_DEBUG_CATEGORY_INIT (gst_mcvt_track_debug, "mcvttrack", 0, "MCVT tracker");
 }
 

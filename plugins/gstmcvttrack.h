@@ -18,7 +18,7 @@ struct _GstMcvtTrack {
   GstVideoFilter parent;
 
   /* Properties and the pending init: under the object lock. */
-  McvtTrackProps props;         /* init-box, track-id, cues, colornames-location, init-roi-type */
+  McvtTrackProps props;         /* init-box, track-id, cues, colornames-location, init-roi-* */
   guint lost_after;
   gboolean lost_roi;
   gdouble gate[3];              /* ISLR gate thresholds g1, g2, g3 (dB) */

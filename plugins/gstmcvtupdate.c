@@ -244,6 +244,7 @@ update_frame (GstMcvtUpdate *self, GstMcvtContext *ctx, const GstMcvtStageMeta *
       return ret;
     mcvt_state_fill_tracked (out, &ctx->result, params, &self->state_run, lost_after);
   }
+  ctx->reported = out->state;
   ctx->stage = MCVT_STAGE_IDLE;
   return GST_FLOW_OK;
 }

@@ -83,6 +83,7 @@ gst_mcvt_context_reset (GstMcvtContext *ctx)
   drop_track_state (ctx);
   gst_clear_buffer (&ctx->init_buffer);
   ctx->stage = MCVT_STAGE_IDLE;
+  ctx->reported = GST_MCVT_STATE_NOT_INITIALISED;
   ctx->frame = 0;
 }
 

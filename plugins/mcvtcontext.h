@@ -14,6 +14,7 @@
 #include <gst/base/gstbasetransform.h>
 #include <gst/video/video.h>
 
+#include "gstmcvtmeta.h"
 #include "mcvt.h"
 
 G_BEGIN_DECLS
@@ -65,6 +66,8 @@ typedef struct {
   guint64 frame;
   McvtStage stage;
   McvtResult result;
+  GstMcvtState reported;    /* what mcvtupdate reported on the last finished frame, for
+                             * mcvtfeatures' init-roi-policy (with result.box) */
 
   /* The frame the current track started on, for the verifier's target. */
   GstBuffer *init_buffer;
@@ -97,7 +100,7 @@ void gst_mcvt_context_unref (GstMcvtContext *ctx);
 void gst_mcvt_context_start_track (GstMcvtContext *ctx, const GstVideoInfo *info,
     const McvtBox *box);
 
-/* Call with the lock held. Back to no track (flush, restart). */
+/* Call with the lock held. Back to no track (flush, restart, cancel). */
 void gst_mcvt_context_reset (GstMcvtContext *ctx);
 
 /* Call with the lock held. Keeps @result of @frame for a late verdict. */

@@ -8,7 +8,8 @@ param_init_box (void)
 {
   return g_param_spec_string ("init-box", "Initial box",
       "\"x,y,w,h\" in frame pixels: the track starts (again) on it on the next "
-      "frame, and after each flush or restart; NULL: no box from this property",
+      "frame, and after each flush or restart; set to NULL or \"\" while tracking, it "
+      "stops the track on the next frame as the cancel signal does",
       NULL, G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING);
 }
 
@@ -24,8 +25,9 @@ static GParamSpec *
 param_init_roi_type (void)
 {
   return g_param_spec_string ("init-roi-type", "Initialising ROI type",
-      "When set, the first region-of-interest meta of this roi_type on a buffer "
-      "starts the track (again) on its box, on that buffer; NULL: ignore them",
+      "When set, a region-of-interest meta of this roi_type on a buffer starts "
+      "the track (again) on its box, on that buffer, when init-roi-policy says so; "
+      "NULL: ignore them",
       NULL, G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING);
 }
 
@@ -58,12 +60,17 @@ mcvt_track_props_install (GObjectClass *klass, guint first_id)
       param_colornames_location ());
   g_object_class_install_property (klass, first_id + MCVT_TRACK_PROPS_INIT_ROI_TYPE,
       param_init_roi_type ());
+  g_object_class_install_property (klass, first_id + MCVT_TRACK_PROPS_INIT_ROI_POLICY,
+      mcvt_init_param_roi_policy ());
+  g_object_class_install_property (klass, first_id + MCVT_TRACK_PROPS_INIT_ROI_IOU,
+      mcvt_init_param_roi_iou ());
 }
 
 void
 mcvt_track_props_init (McvtTrackProps *props)
 {
   memset (props, 0, sizeof *props);
+  mcvt_init_routes_init (&props->routes);
   props->cues = GST_MCVT_CUES_ALL;
 }
 
@@ -87,6 +94,12 @@ mcvt_track_props_set (McvtTrackProps *props, guint first_id, guint prop_id,
       return TRUE;
     case MCVT_TRACK_PROPS_INIT_ROI_TYPE:
       mcvt_init_routes_set_roi_type (&props->routes, g_value_get_string (value));
+      return TRUE;
+    case MCVT_TRACK_PROPS_INIT_ROI_POLICY:
+      props->routes.init_roi_policy = g_value_get_enum (value);
+      return TRUE;
+    case MCVT_TRACK_PROPS_INIT_ROI_IOU:
+      props->routes.init_roi_iou = g_value_get_double (value);
       return TRUE;
     default:
       return FALSE;
@@ -112,6 +125,12 @@ mcvt_track_props_get (const McvtTrackProps *props, guint first_id, guint prop_id
       return TRUE;
     case MCVT_TRACK_PROPS_INIT_ROI_TYPE:
       g_value_set_string (value, props->routes.init_roi_type);
+      return TRUE;
+    case MCVT_TRACK_PROPS_INIT_ROI_POLICY:
+      g_value_set_enum (value, props->routes.init_roi_policy);
+      return TRUE;
+    case MCVT_TRACK_PROPS_INIT_ROI_IOU:
+      g_value_set_double (value, props->routes.init_roi_iou);
       return TRUE;
     default:
       return FALSE;

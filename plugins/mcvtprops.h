@@ -1,5 +1,5 @@
 /* The properties mcvttrack and mcvtfeatures share: how a track starts
- * (init-box, init-roi-type), its id, and what its filters are made of (cues,
+ * (init-box, init-roi-type, init-roi-policy, init-roi-iou), its id, and what its filters are made of (cues,
  * colornames-location). One table of specs, one setter and one getter. */
 #ifndef MCVT_PROPS_H
 #define MCVT_PROPS_H
@@ -12,26 +12,29 @@ G_BEGIN_DECLS
 
 /* Under the element's object lock. */
 typedef struct {
-  McvtInitRoutes routes;       /* init-box, init-roi-type, the pending init */
+  McvtInitRoutes routes;       /* init-box, init-roi-*, the pending request */
   guint track_id;
   GstMcvtCues cues;
   gchar *colornames_location;
 } McvtTrackProps;
 
 /* The properties, in this order from @first_id on: init-box, track-id,
- * cues, colornames-location, init-roi-type. */
+ * cues, colornames-location, init-roi-type, init-roi-policy, init-roi-iou. */
 enum {
   MCVT_TRACK_PROPS_INIT_BOX,
   MCVT_TRACK_PROPS_TRACK_ID,
   MCVT_TRACK_PROPS_CUES,
   MCVT_TRACK_PROPS_COLORNAMES_LOCATION,
   MCVT_TRACK_PROPS_INIT_ROI_TYPE,
+  MCVT_TRACK_PROPS_INIT_ROI_POLICY,
+  MCVT_TRACK_PROPS_INIT_ROI_IOU,
   MCVT_TRACK_PROPS_N,
 };
 
 void mcvt_track_props_install (GObjectClass *klass, guint first_id);
 
-/* The defaults: no init box, track id 0, all cues, the library's table. */
+/* The defaults: no init box, track id 0, all cues, the library's table, no
+ * ROI type (on-disagreement at IoU 0.5 once one is set). */
 void mcvt_track_props_init (McvtTrackProps *props);
 
 /* Sets or gets property @prop_id (installed from @first_id); FALSE when it
