@@ -20,13 +20,18 @@
  *
  * The children's main properties are the bin's own, under the same names:
  * mcvtfeatures' init-box, track-id, cues, colornames-location,
- * init-roi-type, tau1, tau2, hidden-score, lost-check-interval,
- * network-interval; mcvtfusion's
+ * init-roi-type, init-roi-policy, init-roi-iou, tau1, tau2, hidden-score,
+ * lost-check-interval, network-interval; mcvtfusion's
  * response-map; mcvtgate's gate-g1, gate-g2, gate-g3;
  * mcvtverify's backbone-location, head-location, dnn-threads and
  * verifications; mcvtupdate's mode, verdict-timeout, lost-after, lost-roi,
- * active-mode, waits, verdicts and late-corrections. The "init" action
- * signal and the "mcvt-init" event reach mcvtfeatures.
+ * active-mode, waits, verdicts and late-corrections. The "init" and
+ * "cancel" action signals and the "mcvt-init" event reach mcvtfeatures.
+ *
+ * The track's element messages, "mcvt-state" (posted by mcvtupdate),
+ * "mcvt-init" and "mcvt-cancel" (posted by mcvtfeatures), leave the bin as
+ * its own: their source (GST_MESSAGE_SRC) is the bin, not the child. Other
+ * messages of the children (warnings, errors) keep the child as source.
  *
  * ## Example launch line
  * |[
@@ -55,6 +60,8 @@ static const Proxy proxies[] = {
   {"cues", GST_MCVT_BIN_FEATURES},
   {"colornames-location", GST_MCVT_BIN_FEATURES},
   {"init-roi-type", GST_MCVT_BIN_FEATURES},
+  {"init-roi-policy", GST_MCVT_BIN_FEATURES},
+  {"init-roi-iou", GST_MCVT_BIN_FEATURES},
   {"tau1", GST_MCVT_BIN_FEATURES},
   {"tau2", GST_MCVT_BIN_FEATURES},
   {"hidden-score", GST_MCVT_BIN_FEATURES},
@@ -84,8 +91,12 @@ static const gchar *const child_factories[GST_MCVT_BIN_N_PROXIED] = {
 
 enum {
   SIGNAL_INIT,
+  SIGNAL_CANCEL,
   LAST_SIGNAL,
 };
+
+/* The children's messages the bin posts as its own. */
+static const gchar *const track_messages[] = { "mcvt-state", "mcvt-init", "mcvt-cancel" };
 
 static guint gst_mcvt_bin_signals[LAST_SIGNAL];
 
@@ -206,6 +217,44 @@ gst_mcvt_bin_init_action (GstMcvtBin *self, gdouble x, gdouble y, gdouble w, gdo
   return ok;
 }
 
+static void
+gst_mcvt_bin_cancel_action (GstMcvtBin *self)
+{
+  g_signal_emit_by_name (self->proxied[GST_MCVT_BIN_FEATURES], "cancel");
+}
+
+/* ------------------------------------------------------------ messages */
+
+static gboolean
+is_track_message (GstMessage *message)
+{
+  const GstStructure *s;
+
+  if (GST_MESSAGE_TYPE (message) != GST_MESSAGE_ELEMENT
+      || !(s = gst_message_get_structure (message)))
+    return FALSE;
+  for (guint i = 0; i < G_N_ELEMENTS (track_messages); i++)
+    if (gst_structure_has_name (s, track_messages[i]))
+      return TRUE;
+  return FALSE;
+}
+
+/* A child's track message goes on as the bin's: the same structure and
+ * seqnum, the bin as its source. */
+static void
+gst_mcvt_bin_handle_message (GstBin *bin, GstMessage *message)
+{
+  if (GST_MESSAGE_SRC (message) != GST_OBJECT (bin) && is_track_message (message)) {
+    GstMessage *own = gst_message_new_element (GST_OBJECT (bin),
+        gst_structure_copy (gst_message_get_structure (message)));
+
+    gst_message_set_seqnum (own, gst_message_get_seqnum (message));
+    gst_message_unref (message);
+    message = own;
+  }
+  GST_BIN_CLASS (gst_mcvt_bin_parent_class)->handle_message (bin, message);
+}
+
 /* The verifier's fakesink plays from the bin's READY -> PAUSED on, before
  * any frame flows, and stops with the bin (see the section comment). */
 static GstStateChangeReturn
@@ -232,10 +281,12 @@ gst_mcvt_bin_class_init (GstMcvtBinClass *klass)
 {
   GObjectClass *gobject_class = G_OBJECT_CLASS (klass);
   GstElementClass *element_class = GST_ELEMENT_CLASS (klass);
+  GstBinClass *bin_class = GST_BIN_CLASS (klass);
 
   gobject_class->set_property = gst_mcvt_bin_set_property;
   gobject_class->get_property = gst_mcvt_bin_get_property;
   element_class->change_state = gst_mcvt_bin_change_state;
+  bin_class->handle_message = gst_mcvt_bin_handle_message;
   install_proxies (gobject_class);
 
   /**
@@ -247,6 +298,15 @@ gst_mcvt_bin_class_init (GstMcvtBinClass *klass)
    */
   gst_mcvt_bin_signals[SIGNAL_INIT] = mcvt_init_signal_new (G_TYPE_FROM_CLASS (klass),
       G_CALLBACK (gst_mcvt_bin_init_action));
+  /**
+   * GstMcvtBin::cancel:
+   * @self: the element
+   *
+   * mcvtfeatures' "cancel": stops the track on the next frame; the bin
+   * posts "mcvt-cancel".
+   */
+  gst_mcvt_bin_signals[SIGNAL_CANCEL] = mcvt_init_cancel_signal_new (G_TYPE_FROM_CLASS
+      (klass), G_CALLBACK (gst_mcvt_bin_cancel_action));
 
   gst_element_class_set_static_metadata (element_class, "MCVT stage by stage",
       "Filter/Analyzer/Video",
