@@ -97,7 +97,8 @@ GST_START_TEST (test_caps_six_formats)
 GST_END_TEST;
 
 /* Every tracked frame: GstMcvtMeta and its ROI mirror, near the ground
- * truth, one state message per state change. */
+ * truth, one mcvt-init message on the frame the track starts on and one
+ * state message per state change. */
 GST_START_TEST (test_metas_on_real_sequence)
 {
   GstCaps *caps;
@@ -107,7 +108,8 @@ GST_START_TEST (test_metas_on_real_sequence)
   GstBus *bus = tp_watch (h->element);
   GstMcvtState states[N_FRAMES];
   guint changes = 0;
-  GstMessage *msg;
+  GPtrArray *messages;
+  gdouble b0[4];
 
   for (guint i = 0; i < N_FRAMES; i++) {
     GstBuffer *out = push_pull (h, frames->pdata[i]);
@@ -140,20 +142,18 @@ GST_START_TEST (test_metas_on_real_sequence)
     gst_buffer_unref (out);
   }
 
-  /* The messages: exactly one per change, carrying that frame's state. */
-  for (guint n = 0; n <= changes; n++) {
-    const GstStructure *s;
+  /* The messages: the start's mcvt-init first, then exactly one
+   * mcvt-state per change, carrying that frame's state. */
+  messages = tp_pop_element_messages (bus);
+  fail_unless_equals_int (messages->len, 1 + changes);
+  tp_check_control_message (messages->pdata[0], GST_OBJECT (tracker_of (h)), 7, 0, "property",
+      b0);
+  for (guint n = 0; n < changes; n++) {
+    const GstStructure *s = gst_message_get_structure (messages->pdata[1 + n]);
     GstMcvtState state;
     guint64 frame;
     guint id;
 
-    msg = tp_pop (bus, GST_MESSAGE_ELEMENT);
-    if (n == changes) {
-      fail_unless (msg == NULL, "more state messages than state changes");
-      break;
-    }
-    fail_unless (msg != NULL, "state message %u of %u missing", n, changes);
-    s = gst_message_get_structure (msg);
     fail_unless (gst_structure_has_name (s, "mcvt-state"));
     fail_unless (gst_structure_get_enum (s, "state", GST_TYPE_MCVT_STATE, (gint *) & state));
     fail_unless (gst_structure_get_uint64 (s, "frame", &frame));
@@ -163,8 +163,8 @@ GST_START_TEST (test_metas_on_real_sequence)
     fail_unless (frame == 0 || states[frame - 1] != state);
     fail_unless (gst_structure_has_field (s, "pts") && gst_structure_has_field (s, "box")
         && gst_structure_has_field (s, "confidence"));
-    gst_message_unref (msg);
   }
+  g_ptr_array_unref (messages);
 
   gst_object_unref (bus);
   gst_harness_teardown (h);
@@ -441,6 +441,288 @@ GST_START_TEST (test_event_for_other_track)
   out = push_pull (h, frames->pdata[1]);
   fail_if (gst_buffer_get_mcvt_meta (out)->initialised);
   gst_buffer_unref (out);
+  gst_harness_teardown (h);
+  g_free (props);
+  g_free (init);
+  gst_caps_unref (caps);
+  g_ptr_array_unref (frames);
+}
+GST_END_TEST;
+
+/* ------------------------------------------------------------- cancel */
+
+typedef enum { CANCEL_SIGNAL, CANCEL_NULL, CANCEL_EMPTY } CancelRoute;
+
+static gboolean
+same_box (const gdouble a[4], const gdouble b[4])
+{
+  return a[0] == b[0] && a[1] == b[1] && a[2] == b[2] && a[3] == b[3];
+}
+
+/* Tracks the boat on frames 0..2, cancels by @route before frame 3 (and
+ * once more, with no track, before frame 4), starts again by the signal
+ * before frame 6: frames 3..5 leave without metas, one mcvt-cancel on
+ * frame 3 with the last box, an mcvt-state not-initialised there, and one
+ * mcvt-init per start. */
+static void
+check_cancel (CancelRoute route)
+{
+  GstCaps *caps;
+  GPtrArray *frames = tp_decode (TP_SEQUENCE, 8, NULL, 0, 0, &caps);
+  gchar *init = gt_text (1), *props = g_strdup_printf ("init-box=%s track-id=3", init);
+  GstHarness *h = harness (props, caps);
+  GstBus *bus = tp_watch (h->element);
+  GstElement *t = tracker_of (h);
+  GPtrArray *messages, *inits, *cancels, *states;
+  gdouble last[4] = { 0 }, b[4], gt[4];
+  gboolean ok = FALSE, not_initialised_on_3 = FALSE;
+  gchar *box_now = NULL;
+
+  for (guint i = 0; i < frames->len; i++) {
+    GstBuffer *out;
+    GstMcvtMeta *m;
+
+    if (i == 3) {
+      if (route == CANCEL_SIGNAL)
+        g_signal_emit_by_name (t, "cancel");
+      else
+        g_object_set (t, "init-box", route == CANCEL_NULL ? NULL : "", NULL);
+    }
+    if (i == 4)
+      g_signal_emit_by_name (t, "cancel");
+    if (i == 6) {
+      g_signal_emit_by_name (t, "init", new_box[0], new_box[1], new_box[2], new_box[3], &ok);
+      fail_unless (ok);
+    }
+    out = push_pull (h, frames->pdata[i]);
+    m = gst_buffer_get_mcvt_meta (out);
+    if (i >= 3 && i < 6) {
+      fail_unless (m == NULL && gst_buffer_get_video_region_of_interest_meta (out) == NULL,
+          "frame %u tracked after the cancel", i);
+    } else {
+      fail_unless (m != NULL && gst_buffer_get_video_region_of_interest_meta (out) != NULL,
+          "frame %u not tracked", i);
+      fail_unless_equals_int (m->initialised, i == 0 || i == 6);
+      if (i == 2)
+        box_of (m, last);
+    }
+    gst_buffer_unref (out);
+  }
+
+  messages = tp_pop_element_messages (bus);
+  inits = tp_named (messages, "mcvt-init");
+  cancels = tp_named (messages, "mcvt-cancel");
+  states = tp_named (messages, "mcvt-state");
+  fail_unless_equals_int (inits->len, 2);
+  tp_check_control_message (inits->pdata[0], GST_OBJECT (t), 3, 0, "property", b);
+  tp_groundtruth (TP_SEQUENCE, 1, gt);
+  fail_unless (same_box (b, gt), "mcvt-init on frame 0: not the init box");
+  tp_check_control_message (inits->pdata[1], GST_OBJECT (t), 3, 6, "signal", b);
+  fail_unless (same_box (b, new_box), "mcvt-init on frame 6: not the signal's box");
+  fail_unless_equals_int (cancels->len, 1);
+  tp_check_control_message (cancels->pdata[0], GST_OBJECT (t), 3, 3,
+      route == CANCEL_SIGNAL ? "signal" : "property", b);
+  fail_unless (same_box (b, last), "mcvt-cancel: not the last box");
+  for (guint i = 0; i < states->len; i++) {
+    const GstStructure *st = gst_message_get_structure (states->pdata[i]);
+    gint state;
+    guint64 frame;
+
+    fail_unless (gst_structure_get_enum (st, "state", GST_TYPE_MCVT_STATE, &state)
+        && gst_structure_get_uint64 (st, "frame", &frame));
+    not_initialised_on_3 |= state == GST_MCVT_STATE_NOT_INITIALISED && frame == 3;
+  }
+  fail_unless (not_initialised_on_3, "no mcvt-state not-initialised on frame 3");
+  g_object_get (t, "init-box", &box_now, NULL);
+  /* The signal leaves init-box as it was; the property now holds no box. */
+  fail_unless_equals_string (box_now, route == CANCEL_SIGNAL ? init : NULL);
+
+  g_free (box_now);
+  g_ptr_array_unref (states);
+  g_ptr_array_unref (cancels);
+  g_ptr_array_unref (inits);
+  g_ptr_array_unref (messages);
+  gst_object_unref (bus);
+  gst_harness_teardown (h);
+  g_free (props);
+  g_free (init);
+  gst_caps_unref (caps);
+  g_ptr_array_unref (frames);
+}
+
+GST_START_TEST (test_cancel_signal)
+{
+  check_cancel (CANCEL_SIGNAL);
+}
+GST_END_TEST;
+
+GST_START_TEST (test_cancel_init_box_null)
+{
+  check_cancel (CANCEL_NULL);
+}
+GST_END_TEST;
+
+GST_START_TEST (test_cancel_init_box_empty)
+{
+  check_cancel (CANCEL_EMPTY);
+}
+GST_END_TEST;
+
+/* ------------------------------------------------- init-roi-policy */
+
+#define POLICY_FRAMES 12
+#define POLICY_MOVE 6
+
+/* A detector that sees the boat (its ground truth) on every frame but
+ * frame 6, where it reports a box on open water (new_box) instead. */
+static void
+detections (gdouble boxes[POLICY_FRAMES][4])
+{
+  for (guint i = 0; i < POLICY_FRAMES; i++) {
+    if (i == POLICY_MOVE)
+      memcpy (boxes[i], new_box, sizeof new_box);
+    else
+      tp_groundtruth (TP_SEQUENCE, i + 1, boxes[i]);
+  }
+}
+
+/* identity with the detector's probe ! mcvttrack init-roi-type=detector
+ * @props: the frames the track (re)started on, as "0 6 " (checked against
+ * the mcvt-init messages, each from roi-meta on the detection); in
+ * @doubtful the frames reported doubtful or lost, as "3 4 ". */
+static gchar *
+policy_inits (const gchar *props, gchar **doubtful)
+{
+  static gdouble boxes[POLICY_FRAMES][4];
+  GstCaps *caps;
+  GPtrArray *frames = tp_decode (TP_SEQUENCE, POLICY_FRAMES, NULL, 0, 0, &caps);
+  gchar *desc = g_strdup_printf ("identity name=det ! mcvttrack name=t track-id=2 "
+      "init-roi-type=detector %s", props);
+  GstHarness *h = gst_harness_new_parse (desc);
+  GstBus *bus = tp_watch (h->element);
+  GString *inits = g_string_new (NULL), *bad = g_string_new (NULL);
+  GPtrArray *messages, *posted;
+  GstElement *det = gst_bin_get_by_name (GST_BIN (h->element), "det");
+
+  detections (boxes);
+  tp_attach_detector (det, "detector", (const gdouble (*)[4]) boxes, POLICY_FRAMES);
+  gst_harness_set_src_caps (h, gst_caps_ref (caps));
+  for (guint i = 0; i < POLICY_FRAMES; i++) {
+    GstBuffer *out = push_pull (h, frames->pdata[i]);
+    GstMcvtMeta *m = gst_buffer_get_mcvt_meta (out);
+    gdouble b[4];
+
+    fail_unless (m != NULL, "frame %u untracked", i);
+    if (m->initialised) {
+      box_of (m, b);
+      fail_unless (same_box (b, boxes[i]), "frame %u starts off the detection", i);
+      g_string_append_printf (inits, "%u ", i);
+    }
+    if (m->state == GST_MCVT_STATE_DOUBTFUL || m->state == GST_MCVT_STATE_LOST)
+      g_string_append_printf (bad, "%u ", i);
+    gst_buffer_unref (out);
+  }
+  messages = tp_pop_element_messages (bus);
+  posted = tp_named (messages, "mcvt-init");
+  {
+    GString *frames_posted = g_string_new (NULL);
+    for (guint i = 0; i < posted->len; i++) {
+      const GstStructure *st = gst_message_get_structure (posted->pdata[i]);
+      guint64 frame;
+      gdouble b[4];
+
+      fail_unless (gst_structure_get_uint64 (st, "frame", &frame) && frame < POLICY_FRAMES);
+      tp_check_control_message (posted->pdata[i], GST_OBJECT (tracker_of (h)), 2, frame,
+          "roi-meta", b);
+      fail_unless (same_box (b, boxes[frame]), "mcvt-init on frame %" G_GUINT64_FORMAT
+          ": not the detection's box", frame);
+      g_string_append_printf (frames_posted, "%" G_GUINT64_FORMAT " ", frame);
+    }
+    fail_unless_equals_string (frames_posted->str, inits->str);
+    g_string_free (frames_posted, TRUE);
+  }
+  GST_INFO ("%s: started on frames %s; doubtful or lost: %s", props, inits->str, bad->str);
+
+  g_ptr_array_unref (posted);
+  g_ptr_array_unref (messages);
+  gst_object_unref (det);
+  gst_object_unref (bus);
+  gst_harness_teardown (h);
+  g_free (desc);
+  gst_caps_unref (caps);
+  g_ptr_array_unref (frames);
+  *doubtful = g_string_free (bad, FALSE);
+  return g_string_free (inits, FALSE);
+}
+
+/* always (the old behaviour): every frame's detection starts the track. */
+GST_START_TEST (test_roi_policy_always)
+{
+  gchar *doubtful, *inits = policy_inits ("init-roi-policy=always", &doubtful);
+
+  fail_unless_equals_string (inits, "0 1 2 3 4 5 6 7 8 9 10 11 ");
+  g_free (doubtful);
+  g_free (inits);
+}
+GST_END_TEST;
+
+/* when-lost: the first detection starts the track, and no other does, not
+ * even the one away from the boat: the track is never doubtful here. */
+GST_START_TEST (test_roi_policy_when_lost)
+{
+  gchar *doubtful, *inits = policy_inits ("init-roi-policy=when-lost", &doubtful);
+
+  fail_unless_equals_string (doubtful, "");
+  fail_unless_equals_string (inits, "0 ");
+  g_free (doubtful);
+  g_free (inits);
+}
+GST_END_TEST;
+
+/* on-disagreement, the default: the detections that agree with the track
+ * (IoU >= 0.5) leave it alone; the one away from the boat on frame 6
+ * restarts it there, and the boat's on frame 7 disagrees with that track
+ * and brings it back. */
+GST_START_TEST (test_roi_policy_on_disagreement)
+{
+  gchar *doubtful, *inits = policy_inits ("", &doubtful);
+
+  fail_unless_equals_string (doubtful, "");
+  fail_unless_equals_string (inits, "0 6 7 ");
+  g_free (doubtful);
+  g_free (inits);
+  /* init-roi-iou=0: no detection disagrees, as with when-lost. */
+  inits = policy_inits ("init-roi-policy=on-disagreement init-roi-iou=0", &doubtful);
+  fail_unless_equals_string (inits, "0 ");
+  g_free (doubtful);
+  g_free (inits);
+}
+GST_END_TEST;
+
+/* Two detections of the type: on-disagreement judges (and would take) the
+ * one that overlaps the track, so a second object listed first does not
+ * steal it. */
+GST_START_TEST (test_roi_policy_picks_the_overlapping_detection)
+{
+  GstCaps *caps;
+  GPtrArray *frames = tp_decode (TP_SEQUENCE, 4, NULL, 0, 0, &caps);
+  gchar *init = gt_text (1), *props = g_strdup_printf ("init-box=%s init-roi-type=detector",
+      init);
+  GstHarness *h = harness (props, caps);
+
+  for (guint i = 0; i < frames->len; i++) {
+    GstBuffer *in = gst_buffer_copy (frames->pdata[i]), *out;
+    gdouble gt[4];
+
+    tp_groundtruth (TP_SEQUENCE, i + 1, gt);
+    gst_buffer_add_video_region_of_interest_meta (in, "detector", new_box[0], new_box[1],
+        new_box[2], new_box[3]);
+    gst_buffer_add_video_region_of_interest_meta (in, "detector", gt[0], gt[1], gt[2], gt[3]);
+    fail_unless_equals_int (gst_harness_push (h, in), GST_FLOW_OK);
+    out = gst_harness_pull (h);
+    fail_unless_equals_int (gst_buffer_get_mcvt_meta (out)->initialised, i == 0);
+    gst_buffer_unref (out);
+  }
   gst_harness_teardown (h);
   g_free (props);
   g_free (init);
@@ -842,6 +1124,13 @@ mcvttrack_suite (void)
   tcase_add_test (tc, test_reinit_event);
   tcase_add_test (tc, test_reinit_signal);
   tcase_add_test (tc, test_event_for_other_track);
+  tcase_add_test (tc, test_cancel_signal);
+  tcase_add_test (tc, test_cancel_init_box_null);
+  tcase_add_test (tc, test_cancel_init_box_empty);
+  tcase_add_test (tc, test_roi_policy_always);
+  tcase_add_test (tc, test_roi_policy_when_lost);
+  tcase_add_test (tc, test_roi_policy_on_disagreement);
+  tcase_add_test (tc, test_roi_policy_picks_the_overlapping_detection);
   tcase_add_test (tc, test_flush_resets);
   tcase_add_test (tc, test_resolution_change);
   tcase_add_test (tc, test_missing_colornames);

@@ -140,6 +140,98 @@ tp_pop (GstBus *bus, GstMessageType type)
   return gst_bus_pop_filtered (bus, type);
 }
 
+GPtrArray *
+tp_pop_element_messages (GstBus *bus)
+{
+  GPtrArray *messages = g_ptr_array_new_with_free_func ((GDestroyNotify) gst_message_unref);
+  GstMessage *msg;
+
+  while ((msg = gst_bus_pop_filtered (bus, GST_MESSAGE_ELEMENT)))
+    g_ptr_array_add (messages, msg);
+  return messages;
+}
+
+GPtrArray *
+tp_named (GPtrArray *messages, const gchar *name)
+{
+  GPtrArray *named = g_ptr_array_new ();
+
+  for (guint i = 0; i < messages->len; i++)
+    if (gst_structure_has_name (gst_message_get_structure (messages->pdata[i]), name))
+      g_ptr_array_add (named, messages->pdata[i]);
+  return named;
+}
+
+void
+tp_check_control_message (GstMessage *message, GstObject *src, guint track_id,
+    guint64 frame, const gchar *source, gdouble box[4])
+{
+  const GstStructure *s = gst_message_get_structure (message);
+  GType source_type = g_type_from_name ("GstMcvtInitSource");
+  const GValue *array;
+  GEnumClass *klass;
+  GEnumValue *value;
+  guint64 f, pts;
+  guint id;
+  gint v;
+
+  fail_unless (source_type != 0, "GstMcvtInitSource is not registered");
+  fail_unless (GST_MESSAGE_SRC (message) == src, "%s posted by %s, not %s",
+      gst_structure_get_name (s), GST_MESSAGE_SRC_NAME (message), GST_OBJECT_NAME (src));
+  fail_unless (gst_structure_get_uint (s, "track-id", &id));
+  fail_unless_equals_int (id, track_id);
+  fail_unless (gst_structure_get_uint64 (s, "frame", &f));
+  fail_unless_equals_uint64 (f, frame);
+  fail_unless (gst_structure_get_uint64 (s, "pts", &pts));
+  fail_unless (gst_structure_get_enum (s, "source", source_type, &v));
+  klass = g_type_class_ref (source_type);
+  value = g_enum_get_value (klass, v);
+  fail_unless (value != NULL);
+  fail_unless_equals_string (value->value_nick, source);
+  g_type_class_unref (klass);
+  array = gst_structure_get_value (s, "box");
+  fail_unless (array != NULL && GST_VALUE_HOLDS_ARRAY (array)
+      && gst_value_array_get_size (array) == 4);
+  for (guint i = 0; i < 4; i++)
+    box[i] = g_value_get_double (gst_value_array_get_value (array, i));
+}
+
+typedef struct {
+  GQuark roi_type;
+  const gdouble (*boxes)[4];
+  guint n, next;
+} Detector;
+
+static GstPadProbeReturn
+detect (GstPad *pad, GstPadProbeInfo *info, gpointer data)
+{
+  Detector *d = data;
+  GstBuffer *buf;
+  guint i = d->next++;
+
+  if (i >= d->n)
+    return GST_PAD_PROBE_OK;
+  buf = gst_buffer_make_writable (GST_PAD_PROBE_INFO_BUFFER (info));
+  gst_buffer_add_video_region_of_interest_meta_id (buf, d->roi_type,
+      (guint) lround (d->boxes[i][0]), (guint) lround (d->boxes[i][1]),
+      (guint) lround (d->boxes[i][2]), (guint) lround (d->boxes[i][3]));
+  GST_PAD_PROBE_INFO_DATA (info) = buf;
+  return GST_PAD_PROBE_OK;
+}
+
+void
+tp_attach_detector (GstElement *element, const gchar *roi_type, const gdouble (*boxes)[4],
+    guint n)
+{
+  GstPad *pad = gst_element_get_static_pad (element, "src");
+  Detector *d = g_new0 (Detector, 1);
+
+  fail_unless (pad != NULL);
+  *d = (Detector) { g_quark_from_string (roi_type), boxes, n, 0 };
+  gst_pad_add_probe (pad, GST_PAD_PROBE_TYPE_BUFFER, detect, d, g_free);
+  gst_object_unref (pad);
+}
+
 gchar *
 tp_message_text (GstMessage *message)
 {

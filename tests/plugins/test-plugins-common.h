@@ -41,6 +41,28 @@ GstBus *tp_watch (GstElement *element);
 /* The next message of @type on @bus, or NULL; unref it. */
 GstMessage *tp_pop (GstBus *bus, GstMessageType type);
 
+/* All the element messages waiting on @bus, in order (the others are
+ * dropped); free with g_ptr_array_unref. */
+GPtrArray *tp_pop_element_messages (GstBus *bus);
+
+/* Those of @messages whose structure is named @name, in order (references
+ * into @messages; free the array with g_ptr_array_unref). */
+GPtrArray *tp_named (GPtrArray *messages, const gchar *name);
+
+/* Checks an "mcvt-init" or "mcvt-cancel" message: posted by @src, for
+ * @track_id, on @frame, from @source (the nick: "property", "signal",
+ * "event", "roi-meta", "resize"), with a pts; its box into @box. */
+void tp_check_control_message (GstMessage *message, GstObject *src, guint track_id,
+    guint64 frame, const gchar *source, gdouble box[4]);
+
+/* A detector upstream of the element under test: a probe on @element's
+ * source pad gives its i-th buffer (i < @n; from 0, counted from the
+ * probe's start) a GstVideoRegionOfInterestMeta of @roi_type on @boxes[i]
+ * (x, y, w, h, rounded), the later ones none. @boxes must outlive the
+ * probe. */
+void tp_attach_detector (GstElement *element, const gchar *roi_type,
+    const gdouble (*boxes)[4], guint n);
+
 /* The text of an error or warning message: its GError message and debug
  * string joined. Free with g_free(). */
 gchar *tp_message_text (GstMessage *message);
