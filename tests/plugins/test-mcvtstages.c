@@ -651,6 +651,195 @@ GST_START_TEST (test_reinit_through_bin)
 }
 GST_END_TEST;
 
+/* -------------------------------------------- cancel, messages of the bin */
+
+static const gdouble water_box[4] = { 100, 500, 150, 100 };
+
+static gboolean
+same_box (const gdouble a[4], const gdouble b[4])
+{
+  return a[0] == b[0] && a[1] == b[1] && a[2] == b[2] && a[3] == b[3];
+}
+
+/* mcvtbin: cancel by the signal before frame 3, start again by the signal
+ * before frame 5, cancel by init-box=NULL before frame 7. The cancelled
+ * frames leave without metas, and every mcvt-state, mcvt-init and
+ * mcvt-cancel message has the bin as its source. */
+GST_START_TEST (test_bin_cancel_and_messages)
+{
+  GstCaps *caps;
+  GPtrArray *frames = tp_decode (TP_SEQUENCE, 9, NULL, 0, 0, &caps);
+  gdouble gt[4], b[4], last[4] = { 0 }, before_null[4] = { 0 };
+  gchar *init = gt_text (TP_SEQUENCE, 1, gt);
+  gchar *desc = g_strdup_printf ("mcvtbin name=bin mode=sync init-box=%s track-id=5", init);
+  GstHarness *h = gst_harness_new_parse (desc);
+  GstBus *bus = tp_watch (h->element);
+  GstElement *bin = child (h, "bin");
+  GPtrArray *messages, *inits, *cancels;
+  guint states = 0, not_initialised = 0;
+  gboolean ok = FALSE;
+
+  gst_harness_set_src_caps (h, gst_caps_ref (caps));
+  for (guint i = 0; i < frames->len; i++) {
+    gboolean tracked = i < 3 || i == 5 || i == 6;
+    GstBuffer *out;
+    GstMcvtMeta *m;
+
+    if (i == 3)
+      g_signal_emit_by_name (bin, "cancel");
+    if (i == 5) {
+      g_signal_emit_by_name (bin, "init", water_box[0], water_box[1], water_box[2],
+          water_box[3], &ok);
+      fail_unless (ok);
+    }
+    if (i == 7)
+      g_object_set (bin, "init-box", NULL, NULL);
+    fail_unless_equals_int (gst_harness_push (h, gst_buffer_ref (frames->pdata[i])),
+        GST_FLOW_OK);
+    out = gst_harness_pull (h);
+    m = gst_buffer_get_mcvt_meta (out);
+    fail_unless_equals_int (m != NULL, tracked);
+    fail_unless_equals_int (gst_buffer_get_video_region_of_interest_meta (out) != NULL, tracked);
+    if (m) {
+      fail_unless_equals_int (m->initialised, i == 0 || i == 5);
+      b[0] = m->box.x, b[1] = m->box.y, b[2] = m->box.width, b[3] = m->box.height;
+      if (i == 2)
+        memcpy (last, b, sizeof b);
+      if (i == 6)
+        memcpy (before_null, b, sizeof b);
+    }
+    gst_buffer_unref (out);
+  }
+
+  messages = tp_pop_element_messages (bus);
+  for (guint i = 0; i < messages->len; i++) {
+    GstMessage *msg = messages->pdata[i];
+    const GstStructure *st = gst_message_get_structure (msg);
+    gint state;
+
+    fail_unless (GST_MESSAGE_SRC (msg) == GST_OBJECT (bin), "%s from %s, not the bin",
+        gst_structure_get_name (st), GST_MESSAGE_SRC_NAME (msg));
+    if (gst_structure_has_name (st, "mcvt-state")) {
+      states++;
+      fail_unless (gst_structure_get_enum (st, "state", GST_TYPE_MCVT_STATE, &state));
+      not_initialised += state == GST_MCVT_STATE_NOT_INITIALISED;
+    }
+  }
+  fail_unless (states > 0);
+  fail_unless_equals_int (not_initialised, 2);  /* frames 3 and 7 */
+  inits = tp_named (messages, "mcvt-init");
+  cancels = tp_named (messages, "mcvt-cancel");
+  fail_unless_equals_int (inits->len, 2);
+  tp_check_control_message (inits->pdata[0], GST_OBJECT (bin), 5, 0, "property", b);
+  fail_unless (same_box (b, gt));
+  tp_check_control_message (inits->pdata[1], GST_OBJECT (bin), 5, 5, "signal", b);
+  fail_unless (same_box (b, water_box));
+  fail_unless_equals_int (cancels->len, 2);
+  tp_check_control_message (cancels->pdata[0], GST_OBJECT (bin), 5, 3, "signal", b);
+  fail_unless (same_box (b, last), "mcvt-cancel on frame 3: not the last box");
+  tp_check_control_message (cancels->pdata[1], GST_OBJECT (bin), 5, 7, "property", b);
+  fail_unless (same_box (b, before_null), "mcvt-cancel on frame 7: not the last box");
+
+  g_ptr_array_unref (inits);
+  g_ptr_array_unref (cancels);
+  g_ptr_array_unref (messages);
+  gst_object_unref (bus);
+  gst_harness_teardown (h);
+  g_free (desc);
+  g_free (init);
+  gst_caps_unref (caps);
+  g_ptr_array_unref (frames);
+}
+GST_END_TEST;
+
+#define POLICY_FRAMES 9
+#define POLICY_AWAY 5
+
+/* identity with a detector's probe (the boat's ground truth on every frame
+ * but POLICY_AWAY, open water there) ! mcvtbin init-roi-type=detector
+ * @props: the frames the track (re)started on, as "0 5 6 ", each with its
+ * mcvt-init message from the bin. */
+static gchar *
+bin_policy_inits (const gchar *props)
+{
+  static gdouble boxes[POLICY_FRAMES][4];
+  GstCaps *caps;
+  GPtrArray *frames = tp_decode (TP_SEQUENCE, POLICY_FRAMES, NULL, 0, 0, &caps);
+  gchar *desc = g_strdup_printf ("identity name=det ! mcvtbin name=bin mode=sync "
+      "init-roi-type=detector %s", props);
+  GstHarness *h = gst_harness_new_parse (desc);
+  GstBus *bus = tp_watch (h->element);
+  GString *started = g_string_new (NULL), *posted = g_string_new (NULL);
+  GPtrArray *messages, *inits;
+
+  for (guint i = 0; i < POLICY_FRAMES; i++) {
+    if (i == POLICY_AWAY)
+      memcpy (boxes[i], water_box, sizeof water_box);
+    else
+      tp_groundtruth (TP_SEQUENCE, i + 1, boxes[i]);
+  }
+  tp_attach_detector (child (h, "det"), "detector", (const gdouble (*)[4]) boxes,
+      POLICY_FRAMES);
+  gst_harness_set_src_caps (h, gst_caps_ref (caps));
+  for (guint i = 0; i < POLICY_FRAMES; i++) {
+    GstBuffer *out;
+    GstMcvtMeta *m;
+
+    fail_unless_equals_int (gst_harness_push (h, gst_buffer_ref (frames->pdata[i])),
+        GST_FLOW_OK);
+    out = gst_harness_pull (h);
+    m = gst_buffer_get_mcvt_meta (out);
+    fail_unless (m != NULL, "frame %u untracked", i);
+    if (m->initialised)
+      g_string_append_printf (started, "%u ", i);
+    gst_buffer_unref (out);
+  }
+  messages = tp_pop_element_messages (bus);
+  inits = tp_named (messages, "mcvt-init");
+  for (guint i = 0; i < inits->len; i++) {
+    guint64 frame;
+    gdouble b[4];
+
+    fail_unless (gst_structure_get_uint64 (gst_message_get_structure (inits->pdata[i]),
+            "frame", &frame) && frame < POLICY_FRAMES);
+    tp_check_control_message (inits->pdata[i], GST_OBJECT (child (h, "bin")), 0, frame,
+        "roi-meta", b);
+    fail_unless (same_box (b, boxes[frame]));
+    g_string_append_printf (posted, "%" G_GUINT64_FORMAT " ", frame);
+  }
+  fail_unless_equals_string (posted->str, started->str);
+  GST_INFO ("mcvtbin %s: started on frames %s", props, started->str);
+
+  g_ptr_array_unref (inits);
+  g_ptr_array_unref (messages);
+  gst_object_unref (bus);
+  gst_harness_teardown (h);
+  g_string_free (posted, TRUE);
+  g_free (desc);
+  gst_caps_unref (caps);
+  g_ptr_array_unref (frames);
+  return g_string_free (started, FALSE);
+}
+
+/* The policy through the bin (mcvtfeatures judges against the state
+ * mcvtupdate reported): always restarts on every detection; on-disagreement,
+ * the default, on the detection away from the track and on the boat's
+ * right after it; when-lost on the first only. */
+GST_START_TEST (test_bin_roi_policy)
+{
+  gchar *always = bin_policy_inits ("init-roi-policy=always");
+  gchar *disagreement = bin_policy_inits ("");
+  gchar *when_lost = bin_policy_inits ("init-roi-policy=when-lost");
+
+  fail_unless_equals_string (always, "0 1 2 3 4 5 6 7 8 ");
+  fail_unless_equals_string (disagreement, "0 5 6 ");
+  fail_unless_equals_string (when_lost, "0 ");
+  g_free (always);
+  g_free (disagreement);
+  g_free (when_lost);
+}
+GST_END_TEST;
+
 /* A change of frame size mid-stream restarts the track through the stages
  * on its last box scaled to the new size, and the stages go on tracking. */
 GST_START_TEST (test_resolution_change_through_bin)
@@ -833,6 +1022,8 @@ mcvtstages_suite (void)
   tcase_add_test (tc, test_caps_six_formats);
   tcase_add_test (tc, test_gate_thresholds_reach_the_tracker);
   tcase_add_test (tc, test_reinit_through_bin);
+  tcase_add_test (tc, test_bin_cancel_and_messages);
+  tcase_add_test (tc, test_bin_roi_policy);
   tcase_add_test (tc, test_resolution_change_through_bin);
   tcase_add_test (tc, test_missing_backbone);
   tcase_add_test (tc, test_missing_head);
