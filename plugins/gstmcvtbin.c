@@ -26,7 +26,11 @@
  * mcvtverify's backbone-location, head-location, dnn-threads and
  * verifications; mcvtupdate's mode, verdict-timeout, lost-after, lost-roi,
  * active-mode, waits, verdicts and late-corrections. The "init" and
- * "cancel" action signals and the "mcvt-init" event reach mcvtfeatures.
+ * "cancel" action signals and the "mcvt-init" event reach mcvtfeatures
+ * (send the event into the bin's sink pad: gst_element_send_event() on the
+ * bin blocks while the pipeline prerolls, and one sent to the pipeline
+ * never arrives from a source in pull mode such as filesrc ! decodebin;
+ * docs/plugins.md).
  *
  * The track's element messages, "mcvt-state" (posted by mcvtupdate),
  * "mcvt-init" and "mcvt-cancel" (posted by mcvtfeatures), leave the bin as
