@@ -83,13 +83,13 @@ mcvt_params_init (McvtParams *p)
   p->lost_check_interval = 5;
   /* The network tracks as well as verifies: after each frame where its box
    * and the filters' disagreed it runs on the next, and half as often after
-   * each where they agreed, at least every 4th frame. Chosen by the
+   * each where they agreed, at least every 2nd frame. Chosen by the
    * leave-one-dataset-out protocol of docs/protocol.md over 0 (verification
-   * only), 2, 4, 8 and 16: accuracy falls with the interval in every fold
-   * (held out: 0.537, 0.513, 0.474, 0.452 AUC for 2, 4, 8, 16 against 0.475
-   * for 0, both decodings); 4 keeps most of 2's at two thirds of its network
-   * runs (37 % of the frames; docs/siamese.md has the cost). */
-  p->network_interval = 4;
+   * only), 2, 4, 8 and 16: accuracy falls with the interval in every fold,
+   * every fold chooses 2 (held out: 0.537, 0.513, 0.474, 0.452 AUC for 2, 4,
+   * 8, 16 against 0.475 for 0, both decodings). A longer interval is a trade
+   * of accuracy for time (docs/siamese.md, "Cost"). */
+  p->network_interval = 2;
   p->external_verifier = 0;
   /* The reference keeps verifying after a failed gate until a verification
    * passes; on ../shared/data that scores no better than verifying the

@@ -910,6 +910,10 @@ test_network_tracks (void)
   snprintf (sequence, sizeof sequence, "%s", test_shared_path ("data/UAV123_10fps/boat5"));
   mcvt_params_init (&params);
   CHECK (params.network_interval > 1);
+  /* At most every 4th frame, so that the filters run alone long enough to
+   * drift by more than a cell and the checks after a correction are seen (at
+   * the default 2 they never drift that far on boat5). */
+  params.network_interval = 4;
   params.verify = MCVT_VERIFY_GATED;
   t = mcvt_tracker_new (&params, &error);
   params.verify = MCVT_VERIFY_OFF;
