@@ -74,6 +74,14 @@ typedef struct {
   double x, y, width, height;
 } McvtBox;
 
+/* @box cut to a @width x @height frame: *@clipped is the part of it inside.
+ * An error, naming the box and the frame, when the box has a non-finite
+ * coordinate, is smaller than one pixel, or has less than half its area in
+ * the frame (a target mostly out of view cannot be learned from it). A box
+ * wholly inside is returned as it is. */
+McvtStatus mcvt_box_clip (const McvtBox *box, int width, int height, McvtBox *clipped,
+    McvtError *error);
+
 /* --------------------------------------------------------------- the cues */
 
 typedef enum {
@@ -263,9 +271,10 @@ McvtTracker *mcvt_tracker_new (const McvtParams *params, McvtError *error);
 /* Frees the tracker; NULL is allowed. */
 void mcvt_tracker_free (McvtTracker *tracker);
 
-/* Starts (or restarts) the track on @box of @image. The box must overlap the
- * frame, have a size of at least 1 x 1 pixel and be no larger than the
- * image, which must be at least 8 x 8 pixels. */
+/* Starts (or restarts) the track on @box of @image, cut to the frame by
+ * mcvt_box_clip() (an error when less than half of it is inside); the image
+ * must be at least 8 x 8 pixels. The track starts on the clipped box: call
+ * mcvt_box_clip() first to know it. */
 McvtStatus mcvt_tracker_init (McvtTracker *tracker, const McvtImage *image,
     const McvtBox *box, McvtError *error);
 

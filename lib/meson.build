@@ -1,6 +1,7 @@
 # The tracker core. mcvt_internal is the static archive the unit tests link
 # (they reach internal functions); libmcvt is the installable shared library.
 lib_sources = files(
+  'box.c',
   'camera-motion.cpp',
   'colornames.c',
   'error.c',

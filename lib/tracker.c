@@ -251,28 +251,6 @@ check_image (const McvtImage *im, McvtError *error)
   return MCVT_OK;
 }
 
-static McvtStatus
-check_box (const McvtBox *b, const McvtImage *im, McvtError *error)
-{
-  if (!b)
-    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "no box given");
-  if (!isfinite (b->x) || !isfinite (b->y) || !isfinite (b->width) || !isfinite (b->height))
-    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "box has a non-finite coordinate");
-  if (b->width < 1 || b->height < 1)
-    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
-        "box %gx%g is smaller than one pixel", b->width, b->height);
-  if (b->width > im->width || b->height > im->height)
-    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
-        "box %gx%g is larger than the %dx%d image", b->width, b->height,
-        im->width, im->height);
-  if (b->x + b->width <= 0 || b->y + b->height <= 0 || b->x >= im->width
-      || b->y >= im->height)
-    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
-        "box (%g, %g, %g, %g) lies outside the %dx%d image", b->x, b->y,
-        b->width, b->height, im->width, im->height);
-  return MCVT_OK;
-}
-
 /* -------------------------------------------------------------- geometry */
 
 /* Cells along one side of the search patch: the padded target at patch
@@ -621,12 +599,14 @@ mcvt_tracker_init (McvtTracker *t, const McvtImage *im, const McvtBox *box,
     McvtError *error)
 {
   McvtStatus status;
+  McvtBox clipped;
 
   if (!t)
     return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "no tracker given");
   if ((status = check_image (im, error)) != MCVT_OK
-      || (status = check_box (box, im, error)) != MCVT_OK)
+      || (status = mcvt_box_clip (box, im->width, im->height, &clipped, error)) != MCVT_OK)
     return status;
+  box = &clipped;
   free_buffers (t);
   set_geometry (t, im, box);
   if ((status = alloc_buffers (t, error)) != MCVT_OK) {

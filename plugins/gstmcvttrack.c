@@ -103,7 +103,12 @@ static gboolean
 gst_mcvt_track_init_action (GstMcvtTrack *self, gdouble x, gdouble y, gdouble w,
     gdouble h)
 {
-  return mcvt_init_routes_signal (GST_OBJECT (self), &self->props.routes, x, y, w, h);
+  GstVideoInfo *info = &GST_VIDEO_FILTER (self)->in_info;
+
+  /* the caps' size, once negotiated, so that a box mostly off the frame is
+   * refused here and not only on the next frame */
+  return mcvt_init_routes_signal (GST_OBJECT (self), &self->props.routes, x, y, w, h,
+      GST_VIDEO_INFO_WIDTH (info), GST_VIDEO_INFO_HEIGHT (info));
 }
 
 /* The "cancel" action signal. */
@@ -130,15 +135,13 @@ static GstFlowReturn
 start_track (GstMcvtTrack *self, GstBuffer *buf, const McvtImage *image,
     McvtInitRequest *init, guint track_id, GstMcvtMeta *meta)
 {
-  McvtBox box = { init->box.x, init->box.y, init->box.width, init->box.height };
   McvtError error = { 0 };
 
-  if (!init->valid) {
-    GST_ELEMENT_WARNING (self, STREAM, FAILED, ("Cannot start the track"),
-        ("\"%s\" is not a box x,y,w,h with a positive size", init->text));
+  if (!mcvt_init_request_fit (GST_ELEMENT (self), init, image->width, image->height)) {
     self->tracking = FALSE;
     return GST_FLOW_OK;
   }
+  McvtBox box = { init->box.x, init->box.y, init->box.width, init->box.height };
   if (mcvt_tracker_init (self->tracker, image, &box, &error) != MCVT_OK) {
     GST_ELEMENT_WARNING (self, STREAM, FAILED, ("Cannot start the track on %s", init->text),
         ("%s", error.message));
@@ -415,9 +418,11 @@ gst_mcvt_track_class_init (GstMcvtTrackClass *klass)
    * @self: the element
    * @x, @y, @w, @h: the box in frame pixels
    *
-   * Starts the track again on the box, on the next frame. Returns FALSE when
-   * the box has a non-finite coordinate or no area (the next frame then
-   * posts a warning and passes untracked).
+   * Starts the track again on the box, on the next frame (cut to the frame
+   * when it is partly outside). Returns FALSE when the box has a non-finite
+   * coordinate or no area (the next frame then posts a warning and passes
+   * untracked) or, once the caps are set, when less than half of it is
+   * inside the frame (it is then not taken: the track goes on).
    */
   gst_mcvt_track_signals[SIGNAL_INIT] = mcvt_init_signal_new (G_TYPE_FROM_CLASS (klass),
       G_CALLBACK (gst_mcvt_track_init_action));

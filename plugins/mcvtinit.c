@@ -2,9 +2,11 @@
 #include "mcvtinit.h"
 
 #include <math.h>
+#include <string.h>
 
 #include <gst/video/video.h>
 
+#include "mcvt.h"
 #include "mcvtbox.h"
 
 GType
@@ -122,15 +124,31 @@ mcvt_init_routes_cancel (GstObject *owner, McvtInitRoutes *routes)
 
 gboolean
 mcvt_init_routes_signal (GstObject *owner, McvtInitRoutes *routes, gdouble x, gdouble y,
-    gdouble w, gdouble h)
+    gdouble w, gdouble h, gint width, gint height)
 {
-  gchar *text = box_text (x, y, w, h);
+  McvtBox box = { x, y, w, h }, clipped;
+  McvtError error = { 0 };
+  gchar *text;
 
+  if (!(isfinite (x) && isfinite (y) && isfinite (w) && isfinite (h) && w > 0 && h > 0)) {
+    text = box_text (x, y, w, h);
+    GST_OBJECT_LOCK (owner);
+    request_text (&routes->pending, text, GST_MCVT_INIT_SOURCE_SIGNAL);
+    GST_OBJECT_UNLOCK (owner);
+    g_free (text);
+    return FALSE;
+  }
+  if (width > 0 && height > 0
+      && mcvt_box_clip (&box, width, height, &clipped, &error) != MCVT_OK) {
+    GST_WARNING_OBJECT (owner, "init refused: %s", error.message);
+    return FALSE;
+  }
+  text = box_text (x, y, w, h);
   GST_OBJECT_LOCK (owner);
   request_text (&routes->pending, text, GST_MCVT_INIT_SOURCE_SIGNAL);
   GST_OBJECT_UNLOCK (owner);
   g_free (text);
-  return isfinite (x) && isfinite (y) && isfinite (w) && isfinite (h) && w > 0 && h > 0;
+  return TRUE;
 }
 
 void
@@ -360,4 +378,29 @@ mcvt_init_param_roi_iou (void)
       "and taken; 0: never, as when-lost)",
       0, 1, MCVT_INIT_ROI_IOU_DEFAULT,
       G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING);
+}
+
+gboolean
+mcvt_init_request_fit (GstElement *element, McvtInitRequest *init, gint width, gint height)
+{
+  McvtBox box = { init->box.x, init->box.y, init->box.width, init->box.height }, clipped;
+  McvtError error = { 0 };
+
+  if (!init->valid) {
+    GST_ELEMENT_WARNING (element, STREAM, FAILED, ("Cannot start the track"),
+        ("\"%s\" is not a box x,y,w,h with a positive size", init->text));
+    return FALSE;
+  }
+  if (mcvt_box_clip (&box, width, height, &clipped, &error) != MCVT_OK) {
+    GST_ELEMENT_WARNING (element, STREAM, FAILED, ("Cannot start the track on %s",
+            init->text), ("%s", error.message));
+    return FALSE;
+  }
+  if (memcmp (&clipped, &box, sizeof box) != 0)
+    GST_ELEMENT_WARNING (element, STREAM, FAILED, ("Init box %s cut to the frame",
+            init->text), ("the track starts on %g,%g,%g,%g, the part of it inside the "
+            "%dx%d frame", clipped.x, clipped.y, clipped.width, clipped.height, width,
+            height));
+  init->box = (GstMcvtBox) { clipped.x, clipped.y, clipped.width, clipped.height };
+  return TRUE;
 }

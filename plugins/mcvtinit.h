@@ -45,6 +45,14 @@ typedef struct {
   GstMcvtInitSource source;
 } McvtInitRequest;
 
+/* Fits @init's box to a @width x @height frame before a track starts on it:
+ * a box partly outside is cut to the frame (init->box becomes the part
+ * inside) with a warning saying so; FALSE, with a warning naming the box and
+ * the frame, when it did not parse or too little of it is inside
+ * (mcvt_box_clip()). */
+gboolean mcvt_init_request_fit (GstElement *element, McvtInitRequest *init, gint width,
+    gint height);
+
 /* The requests an element holds, under its object lock. */
 typedef struct {
   gchar *init_box;         /* the init-box property */
@@ -77,9 +85,12 @@ void mcvt_init_routes_set_box (McvtInitRoutes *routes, const gchar *text);
 void mcvt_init_routes_set_roi_type (McvtInitRoutes *routes, const gchar *roi_type);
 
 /* The "init" action signal: requests the box; FALSE when it has a
- * non-finite coordinate or no area. Takes @owner's object lock. */
+ * non-finite coordinate or no area, or, once the frame size is known
+ * (@width, @height; 0 before caps), when less than half of it is in the
+ * frame: such a box is not requested (mcvt_box_clip()). Takes @owner's
+ * object lock. */
 gboolean mcvt_init_routes_signal (GstObject *owner, McvtInitRoutes *routes,
-    gdouble x, gdouble y, gdouble w, gdouble h);
+    gdouble x, gdouble y, gdouble w, gdouble h, gint width, gint height);
 
 /* The "cancel" action signal: requests the track's end on the next frame
  * (replacing a pending start). Takes @owner's object lock. */

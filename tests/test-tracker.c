@@ -174,13 +174,29 @@ test_bad_input (void)
   CHECK (strstr (error.message, "outside") != NULL);
   CHECK (init_on (64, 48, (McvtBox) { 10, 10, 0, 10 }, &error) == MCVT_ERROR_INVALID_ARGUMENT);
   CHECK (strstr (error.message, "smaller than one pixel") != NULL);
-  CHECK (init_on (64, 48, (McvtBox) { 0, 0, 65, 20 }, &error) == MCVT_ERROR_INVALID_ARGUMENT);
-  CHECK (strstr (error.message, "larger than") != NULL);
   CHECK (init_on (64, 48, (McvtBox) { NAN, 0, 5, 5 }, &error) == MCVT_ERROR_INVALID_ARGUMENT);
+  /* Mostly outside (issue 15: 300,200,100,100 on 320x240 shrank to 4.5 px,
+   * -30,-30,60,60 stayed frozen off the frame): refused, saying how much. */
+  CHECK (init_on (320, 240, (McvtBox) { 300, 200, 100, 100 }, &error)
+      == MCVT_ERROR_INVALID_ARGUMENT);
+  CHECK (strstr (error.message, "mostly outside the 320x240 image (8 % of it inside") != NULL);
+  CHECK (init_on (320, 240, (McvtBox) { -30, -30, 60, 60 }, &error)
+      == MCVT_ERROR_INVALID_ARGUMENT);
+  CHECK (strstr (error.message, "25 % of it inside") != NULL);
 
-  /* A box partly outside the frame is fine; so are a box as large as the
-   * frame, a tiny box, and a big frame. */
+  /* Partly outside, at least half inside: cut to the frame. */
+  McvtBox clipped;
+  CHECK (mcvt_box_clip (&(McvtBox) { -5, -5, 20, 20 }, 64, 48, &clipped, &error) == MCVT_OK);
+  CHECK (clipped.x == 0 && clipped.y == 0 && clipped.width == 15 && clipped.height == 15);
+  CHECK (mcvt_box_clip (&(McvtBox) { 0, 0, 65, 20 }, 64, 48, &clipped, &error) == MCVT_OK);
+  CHECK (clipped.width == 64 && clipped.height == 20);
+  CHECK (mcvt_box_clip (&(McvtBox) { 10, 10, 20, 20 }, 64, 48, &clipped, &error) == MCVT_OK);
+  CHECK (clipped.x == 10 && clipped.y == 10 && clipped.width == 20 && clipped.height == 20);
+
+  /* Such a box is fine; so are a box as large as the frame, a tiny box, and
+   * a big frame. */
   CHECK (init_on (64, 48, (McvtBox) { -5, -5, 20, 20 }, &error) == MCVT_OK);
+  CHECK (init_on (64, 48, (McvtBox) { 0, 0, 65, 20 }, &error) == MCVT_OK);
   CHECK (init_on (64, 48, (McvtBox) { 0, 0, 64, 48 }, &error) == MCVT_OK);
   CHECK (init_on (64, 48, (McvtBox) { 30, 20, 1, 1 }, &error) == MCVT_OK);
   CHECK (init_on (4000, 3000, (McvtBox) { 1800, 1400, 300, 200 }, &error) == MCVT_OK);

@@ -329,6 +329,78 @@ GST_START_TEST (test_same_boxes_as_library_rgb_padded)
 }
 GST_END_TEST;
 
+/* --------------------------------------------------- boxes at the edge */
+
+/* The text of the next warning on @bus holds @expected. */
+static void
+expect_warning (GstBus *bus, const gchar *expected)
+{
+  GstMessage *msg = tp_pop (bus, GST_MESSAGE_WARNING);
+  gchar *text;
+
+  fail_unless (msg != NULL, "no warning (expected \"%s\")", expected);
+  text = tp_message_text (msg);
+  fail_unless (strstr (text, expected) != NULL, "warning \"%s\" lacks \"%s\"", text, expected);
+  g_free (text);
+  gst_message_unref (msg);
+}
+
+/* Issue 15: a start box partly outside the frame was taken as it was (a
+ * box 8 % inside shrank to 4.5 px, one 25 % inside stayed frozen off the
+ * frame) and the init signal returned TRUE for it. Now a box at least half
+ * inside is cut to the frame, with a warning, and the track starts on the
+ * part inside; one mostly outside is refused: the signal returns FALSE
+ * (the caps known) and the track goes on; set as init-box it is warned
+ * about, naming the box, and the frame passes untracked, as with any box
+ * that cannot start a track. boat5 is 1280 x 720. */
+GST_START_TEST (test_init_box_at_frame_edge)
+{
+  GstCaps *caps;
+  GPtrArray *frames = tp_decode (TP_SEQUENCE, 5, NULL, 0, 0, &caps);
+  gchar *init = gt_text (1);
+  gchar *props = g_strdup_printf ("init-box=%s", init);
+  GstHarness *h = harness (props, caps);
+  GstBus *bus = tp_watch (h->element);
+  GstBuffer *out;
+  GstMcvtMeta *m;
+  gboolean ok = TRUE;
+
+  gst_buffer_unref (push_pull (h, frames->pdata[0]));
+  g_signal_emit_by_name (tracker_of (h), "init", 1250.0, 700.0, 100.0, 100.0, &ok);
+  fail_unless (!ok, "a box 6 %% inside the frame was taken");
+  out = push_pull (h, frames->pdata[1]);
+  m = gst_buffer_get_mcvt_meta (out);
+  fail_unless (m != NULL && !m->initialised, "the refused box restarted the track");
+  gst_buffer_unref (out);
+
+  g_signal_emit_by_name (tracker_of (h), "init", 1200.0, 670.0, 100.0, 60.0, &ok);
+  fail_unless (ok, "a box two thirds inside the frame was refused");
+  out = push_pull (h, frames->pdata[2]);
+  m = gst_buffer_get_mcvt_meta (out);
+  fail_unless (m != NULL && m->initialised);
+  fail_unless (m->box.x == 1200 && m->box.y == 670 && m->box.width == 80 && m->box.height == 50,
+      "start box %g,%g,%g,%g, expected the part inside: 1200,670,80,50", m->box.x, m->box.y,
+      m->box.width, m->box.height);
+  gst_buffer_unref (out);
+  expect_warning (bus, "cut to the frame");
+
+  g_object_set (tracker_of (h), "init-box", "-90,-90,100,100", NULL);
+  out = push_pull (h, frames->pdata[3]);
+  m = gst_buffer_get_mcvt_meta (out);
+  /* as for any box that cannot start a track: the frame passes untracked */
+  fail_unless (m == NULL, "a box 1 %% inside started a track");
+  gst_buffer_unref (out);
+  expect_warning (bus, "is mostly outside the 1280x720 image (1 % of it inside");
+
+  gst_object_unref (bus);
+  gst_harness_teardown (h);
+  g_free (props);
+  g_free (init);
+  gst_caps_unref (caps);
+  g_ptr_array_unref (frames);
+}
+GST_END_TEST;
+
 /* ------------------------------------------------------------- re-init */
 
 typedef enum { ROUTE_PROPERTY, ROUTE_ROI_META, ROUTE_EVENT, ROUTE_SIGNAL } Route;
@@ -1139,6 +1211,7 @@ mcvttrack_suite (void)
   tcase_add_test (tc, test_init_box_outside_frame);
   tcase_add_test (tc, test_init_box_not_a_box);
   tcase_add_test (tc, test_lost_after);
+  tcase_add_test (tc, test_init_box_at_frame_edge);
   tcase_add_test (tc, test_response_map_on_real_sequence);
   tcase_add_test (tc, test_response_map_property);
   return s;
