@@ -159,6 +159,13 @@ gst_buffer_add_mcvt_meta_from (GstBuffer *buffer, const GstMcvtMeta *src)
   return m;
 }
 
+GstMcvtMeta *
+gst_mcvt_buffer_get_meta (GstBuffer *buffer)
+{
+  g_return_val_if_fail (GST_IS_BUFFER (buffer), NULL);
+  return gst_buffer_get_mcvt_meta (buffer);
+}
+
 /* ------------------------------------------------------- response meta */
 
 GType

@@ -1,6 +1,6 @@
-/* GstMcvtMeta: its defaults, its ROI mirror, and what happens to it in
- * videoscale (boxes scaled), videoconvert (copied) and videocrop (dropped);
- * GstMcvtResponseMeta: its owned map, copied and kept alike. */
+/* GstMcvtMeta: its defaults, its getter, its ROI mirror, and what happens
+ * to it in videoscale (boxes scaled), videoconvert (copied) and videocrop
+ * (dropped); GstMcvtResponseMeta: its owned map, copied and kept alike. */
 #include "test-plugins-common.h"
 
 #include <math.h>
@@ -44,8 +44,14 @@ through (const gchar *pipeline, const GstVideoInfo *info, GstBuffer *in)
 GST_START_TEST (test_defaults_and_mirror)
 {
   GstBuffer *buf = gst_buffer_new ();
-  GstMcvtMeta *m = gst_buffer_add_mcvt_meta (buf);
+  GstMcvtMeta *m;
   GstVideoRegionOfInterestMeta *roi;
+
+  /* The function bindings call finds what the macro finds. */
+  fail_unless (gst_mcvt_buffer_get_meta (buf) == NULL);
+  m = gst_buffer_add_mcvt_meta (buf);
+  fail_unless (gst_mcvt_buffer_get_meta (buf) == m);
+  fail_unless (gst_buffer_get_mcvt_meta (buf) == m);
 
   fail_unless_equals_int (m->state, GST_MCVT_STATE_NOT_INITIALISED);
   fail_unless (isnan (m->confidence) && isnan (m->islr[0]) && isnan (m->verify_score));
