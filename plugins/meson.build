@@ -29,6 +29,37 @@ gstmcvtmeta_dep = declare_dependency(link_with : gstmcvtmeta_lib,
   dependencies : [gst_dep, gst_video_dep])
 install_headers('gstmcvtmeta.h', subdir : 'mcvt')
 
+# For C applications: pkg-config --cflags --libs gstmcvtmeta-1.0, then
+# #include <mcvt/gstmcvtmeta.h>.
+import('pkgconfig').generate(gstmcvtmeta_lib,
+  name : 'gstmcvtmeta-1.0',
+  filebase : 'gstmcvtmeta-1.0',
+  description : 'GstMcvtMeta, the per-frame state the mcvt GStreamer elements attach to buffers',
+  requires : ['gstreamer-1.0', 'gstreamer-video-1.0'])
+
+# For everything else (Python through PyGObject): GstMcvt-1.0.gir and its
+# typelib, installed where gobject-introspection looks under the prefix.
+gstmcvtmeta_gir = import('gnome').generate_gir(gstmcvtmeta_lib,
+  sources : files('gstmcvtmeta.h', 'gstmcvtmeta.c'),
+  namespace : 'GstMcvt',
+  nsversion : '1.0',
+  identifier_prefix : 'GstMcvt',
+  # gst: gst_buffer_add_mcvt_meta() and the like are ours
+  # (GstMcvt.buffer_add_mcvt_meta), not left to GstVideo's prefix.
+  symbol_prefix : ['gst_mcvt', 'gst'],
+  includes : ['Gst-1.0', 'GstVideo-1.0'],
+  # The scanner calls every *_get_type(): the meta API types need GStreamer
+  # initialised, with no registry and no plugins to load.
+  extra_args : ['--add-init-section=extern void gst_init (gint *, gchar ***);'
+    + 'g_setenv ("GST_REGISTRY_1.0", "/nonexistent/registry.bin", TRUE);'
+    + 'g_setenv ("GST_PLUGIN_PATH_1_0", "", TRUE);'
+    + 'g_setenv ("GST_PLUGIN_SYSTEM_PATH_1_0", "", TRUE);'
+    + 'gst_init (NULL, NULL);'],
+  header : 'mcvt/gstmcvtmeta.h',
+  export_packages : 'gstmcvtmeta-1.0',
+  fatal_warnings : true,
+  install : true)
+
 gstmcvt_sources = files(
   'gstmcvt.c',
   'gstmcvtbin.c',
@@ -65,5 +96,13 @@ gstmcvt = shared_module('gstmcvt', gstmcvt_sources,
   install : true,
   install_dir : plugins_install_dir)
 
-# The folder tests and pipelines/ point GST_PLUGIN_PATH at.
+# The folder tests and pipelines/ point GST_PLUGIN_PATH at; the meta
+# library and its typelib are built there too.
 gstmcvt_build_dir = meson.current_build_dir()
+
+# meson devenv -C build: the build tree as the tests see it (meson adds the
+# typelib's folder to GI_TYPELIB_PATH and the libraries' to LD_LIBRARY_PATH).
+devenv = environment()
+devenv.prepend('GST_PLUGIN_PATH', gstmcvt_build_dir)
+devenv.set('MCVT_ASSETS_DIR', assets_dir)
+meson.add_devenv(devenv)
