@@ -40,3 +40,23 @@ track_sequence_env = environment(plugins_test_vars
 test('track-sequence', bash,
   args : [files('test-track-sequence.sh'), meson.project_source_root() / 'pipelines' / 'track-sequence.sh'],
   suite : 'plugins', env : track_sequence_env, depends : gstmcvt, timeout : 300)
+# docs/examples/read-meta.py reads GstMcvtMeta through the build tree's
+# GstMcvt-1.0.typelib. python3-gi belongs to the system's interpreter; a
+# pyenv or venv python3 earlier in PATH usually lacks it, hence the second
+# look, at Debian's.
+pymod = import('python')
+python_gi = pymod.find_installation('python3', modules : ['gi'], required : false)
+if not python_gi.found()
+  python_gi = pymod.find_installation('/usr/bin/python3', modules : ['gi'])
+endif
+read_meta_env = environment(plugins_test_vars + {
+  'GI_TYPELIB_PATH' : gstmcvt_build_dir,
+  'LD_LIBRARY_PATH' : gstmcvt_build_dir,
+  'MCVT_BUILD_DIR' : meson.project_build_root(),
+})
+test('read-meta-python', bash,
+  args : [files('test-read-meta.sh'), python_gi.full_path(),
+    meson.project_source_root() / 'docs' / 'examples' / 'read-meta.py',
+    meson.project_source_root() / 'pipelines' / 'track-sequence.sh'],
+  suite : 'plugins', env : read_meta_env, depends : [gstmcvt, gstmcvtmeta_gir],
+  timeout : 300)
