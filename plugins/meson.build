@@ -16,7 +16,13 @@ gst_analytics_opt = get_option('analytics').require(
 gst_analytics_dep = dependency('gstreamer-analytics-1.0', version : gst_analytics_req,
   required : gst_analytics_opt)
 
-plugins_install_dir = get_option('libdir') / 'gstreamer-1.0'
+# Where the system's GStreamer looks for plugins (on Debian 12
+# /usr/lib/<triplet>/gstreamer-1.0), whatever the prefix: under
+# <prefix>/<libdir> it would be found only through GST_PLUGIN_PATH.
+plugins_install_dir = get_option('plugindir')
+if plugins_install_dir == ''
+  plugins_install_dir = gst_dep.get_variable(pkgconfig : 'pluginsdir')
+endif
 
 # GstMcvtMeta lives in a library of its own: the plugin and every
 # application that reads the meta must share one registration of its types.
