@@ -33,11 +33,18 @@ foreach mod : ['core', 'imgproc', 'imgcodecs', 'videoio', 'video', 'calib3d', 't
     dependencies : [opencv_headers, cxx.find_library('opencv_' + mod, dirs : opencv_libdir)])}
 endforeach
 
-# Where the run-time assets (Colour-Names table, Siamese networks) live.
+# The run-time assets (Colour-Names table, Siamese networks), in two places.
+# assets_dir is the filled folder this build takes them from: the tests and
+# the build-tree pipelines point MCVT_ASSETS_DIR at it, and meson install
+# copies the redistributable files from it. The library itself has the
+# installed folder compiled in, so that an installed copy never reads the
+# checkout; mcvt-fetch-models puts the models there.
 assets_dir = get_option('assets_dir')
 if assets_dir == ''
   assets_dir = meson.project_source_root() / 'assets'
 endif
+mcvt_datadir = get_option('datadir') / 'mcvt'
+installed_assets_dir = get_option('prefix') / mcvt_datadir
 
 # ../shared beside the checkout holds the real sequences the tests run on.
 shared_dir = get_option('shared_dir')
@@ -48,4 +55,5 @@ endif
 subdir('lib')
 subdir('plugins')
 subdir('tools')
+subdir('data')
 subdir('tests')

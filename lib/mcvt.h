@@ -215,8 +215,9 @@ void mcvt_params_init (McvtParams *params);
 
 /* The Colour-Names table used when params->colornames_path is NULL: the
  * environment variable MCVT_COLORNAMES if set, otherwise
- * $MCVT_ASSETS_DIR/colornames/w2crs.f32, otherwise the assets folder chosen at
- * build time. Returns a static string. */
+ * $MCVT_ASSETS_DIR/colornames/w2crs.f32, otherwise the installed data
+ * folder's (<prefix>/<datadir>/mcvt, compiled in), where meson install puts
+ * it; no other place is tried. Returns a static string. */
 const char *mcvt_default_colornames_path (void);
 
 /* ----------------------------------------------------------------- results */

@@ -22,13 +22,15 @@ lib_sources = files(
   'verifier.c',
 )
 
-lib_c_args = ['-DMCVT_ASSETS_DIR="' + assets_dir + '"']
+# The assets folder compiled in is the installed one: a run from the build
+# tree (tests, pipelines/, meson devenv) sets MCVT_ASSETS_DIR to assets_dir.
+lib_c_args = ['-DMCVT_ASSETS_DIR="' + installed_assets_dir + '"']
 # Let the compiler vectorise the sums of the feature and filter loops (it may
 # reorder additions). NaN and infinity keep their meaning, and one build
 # still gives the same result on every run.
 lib_c_args += cc.get_supported_arguments(['-fassociative-math', '-fno-signed-zeros',
   '-fno-trapping-math'])
-lib_cpp_args = ['-DMCVT_ASSETS_DIR="' + assets_dir + '"']
+lib_cpp_args = ['-DMCVT_ASSETS_DIR="' + installed_assets_dir + '"']
 
 mcvt_internal = static_library('mcvt-internal', lib_sources,
   c_args : lib_c_args,

@@ -26,7 +26,8 @@ extern "C" {
 const char *mcvt_siamese_default_backbone (void);
 const char *mcvt_siamese_default_head (void);
 
-/* $MCVT_ASSETS_DIR/models/@file, or the assets folder chosen at build time
+/* $MCVT_ASSETS_DIR/models/@file, or the installed data folder's
+ * (<prefix>/<datadir>/mcvt/models, compiled in; mcvt-fetch-models fills it)
  * when the variable is unset or empty. Returns a string owned by the library
  * that stays valid for the next three calls on the same thread (so two paths
  * can be passed to one call). */

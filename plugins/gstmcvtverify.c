@@ -321,7 +321,7 @@ gst_mcvt_verify_class_init (GstMcvtVerifyClass *klass)
   g_object_class_install_property (gobject_class, PROP_BACKBONE_LOCATION,
       g_param_spec_string ("backbone-location", "Backbone",
           "The Siamese backbone (ONNX) loaded when the element starts; NULL: NanoTrack v2 "
-          "in the assets folder ($MCVT_ASSETS_DIR/models or the build's)",
+          "in the assets folder ($MCVT_ASSETS_DIR/models or the installed data folder's)",
           DEFAULT_PROP_BACKBONE_LOCATION, rw));
   g_object_class_install_property (gobject_class, PROP_HEAD_LOCATION,
       g_param_spec_string ("head-location", "Head",

@@ -46,7 +46,7 @@ param_colornames_location (void)
   return g_param_spec_string ("colornames-location", "Color-Names table",
       "The w2crs.f32 table the cn cue reads when the element starts; NULL: the "
       "library's default ($MCVT_COLORNAMES, $MCVT_ASSETS_DIR/colornames/w2crs.f32 "
-      "or the build's assets folder)",
+      "or the installed data folder's)",
       NULL, G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY);
 }
 
