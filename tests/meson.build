@@ -24,3 +24,15 @@ endforeach
 subdir('bench')
 subdir('plugins')
 subdir('pipelines')
+
+# meson install --destdir of this build, then the plugin, the libraries, the
+# typelib and the data run from the staged copy alone (test-install.sh).
+# The install folders as configured, absolute (a relative one is under the
+# prefix).
+prefix = get_option('prefix')
+test('install', find_program('bash'),
+  args : [files('test-install.sh'), find_program('meson').full_path(), meson.project_build_root(),
+    meson.project_source_root(), prefix / plugins_install_dir, prefix / get_option('libdir'),
+    prefix / get_option('bindir'), prefix / get_option('datadir'), installed_assets_dir,
+    python_gi.full_path(), gst_dep.get_variable(pkgconfig : 'pluginsdir')],
+  suite : 'install', env : test_env, timeout : 600)
