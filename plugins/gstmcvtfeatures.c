@@ -83,12 +83,7 @@ static gboolean
 gst_mcvt_features_init_action (GstMcvtFeatures *self, gdouble x, gdouble y, gdouble w,
     gdouble h)
 {
-  GstVideoInfo *info = &GST_VIDEO_FILTER (self)->in_info;
-
-  /* the caps' size, once negotiated, so that a box mostly off the frame is
-   * refused here and not only on the next frame */
-  return mcvt_init_routes_signal (GST_OBJECT (self), &self->props.routes, x, y, w, h,
-      GST_VIDEO_INFO_WIDTH (info), GST_VIDEO_INFO_HEIGHT (info));
+  return mcvt_init_routes_signal (GST_VIDEO_FILTER (self), &self->props.routes, x, y, w, h);
 }
 
 static void

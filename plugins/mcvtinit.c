@@ -123,22 +123,19 @@ mcvt_init_routes_cancel (GstObject *owner, McvtInitRoutes *routes)
 }
 
 gboolean
-mcvt_init_routes_signal (GstObject *owner, McvtInitRoutes *routes, gdouble x, gdouble y,
-    gdouble w, gdouble h, gint width, gint height)
+mcvt_init_routes_signal (GstVideoFilter *owner, McvtInitRoutes *routes, gdouble x, gdouble y,
+    gdouble w, gdouble h)
 {
+  gint width = GST_VIDEO_INFO_WIDTH (&owner->in_info);   /* 0 before caps */
+  gint height = GST_VIDEO_INFO_HEIGHT (&owner->in_info);
   McvtBox box = { x, y, w, h }, clipped;
   McvtError error = { 0 };
+  gboolean well_formed = isfinite (x) && isfinite (y) && isfinite (w) && isfinite (h)
+      && w > 0 && h > 0;
   gchar *text;
 
-  if (!(isfinite (x) && isfinite (y) && isfinite (w) && isfinite (h) && w > 0 && h > 0)) {
-    text = box_text (x, y, w, h);
-    GST_OBJECT_LOCK (owner);
-    request_text (&routes->pending, text, GST_MCVT_INIT_SOURCE_SIGNAL);
-    GST_OBJECT_UNLOCK (owner);
-    g_free (text);
-    return FALSE;
-  }
-  if (width > 0 && height > 0
+  /* a box that does not parse is still requested: the next frame warns */
+  if (well_formed && width > 0 && height > 0
       && mcvt_box_clip (&box, width, height, &clipped, &error) != MCVT_OK) {
     GST_WARNING_OBJECT (owner, "init refused: %s", error.message);
     return FALSE;
@@ -148,7 +145,7 @@ mcvt_init_routes_signal (GstObject *owner, McvtInitRoutes *routes, gdouble x, gd
   request_text (&routes->pending, text, GST_MCVT_INIT_SOURCE_SIGNAL);
   GST_OBJECT_UNLOCK (owner);
   g_free (text);
-  return TRUE;
+  return well_formed;
 }
 
 void

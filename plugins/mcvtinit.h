@@ -7,6 +7,7 @@
 #define MCVT_INIT_H
 
 #include <gst/gst.h>
+#include <gst/video/gstvideofilter.h>
 
 #include "gstmcvtmeta.h"
 
@@ -84,13 +85,13 @@ void mcvt_init_routes_set_box (McvtInitRoutes *routes, const gchar *text);
 /* The init-roi-type property was set (object lock held). */
 void mcvt_init_routes_set_roi_type (McvtInitRoutes *routes, const gchar *roi_type);
 
-/* The "init" action signal: requests the box; FALSE when it has a
- * non-finite coordinate or no area, or, once the frame size is known
- * (@width, @height; 0 before caps), when less than half of it is in the
- * frame: such a box is not requested (mcvt_box_clip()). Takes @owner's
- * object lock. */
-gboolean mcvt_init_routes_signal (GstObject *owner, McvtInitRoutes *routes,
-    gdouble x, gdouble y, gdouble w, gdouble h, gint width, gint height);
+/* The "init" action signal of @owner, a video filter: requests the box;
+ * FALSE when it has a non-finite coordinate or no area, or, once @owner's
+ * caps give the frame size, when less than half of it is in the frame: such
+ * a box is not requested (mcvt_box_clip()), so that it is refused here and
+ * not only on the next frame. Takes @owner's object lock. */
+gboolean mcvt_init_routes_signal (GstVideoFilter *owner, McvtInitRoutes *routes,
+    gdouble x, gdouble y, gdouble w, gdouble h);
 
 /* The "cancel" action signal: requests the track's end on the next frame
  * (replacing a pending start). Takes @owner's object lock. */

@@ -295,6 +295,25 @@ read_rows (Decoder *d, size_t stride)
   }
 }
 
+/* @path opened for reading, its first bytes checked to be a JPEG's; NULL,
+ * naming @path, when it cannot be opened or is not a JPEG. */
+static FILE *
+open_jpeg (const char *path, GError **error)
+{
+  FILE *f = fopen (path, "rb");
+
+  if (!f) {
+    g_set_error (error, BENCH_ERROR, BENCH_ERROR_IO, "%s: cannot open this frame: %s",
+        path, g_strerror (errno));
+    return NULL;
+  }
+  if (!check_jpeg (f, path, error)) {
+    fclose (f);
+    return NULL;
+  }
+  return f;
+}
+
 bool
 bench_frame_load (BenchFrame *frame, const char *path, GError **error)
 {
@@ -303,15 +322,8 @@ bench_frame_load (BenchFrame *frame, const char *path, GError **error)
   FILE *f;
 
   clear_pixels (frame);
-  if (!(f = fopen (path, "rb"))) {
-    g_set_error (error, BENCH_ERROR, BENCH_ERROR_IO, "%s: cannot open this frame: %s",
-        path, g_strerror (errno));
+  if (!(f = open_jpeg (path, error)))
     return false;
-  }
-  if (!check_jpeg (f, path, error)) {
-    fclose (f);
-    return false;
-  }
 
   d->err.message[0] = d->err.warning[0] = '\0';
   d->err.pub.num_warnings = 0;
@@ -374,15 +386,8 @@ bench_frame_read_size (BenchFrame *frame, const char *path, int *width, int *hei
   struct jpeg_decompress_struct *cinfo = &d->cinfo;
   FILE *f;
 
-  if (!(f = fopen (path, "rb"))) {
-    g_set_error (error, BENCH_ERROR, BENCH_ERROR_IO, "%s: cannot open this frame: %s",
-        path, g_strerror (errno));
+  if (!(f = open_jpeg (path, error)))
     return false;
-  }
-  if (!check_jpeg (f, path, error)) {
-    fclose (f);
-    return false;
-  }
   d->err.message[0] = '\0';
   if (setjmp (d->err.jump)) {
     jpeg_abort_decompress (cinfo);
