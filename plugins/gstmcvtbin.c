@@ -267,6 +267,12 @@ gst_mcvt_bin_change_state (GstElement *element, GstStateChange transition)
   GstMcvtBin *self = GST_MCVT_BIN (element);
   GstStateChangeReturn ret;
 
+  if (transition == GST_STATE_CHANGE_NULL_TO_READY && self->missing) {
+    GST_ELEMENT_ERROR (self, CORE, MISSING_PLUGIN, ("mcvtbin needs the element \"%s\", "
+            "which is not installed", self->missing), ("it is one of GStreamer's core "
+            "elements (Debian: libgstreamer1.0-0); check GST_PLUGIN_SYSTEM_PATH"));
+    return GST_STATE_CHANGE_FAILURE;
+  }
   if (transition == GST_STATE_CHANGE_READY_TO_PAUSED
       && gst_element_set_state (self->verify_sink, GST_STATE_PLAYING) == GST_STATE_CHANGE_FAILURE)
     return GST_STATE_CHANGE_FAILURE;
@@ -325,26 +331,39 @@ gst_mcvt_bin_class_init (GstMcvtBinClass *klass)
   GST_DEBUG_CATEGORY_INIT (gst_mcvt_bin_debug, "mcvtbin", 0, "MCVT stage by stage");
 }
 
+/* The child made from @factory, or NULL when @factory is not installed
+ * (tee, queue and fakesink are GStreamer's core elements: a registry
+ * without them, e.g. GST_PLUGIN_SYSTEM_PATH naming only this plugin's
+ * folder): the bin is still made, so that gst-inspect-1.0 shows it, and
+ * refuses to start, naming the element. */
 static GstElement *
 add_child (GstMcvtBin *self, const gchar *factory)
 {
   GstElement *e = gst_element_factory_make (factory, NULL);
 
-  g_assert (e != NULL);
+  if (!e) {
+    if (!self->missing)
+      self->missing = factory;
+    return NULL;
+  }
   gst_bin_add (GST_BIN (self), e);
   return e;
 }
 
+/* A ghost of @child's pad @name, or one without a target when the child is
+ * missing. */
 static void
 ghost (GstMcvtBin *self, GstElement *child, const gchar *name, GstStaticPadTemplate *templ)
 {
-  GstPad *target = gst_element_get_static_pad (child, name);
+  GstPad *target = child ? gst_element_get_static_pad (child, name) : NULL;
   GstPadTemplate *t = gst_static_pad_template_get (templ);
 
-  gst_element_add_pad (GST_ELEMENT (self),
-      gst_ghost_pad_new_from_template (name, target, t));
+  gst_element_add_pad (GST_ELEMENT (self), target
+      ? gst_ghost_pad_new_from_template (name, target, t)
+      : gst_ghost_pad_new_no_target_from_template (name, t));
   gst_object_unref (t);
-  gst_object_unref (target);
+  if (target)
+    gst_object_unref (target);
 }
 
 static void
@@ -360,6 +379,17 @@ gst_mcvt_bin_init (GstMcvtBin *self)
   GstElement *sink = add_child (self, "fakesink");
   GstElement *update = add_child (self, "mcvtupdate");
 
+  self->proxied[GST_MCVT_BIN_FEATURES] = features;
+  self->proxied[GST_MCVT_BIN_FUSION] = fusion;
+  self->proxied[GST_MCVT_BIN_GATE] = gate;
+  self->proxied[GST_MCVT_BIN_VERIFY] = verify;
+  self->proxied[GST_MCVT_BIN_UPDATE] = update;
+  if (self->missing) {
+    ghost (self, NULL, "sink", &sink_template);
+    ghost (self, NULL, "src", &src_template);
+    return;
+  }
+
   /* One frame waits for the verifier, the older one is dropped for a newer. */
   g_object_set (queue, "leaky", 2, "max-size-buffers", 1, "max-size-bytes", 0,
       "max-size-time", (guint64) 0, NULL);
@@ -373,9 +403,4 @@ gst_mcvt_bin_init (GstMcvtBin *self)
     g_error ("mcvtbin: cannot link its children");
   ghost (self, features, "sink", &sink_template);
   ghost (self, update, "src", &src_template);
-  self->proxied[GST_MCVT_BIN_FEATURES] = features;
-  self->proxied[GST_MCVT_BIN_FUSION] = fusion;
-  self->proxied[GST_MCVT_BIN_GATE] = gate;
-  self->proxied[GST_MCVT_BIN_VERIFY] = verify;
-  self->proxied[GST_MCVT_BIN_UPDATE] = update;
 }

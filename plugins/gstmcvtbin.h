@@ -24,6 +24,7 @@ struct _GstMcvtBin {
 
   GstElement *proxied[GST_MCVT_BIN_N_PROXIED];  /* owned by the bin */
   GstElement *verify_sink;  /* the verifier branch's fakesink, kept PLAYING (owned by the bin) */
+  const gchar *missing;     /* a child's factory that is not installed (the bin cannot start), or NULL */
 };
 
 GST_ELEMENT_REGISTER_DECLARE (mcvtbin);

@@ -80,6 +80,22 @@ for e in "${elements[@]}"; do
   run gst-inspect-1.0 "$e" > /dev/null || fail "gst-inspect-1.0 $e failed"
 done
 echo "gst-inspect-1.0: ${#elements[@]} elements from the installed plugin: ${elements[*]}"
+
+# With D's plugin folder alone on the path (issue 12's bar), mcvtbin still
+# inspects; without GStreamer's core elements (its tee, queue, fakesink) it
+# refuses to start, naming the one it lacks, instead of aborting.
+alone() {
+  env -u MCVT_ASSETS_DIR -u GST_PLUGIN_PATH_1_0 GST_PLUGIN_SYSTEM_PATH="$D$plugindir" \
+    GST_PLUGIN_PATH= GST_REGISTRY="$tmp/registry-alone.bin" LD_LIBRARY_PATH="$D$libdir" "$@"
+}
+alone gst-inspect-1.0 mcvtbin > "$tmp/alone.txt" 2>&1 \
+  || fail "gst-inspect-1.0 mcvtbin with only $D$plugindir failed: $(tail -n 3 "$tmp/alone.txt")"
+grep -q "network-interval" "$tmp/alone.txt" || fail "mcvtbin's page lacks its properties"
+# (mcvtbin alone: the sources and sinks around it are core elements too)
+alone gst-launch-1.0 -q mcvtbin > "$tmp/alone-run.txt" 2>&1 || true
+grep -q 'mcvtbin needs the element "tee"' "$tmp/alone-run.txt" \
+  || fail "mcvtbin without the core elements: $(tail -n 3 "$tmp/alone-run.txt")"
+echo "mcvtbin with only the installed plugin: inspects, refuses to start naming tee"
 [ -s "$tmp/registry.bin" ] || fail "no fresh registry written at $tmp/registry.bin"
 
 # The installed library and the plugin resolve to D's copies.
