@@ -60,3 +60,9 @@ test('read-meta-python', bash,
     meson.project_source_root() / 'pipelines' / 'track-sequence.sh'],
   suite : 'plugins', env : read_meta_env, depends : [gstmcvt, gstmcvtmeta_gir],
   timeout : 300)
+
+# mcvtbin mode=sync before queue2 and x264enc, through filesrc ! decodebin,
+# with a flushing seek (issue 12): x264enc comes from setup.sh.
+test('sync-seek', python_gi,
+  args : [files('test-sync-seek.py')],
+  suite : 'plugins', env : plugins_test_env, depends : gstmcvt, timeout : 300)
