@@ -169,6 +169,7 @@ run_frame (GstMcvtFeatures *self, GstVideoFrame *frame, const McvtImage *image,
   if (*kind == MCVT_FRAME_INIT)
     gst_mcvt_context_start_track (ctx, &frame->info, &ctx->result.box);
   ctx->frame = self->frame;
+  ctx->thread = g_thread_self ();
   return GST_FLOW_OK;
 }
 

@@ -264,7 +264,7 @@ gst_mcvt_update_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame
   gboolean lost_roi;
 
   if (!meta)
-    return GST_FLOW_OK;         /* not from mcvtfeatures: nothing to finish */
+    return gst_mcvt_stage_missing (GST_ELEMENT (self));
   if (!mcvt_image_from_video_frame_or_error (GST_ELEMENT (self), &image, frame))
     return GST_FLOW_NOT_NEGOTIATED;
   /* Resolved before the context is locked: it may query upstream. */

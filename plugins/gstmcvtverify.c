@@ -162,7 +162,9 @@ gst_mcvt_verify_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame
   McvtImage image;
   gboolean have_target;
 
-  if (!meta || meta->kind == MCVT_FRAME_UNTRACKED)
+  if (!meta)
+    return gst_mcvt_stage_missing (GST_ELEMENT (self));
+  if (meta->kind == MCVT_FRAME_UNTRACKED)
     return GST_FLOW_OK;
   if (!mcvt_image_from_video_frame_or_error (GST_ELEMENT (self), &image, frame))
     return GST_FLOW_NOT_NEGOTIATED;

@@ -257,6 +257,15 @@ gboolean
 gst_mcvt_stage_check (GstElement *element, GstMcvtContext *ctx,
     const GstMcvtStageMeta *meta, McvtStage before)
 {
+  if (meta->epoch == ctx->epoch && meta->frame == ctx->frame && ctx->stage == before
+      && ctx->thread != g_thread_self ()) {
+    GST_ELEMENT_ERROR (element, STREAM, FAILED, ("MCVT stages out of order"),
+        ("frame %" G_GUINT64_FORMAT " reached %s on another thread than mcvtfeatures' "
+            "(a queue between the stages): the stage elements must run one after the "
+            "other on one thread, mcvtupdate on the main branch of the tee", meta->frame,
+            GST_ELEMENT_NAME (element)));
+    return FALSE;
+  }
   if (meta->epoch == ctx->epoch && meta->frame == ctx->frame && ctx->stage == before)
     return TRUE;
   GST_ELEMENT_ERROR (element, STREAM, FAILED, ("MCVT stages out of order"),
@@ -274,7 +283,9 @@ gst_mcvt_stage_run (GstElement *element, GstMcvtStageMeta *meta, const McvtImage
 {
   GstMcvtContext *ctx;
 
-  if (!meta || meta->kind != MCVT_FRAME_TRACKED)
+  if (!meta)
+    return gst_mcvt_stage_missing (element);
+  if (meta->kind != MCVT_FRAME_TRACKED)
     return GST_FLOW_OK;
   ctx = meta->ctx;
   g_mutex_lock (&ctx->lock);
@@ -288,3 +299,13 @@ gst_mcvt_stage_run (GstElement *element, GstMcvtStageMeta *meta, const McvtImage
   return GST_FLOW_OK;
 }
 
+GstFlowReturn
+gst_mcvt_stage_missing (GstElement *element)
+{
+  GST_ELEMENT_ERROR (element, STREAM, FAILED, ("MCVT stages out of order"),
+      ("a frame reached %s without the stage meta mcvtfeatures adds to every frame: the "
+          "stages run as mcvtfeatures ! mcvtcftrack ! mcvtfusion ! mcvtgate ! tee, with "
+          "mcvtupdate on its main branch and mcvtverify on the other (or use mcvtbin), "
+          "with no element between them", GST_ELEMENT_NAME (element)));
+  return GST_FLOW_ERROR;
+}

@@ -65,6 +65,8 @@ typedef struct {
   guint epoch;              /* counts the track's (re)starts */
   guint64 frame;
   McvtStage stage;
+  GThread *thread;          /* the streaming thread mcvtfeatures ran the frame on: the
+                             * main path's stages must run on it (not through a queue) */
   McvtResult result;
   GstMcvtState reported;    /* what mcvtupdate reported on the last finished frame, for
                              * mcvtfeatures' init-roi-policy (with result.box) */
@@ -168,7 +170,9 @@ GstMcvtStageMeta *gst_buffer_add_mcvt_stage_meta (GstBuffer *buffer, GstMcvtCont
 /* For mcvtcftrack, mcvtfusion and mcvtgate: checks that @meta's frame is
  * the context's and at @before (an element error on @element otherwise),
  * then runs @run on it under the lock and moves it to @after. Frames that
- * are not tracked pass. @image is NULL for the stages that read no pixels. */
+ * are not tracked pass; a frame without a stage meta is an element error
+ * (gst_mcvt_stage_missing()). @image is NULL for the stages that read no
+ * pixels. */
 typedef void (*McvtStageFunc) (GstMcvtContext *ctx, GstMcvtStageMeta *meta,
     const McvtImage *image, gpointer data);
 
@@ -176,10 +180,19 @@ GstFlowReturn gst_mcvt_stage_run (GstElement *element, GstMcvtStageMeta *meta,
     const McvtImage *image, McvtStage before, McvtStage after, McvtStageFunc run,
     gpointer data);
 
-/* Call with the lock held. Whether @meta's frame is the one in the stages
- * and at @before; posts an element error on @element when not. */
+/* Call with the lock held, from a stage of the main path (mcvtcftrack,
+ * mcvtfusion, mcvtgate, mcvtupdate). Whether @meta's frame is the one in
+ * the stages, at @before, and on the thread mcvtfeatures ran it on; posts
+ * an element error on @element when not. The thread makes the check
+ * independent of timing: a queue between two stages fails on its first
+ * frame, on a file as on a live source. */
 gboolean gst_mcvt_stage_check (GstElement *element, GstMcvtContext *ctx,
     const GstMcvtStageMeta *meta, McvtStage before);
+
+/* A frame reached @element without the stage meta mcvtfeatures adds to
+ * every frame: no mcvtfeatures upstream, or an element between that drops
+ * metas. Posts the element error and returns GST_FLOW_ERROR. */
+GstFlowReturn gst_mcvt_stage_missing (GstElement *element);
 
 G_END_DECLS
 

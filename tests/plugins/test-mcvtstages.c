@@ -494,6 +494,34 @@ GST_START_TEST (test_queue_between_stages)
 }
 GST_END_TEST;
 
+/* The same queue on a live source at 10 fps, nothing holding the frames up:
+ * each frame used to leave mcvtupdate before the next reached mcvtfeatures,
+ * so the queue went unreported (issue 15). The check is of the thread now,
+ * not of the timing: the first frame after the queue is refused. */
+GST_START_TEST (test_queue_between_stages_live)
+{
+  gchar *desc = g_strdup ("videotestsrc is-live=true num-buffers=20 pattern=ball ! "
+      "video/x-raw,width=320,height=240,framerate=10/1 ! mcvtfeatures init-box=135,95,50,50 ! "
+      "queue ! mcvtcftrack ! mcvtfusion ! mcvtgate ! tee name=t ! queue ! mcvtverify ! "
+      "fakesink sync=false async=false t. ! mcvtupdate ! fakesink");
+
+  tp_expect_error (desc, FALSE, "on another thread than mcvtfeatures'");
+  g_free (desc);
+}
+GST_END_TEST;
+
+/* A stage without mcvtfeatures upstream used to pass its frames through
+ * without a word (issue 15): an element error naming the stage. */
+GST_START_TEST (test_stage_without_features)
+{
+  gchar *desc = g_strdup ("videotestsrc num-buffers=5 ! video/x-raw,width=320,height=240 ! "
+      "mcvtcftrack name=cf ! mcvtupdate ! fakesink");
+
+  tp_expect_error (desc, FALSE, "reached cf without the stage meta");
+  g_free (desc);
+}
+GST_END_TEST;
+
 /* Sync mode with a verifier slower than verdict-timeout: every frame is
  * doubted (gate-g1=100) and the verifier's branch sleeps 500 ms a frame, so
  * the first doubted frame ends in an element error naming it. */
@@ -1018,6 +1046,8 @@ mcvtstages_suite (void)
   tcase_add_test (tc, test_hidden_target_lost_and_reacquired);
   tcase_add_test (tc, test_lost_roi);
   tcase_add_test (tc, test_queue_between_stages);
+  tcase_add_test (tc, test_queue_between_stages_live);
+  tcase_add_test (tc, test_stage_without_features);
   tcase_add_test (tc, test_sync_verdict_timeout);
   tcase_add_test (tc, test_caps_six_formats);
   tcase_add_test (tc, test_gate_thresholds_reach_the_tracker);
