@@ -38,6 +38,7 @@
 #include "gstmcvtfeatures.h"
 
 #include "mcvtimage.h"
+#include "mcvtprops.h"
 
 GST_DEBUG_CATEGORY_STATIC (gst_mcvt_features_debug);
 #define GST_CAT_DEFAULT gst_mcvt_features_debug
@@ -377,6 +378,8 @@ gst_mcvt_features_set_property (GObject *object, guint prop_id, const GValue *va
 {
   GstMcvtFeatures *self = GST_MCVT_FEATURES (object);
 
+  if (!mcvt_props_settable (GST_ELEMENT (self), pspec))
+    return;
   GST_OBJECT_LOCK (self);
   switch (prop_id) {
     case PROP_TAU1:

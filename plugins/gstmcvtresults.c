@@ -36,6 +36,7 @@
 #include <glib/gstdio.h>
 
 #include "mcvtresultsline.h"
+#include "mcvtprops.h"
 
 GST_DEBUG_CATEGORY_STATIC (gst_mcvt_results_debug);
 #define GST_CAT_DEFAULT gst_mcvt_results_debug
@@ -249,6 +250,8 @@ gst_mcvt_results_set_property (GObject *object, guint prop_id, const GValue *val
 {
   GstMcvtResults *self = GST_MCVT_RESULTS (object);
 
+  if (!mcvt_props_settable (GST_ELEMENT (self), pspec))
+    return;
   GST_OBJECT_LOCK (self);
   switch (prop_id) {
     case PROP_LOCATION:

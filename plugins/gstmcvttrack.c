@@ -57,6 +57,7 @@
 #include "mcvtinit.h"
 #include "mcvtresponse.h"
 #include "mcvtstate.h"
+#include "mcvtprops.h"
 
 GST_DEBUG_CATEGORY_STATIC (gst_mcvt_track_debug);
 #define GST_CAT_DEFAULT gst_mcvt_track_debug
@@ -318,6 +319,8 @@ gst_mcvt_track_set_property (GObject *object, guint prop_id, const GValue *value
 {
   GstMcvtTrack *self = GST_MCVT_TRACK (object);
 
+  if (!mcvt_props_settable (GST_ELEMENT (self), pspec))
+    return;
   GST_OBJECT_LOCK (self);
   switch (prop_id) {
     case PROP_LOST_AFTER:

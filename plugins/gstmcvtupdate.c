@@ -36,6 +36,7 @@
 
 #include "mcvtimage.h"
 #include "mcvtstate.h"
+#include "mcvtprops.h"
 
 GST_DEBUG_CATEGORY_STATIC (gst_mcvt_update_debug);
 #define GST_CAT_DEFAULT gst_mcvt_update_debug
@@ -369,6 +370,8 @@ gst_mcvt_update_set_property (GObject *object, guint prop_id, const GValue *valu
 {
   GstMcvtUpdate *self = GST_MCVT_UPDATE (object);
 
+  if (!mcvt_props_settable (GST_ELEMENT (self), pspec))
+    return;
   GST_OBJECT_LOCK (self);
   switch (prop_id) {
     case PROP_MODE:

@@ -30,6 +30,7 @@
 #include "gstmcvtverify.h"
 
 #include "mcvtimage.h"
+#include "mcvtprops.h"
 
 GST_DEBUG_CATEGORY_STATIC (gst_mcvt_verify_debug);
 #define GST_CAT_DEFAULT gst_mcvt_verify_debug
@@ -248,6 +249,8 @@ gst_mcvt_verify_set_property (GObject *object, guint prop_id, const GValue *valu
 {
   GstMcvtVerify *self = GST_MCVT_VERIFY (object);
 
+  if (!mcvt_props_settable (GST_ELEMENT (self), pspec))
+    return;
   GST_OBJECT_LOCK (self);
   switch (prop_id) {
     case PROP_BACKBONE_LOCATION:

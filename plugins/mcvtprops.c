@@ -143,3 +143,21 @@ mcvt_track_props_clear (McvtTrackProps *props)
   mcvt_init_routes_clear (&props->routes);
   g_clear_pointer (&props->colornames_location, g_free);
 }
+
+gboolean
+mcvt_props_settable (GstElement *element, const GParamSpec *pspec)
+{
+  GstState state;
+
+  if (!(pspec->flags & GST_PARAM_MUTABLE_READY))
+    return TRUE;
+  GST_OBJECT_LOCK (element);
+  state = GST_STATE (element);
+  GST_OBJECT_UNLOCK (element);
+  if (state <= GST_STATE_READY)
+    return TRUE;
+  GST_ELEMENT_WARNING (element, CORE, STATE_CHANGE, ("%s is read when the element starts: "
+          "set it in the NULL or READY state", pspec->name), ("set while %s; the value "
+          "was not taken", gst_element_state_get_name (state)));
+  return FALSE;
+}

@@ -1,6 +1,7 @@
 /* The properties mcvttrack and mcvtfeatures share: how a track starts
  * (init-box, init-roi-type, init-roi-policy, init-roi-iou), its id, and what its filters are made of (cues,
- * colornames-location). One table of specs, one setter and one getter. */
+ * colornames-location). One table of specs, one setter and one getter; and
+ * the check every element's setter makes on properties read at start. */
 #ifndef MCVT_PROPS_H
 #define MCVT_PROPS_H
 
@@ -32,6 +33,13 @@ enum {
 };
 
 void mcvt_track_props_install (GObjectClass *klass, guint first_id);
+
+/* Whether @pspec may be set on @element now. A property flagged
+ * GST_PARAM_MUTABLE_READY is read when the element starts: set while the
+ * element is PAUSED or PLAYING it would be taken and silently never used,
+ * so it is refused with an element warning naming it instead. Call at the
+ * top of set_property, without the object lock. */
+gboolean mcvt_props_settable (GstElement *element, const GParamSpec *pspec);
 
 /* The defaults: no init box, track id 0, all cues, the library's table, no
  * ROI type (on-disagreement at IoU 0.5 once one is set). */

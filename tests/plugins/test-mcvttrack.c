@@ -401,6 +401,38 @@ GST_START_TEST (test_init_box_at_frame_edge)
 }
 GST_END_TEST;
 
+/* Issue 15: colornames-location set while PLAYING was taken and never used
+ * (the table is read at start). It is refused now, with a warning naming
+ * it, and the value stays. The same check guards every property read at
+ * start (GST_PARAM_MUTABLE_READY) in every element. */
+GST_START_TEST (test_start_property_while_playing)
+{
+  GstCaps *caps;
+  GPtrArray *frames = tp_decode (TP_SEQUENCE, 1, NULL, 0, 0, &caps);
+  gchar *init = gt_text (1);
+  gchar *props = g_strdup_printf ("init-box=%s", init);
+  GstHarness *h = harness (props, caps);
+  GstBus *bus = tp_watch (h->element);
+  gchar *location = NULL;
+
+  gst_buffer_unref (push_pull (h, frames->pdata[0]));
+  g_object_set (tracker_of (h), "colornames-location", "/elsewhere/w2crs.f32", NULL);
+  expect_warning (bus, "colornames-location is read when the element starts");
+  g_object_get (tracker_of (h), "colornames-location", &location, NULL);
+  fail_unless (location == NULL, "the value was taken: %s", location);
+  /* a property the element reads on every frame is still taken */
+  g_object_set (tracker_of (h), "track-id", 9, NULL);
+  fail_unless (tp_pop (bus, GST_MESSAGE_WARNING) == NULL);
+
+  gst_object_unref (bus);
+  gst_harness_teardown (h);
+  g_free (props);
+  g_free (init);
+  gst_caps_unref (caps);
+  g_ptr_array_unref (frames);
+}
+GST_END_TEST;
+
 /* ------------------------------------------------------------- re-init */
 
 typedef enum { ROUTE_PROPERTY, ROUTE_ROI_META, ROUTE_EVENT, ROUTE_SIGNAL } Route;
@@ -1212,6 +1244,7 @@ mcvttrack_suite (void)
   tcase_add_test (tc, test_init_box_not_a_box);
   tcase_add_test (tc, test_lost_after);
   tcase_add_test (tc, test_init_box_at_frame_edge);
+  tcase_add_test (tc, test_start_property_while_playing);
   tcase_add_test (tc, test_response_map_on_real_sequence);
   tcase_add_test (tc, test_response_map_property);
   return s;
