@@ -9,6 +9,14 @@
  * the boxes of other trackers, e.g. cvtracker, are written too). Optionally
  * writes a JSON-lines file beside it with the state of each frame.
  *
+ * Line n is frame n of the stream, counted by PTS at the caps' frame rate
+ * from the first buffer: a frame that never arrives (an element upstream
+ * dropped it, e.g. jpegdec on a corrupt JPEG) gets a NaN,NaN,NaN,NaN line
+ * and a JSON object with "state": "missing" when a later frame shows the
+ * gap; frames missing at the end cannot be seen and have no line. Without
+ * a frame rate (0/1) or PTS, each buffer is the next frame. The JSON's
+ * "frame" is that frame number and "pts" the buffer's.
+ *
  * Each line is flushed to the file as its frame passes, so the lines of the
  * frames already through are on disk whatever happens next; the files are
  * closed at EOS. Buffers pass unchanged. The element refuses to start when
@@ -159,25 +167,63 @@ close_file (GstMcvtResults *self, GstMcvtResultsFile *f)
 
 /* ---------------------------------------------------------------- frame */
 
+/* The lines of the frames between the last written and @frame, which
+ * never arrived, so that line n of the file stays frame n. */
+static gboolean
+write_missing (GstMcvtResults *self, guint64 frame)
+{
+  for (; self->frame < frame; self->frame++) {
+    g_string_truncate (self->line, 0);
+    mcvt_results_append_otb_missing (self->line);
+    if (!write_line (self, &self->otb, self->line))
+      return FALSE;
+    g_string_truncate (self->line, 0);
+    mcvt_results_append_json_missing (self->line, self->frame,
+        mcvt_frame_clock_pts (&self->clock, self->frame));
+    if (!write_line (self, &self->json, self->line))
+      return FALSE;
+  }
+  return TRUE;
+}
+
 static GstFlowReturn
 gst_mcvt_results_transform_ip (GstBaseTransform *trans, GstBuffer *buf)
 {
   GstMcvtResults *self = GST_MCVT_RESULTS (trans);
+  guint64 frame;
 
   if (!self->otb.file && !self->json.file) {
     GST_WARNING_OBJECT (self, "buffer after EOS: not written");
     return GST_FLOW_OK;
   }
+  frame = mcvt_frame_clock_frame (&self->clock, GST_BUFFER_PTS (buf));
+  if (frame < self->frame)
+    GST_WARNING_OBJECT (self, "frame %" G_GUINT64_FORMAT " (by its PTS) after frame %"
+        G_GUINT64_FORMAT ": written where it comes", frame, self->frame - 1);
+  if (!write_missing (self, frame))
+    return GST_FLOW_ERROR;
   g_string_truncate (self->line, 0);
   mcvt_results_append_otb (self->line, buf);
   if (!write_line (self, &self->otb, self->line))
     return GST_FLOW_ERROR;
   g_string_truncate (self->line, 0);
-  mcvt_results_append_json (self->line, buf, self->frame);
+  mcvt_results_append_json (self->line, buf, frame);
   if (!write_line (self, &self->json, self->line))
     return GST_FLOW_ERROR;
-  self->frame++;
+  self->frame = MAX (self->frame, frame + 1);
   return GST_FLOW_OK;
+}
+
+/* The frame rate the frames are counted at. */
+static gboolean
+gst_mcvt_results_set_caps (GstBaseTransform *trans, GstCaps *incaps, GstCaps *outcaps)
+{
+  GstMcvtResults *self = GST_MCVT_RESULTS (trans);
+  gint fps_n = 0, fps_d = 1;
+
+  gst_structure_get_fraction (gst_caps_get_structure (incaps, 0), "framerate", &fps_n, &fps_d);
+  mcvt_frame_clock_set_rate (&self->clock, fps_n, fps_d);
+  return TRUE;
 }
 
 /* ------------------------------------------------------ events, states */
@@ -228,6 +274,7 @@ gst_mcvt_results_start (GstBaseTransform *trans)
     close_file (self, &self->json);
   }
   self->frame = 0;
+  mcvt_frame_clock_init (&self->clock);
   g_free (location);
   g_free (json_location);
   return ok;
@@ -337,6 +384,7 @@ gst_mcvt_results_class_init (GstMcvtResultsClass *klass)
   gst_element_class_add_static_pad_template (element_class, &src_template);
 
   trans_class->transform_ip = GST_DEBUG_FUNCPTR (gst_mcvt_results_transform_ip);
+  trans_class->set_caps = GST_DEBUG_FUNCPTR (gst_mcvt_results_set_caps);
   trans_class->sink_event = GST_DEBUG_FUNCPTR (gst_mcvt_results_sink_event);
   trans_class->start = GST_DEBUG_FUNCPTR (gst_mcvt_results_start);
   trans_class->stop = GST_DEBUG_FUNCPTR (gst_mcvt_results_stop);

@@ -6,6 +6,8 @@
 
 #include <gst/base/gstbasetransform.h>
 
+#include "mcvtframeclock.h"
+
 G_BEGIN_DECLS
 
 #define GST_TYPE_MCVT_RESULTS (gst_mcvt_results_get_type ())
@@ -26,7 +28,8 @@ struct _GstMcvtResults {
 
   /* Between start and stop (or EOS): the streaming thread. */
   GstMcvtResultsFile otb, json;
-  guint64 frame;
+  McvtFrameClock clock;         /* which frame each buffer is */
+  guint64 frame;                /* the next line's frame */
   GString *line;
 };
 

@@ -140,3 +140,21 @@ mcvt_results_append_json (GString *s, GstBuffer *buffer, guint64 frame)
   }
   g_string_append (s, "}\n");
 }
+
+void
+mcvt_results_append_otb_missing (GString *s)
+{
+  mcvt_box_append (s, NULL);
+  g_string_append_c (s, '\n');
+}
+
+void
+mcvt_results_append_json_missing (GString *s, guint64 frame, GstClockTime pts)
+{
+  g_string_append_printf (s, "{\"frame\":%" G_GUINT64_FORMAT, frame);
+  if (GST_CLOCK_TIME_IS_VALID (pts))
+    g_string_append_printf (s, ",\"pts\":%" G_GUINT64_FORMAT, pts);
+  else
+    g_string_append (s, ",\"pts\":null");
+  g_string_append (s, ",\"state\":\"missing\",\"box\":null}\n");
+}

@@ -20,6 +20,12 @@ void mcvt_results_append_otb (GString *s, GstBuffer *buffer);
  * Non-finite numbers are null. */
 void mcvt_results_append_json (GString *s, GstBuffer *buffer, guint64 frame);
 
+/* The lines of frame @frame, which never arrived (dropped upstream: its
+ * PTS, @pts, was skipped): NaN,NaN,NaN,NaN, and {"frame": @frame, "pts":
+ * @pts or null, "state": "missing", "box": null}. */
+void mcvt_results_append_otb_missing (GString *s);
+void mcvt_results_append_json_missing (GString *s, guint64 frame, GstClockTime pts);
+
 G_END_DECLS
 
 #endif

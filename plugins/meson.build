@@ -80,6 +80,7 @@ gstmcvt_sources = files(
   'gstmcvtverify.c',
   'mcvtcontext.c',
   'mcvtdraw.c',
+  'mcvtframeclock.c',
   'mcvtfont.c',
   'mcvtbox.c',
   'mcvtimage.c',

@@ -204,6 +204,87 @@ GST_START_TEST (test_complete_at_eos)
 }
 GST_END_TEST;
 
+/* Issue 15: one corrupt JPEG made jpegdec drop it, and the results file had
+ * a line fewer than the frames, line n no longer frame n. Twelve frames of
+ * boat5 copied into a folder (never written through to the shared data),
+ * the 5th replaced by bytes that are no JPEG: its line is NaN and its JSON
+ * object says "missing", and every later line is its own frame's, by PTS. */
+GST_START_TEST (test_dropped_frame_keeps_alignment)
+{
+  gchar *seq = tp_shared_path (TP_SEQUENCE);
+  gchar *dir = g_dir_make_tmp ("mcvt-results-drop-XXXXXX", NULL);
+  gchar *path = g_build_filename (dir, "boxes.txt", NULL);
+  gchar *json = g_build_filename (dir, "boxes.jsonl", NULL);
+  gdouble gt[4];
+  gchar *init, *desc, **lines, **objects;
+  GstElement *pipeline;
+  GstBus *bus;
+  GstMessage *msg;
+  guint n, n_json;
+
+  for (guint i = 1; i <= 12; i++) {
+    gchar *from = g_strdup_printf ("%s/img/%06u.jpg", seq, i);
+    gchar *to = g_strdup_printf ("%s/%06u.jpg", dir, i);
+    gchar *data;
+    gsize size;
+    fail_unless (g_file_get_contents (from, &data, &size, NULL));
+    if (i == 5)                 /* a JPEG start marker, then garbage */
+      for (gsize k = 4; k < size; k++)
+        data[k] = (gchar) (k * 2654435761u >> 24);
+    fail_unless (g_file_set_contents (to, data, size, NULL));
+    g_free (data);
+    g_free (from);
+    g_free (to);
+  }
+  tp_groundtruth (TP_SEQUENCE, 1, gt);
+  init = tp_box_text (gt[0], gt[1], gt[2], gt[3]);
+  desc = g_strdup_printf ("multifilesrc location=\"%s/%%06d.jpg\" index=1 stop-index=12 "
+      "caps=image/jpeg,framerate=10/1 ! jpegdec ! mcvttrack init-box=%s ! "
+      "mcvtresults location=\"%s\" json-location=\"%s\" ! fakesink", dir, init, path, json);
+  pipeline = gst_parse_launch (desc, NULL);
+  bus = gst_element_get_bus (pipeline);
+  fail_unless (gst_element_set_state (pipeline, GST_STATE_PLAYING) != GST_STATE_CHANGE_FAILURE);
+  msg = gst_bus_timed_pop_filtered (bus, GST_CLOCK_TIME_NONE, GST_MESSAGE_EOS | GST_MESSAGE_ERROR);
+  fail_unless_equals_int (GST_MESSAGE_TYPE (msg), GST_MESSAGE_EOS);
+  gst_message_unref (msg);
+  gst_element_set_state (pipeline, GST_STATE_NULL);
+
+  lines = read_lines (path, &n);
+  objects = read_lines (json, &n_json);
+  fail_unless (n >= 6 && n_json == n, "%u lines, %u JSON objects", n, n_json);
+  fail_unless_equals_string (lines[0], init);
+  fail_unless_equals_string (lines[4], "NaN,NaN,NaN,NaN");
+  fail_unless (strstr (objects[4], "\"frame\":4,") && strstr (objects[4], "\"state\":\"missing\""),
+      "%s", objects[4]);
+  for (guint i = 0; i < n; i++) {
+    gchar *frame = g_strdup_printf ("{\"frame\":%u,", i);
+    fail_unless (g_str_has_prefix (objects[i], frame), "line %u: %s", i, objects[i]);
+    /* the frames that arrived carry the boat's track */
+    fail_unless (i == 4 || strstr (lines[i], "NaN") == NULL, "line %u: %s", i, lines[i]);
+    g_free (frame);
+  }
+  g_strfreev (lines);
+  g_strfreev (objects);
+
+  gst_object_unref (bus);
+  gst_object_unref (pipeline);
+  for (guint i = 1; i <= 12; i++) {
+    gchar *f = g_strdup_printf ("%s/%06u.jpg", dir, i);
+    g_unlink (f);
+    g_free (f);
+  }
+  g_unlink (path);
+  g_unlink (json);
+  g_rmdir (dir);
+  g_free (path);
+  g_free (json);
+  g_free (dir);
+  g_free (desc);
+  g_free (init);
+  g_free (seq);
+}
+GST_END_TEST;
+
 GST_START_TEST (test_open_failure_names_path)
 {
   const gchar *path = "/nonexistent-folder/results.txt";
@@ -264,6 +345,7 @@ mcvtresults_suite (void)
   tcase_add_test (tc, test_nan_and_roi_lines);
   tcase_add_test (tc, test_complete_at_eos);
   tcase_add_test (tc, test_open_failure_names_path);
+  tcase_add_test (tc, test_dropped_frame_keeps_alignment);
   tcase_add_test (tc, test_one_file_for_both_refused);
   tcase_add_test (tc, test_fifo_without_reader_refused);
   return s;
