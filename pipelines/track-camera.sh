@@ -3,17 +3,28 @@
 # shows the overlay on a display, or sinks it.
 #
 #   pipelines/track-camera.sh --init-box x,y,w,h [--source "ELEMENT PROP=V ..."]
-#       [--caps CAPS] [--mode auto|sync|async] [--sink display|fakesink]
-#       [--results FILE] [--num-buffers N]
+#       [--caps CAPS] [--decoder ELEMENT] [--convert ELEMENT] [--mode auto|sync|async]
+#       [--sink display|fakesink] [--results FILE] [--num-buffers N]
 #
 # --source: the camera element and its properties, as in gst-launch
 #   (default "v4l2src device=/dev/video0"; a Raspberry Pi CSI camera:
 #   "libcamerasrc"; a Jetson CSI camera: "nvarguscamerasrc sensor-id=0";
 #   for a test without a camera: "videotestsrc is-live=true pattern=ball").
+#   A chain ("A ! B") is taken as it is; --num-buffers goes to its first
+#   element, which must have that property.
 # --caps: what to ask of the camera (default
-#   video/x-raw,width=1280,height=720,framerate=30/1); videoconvert then
-#   gives the tracker I420 unless the camera gives a format it takes itself
-#   (I420, NV12, RGB, BGR, RGBx, BGRx), in which case it is passed as it is.
+#   video/x-raw,width=1280,height=720,framerate=30/1). image/jpeg,... asks
+#   an MJPEG camera (most USB webcams at 720p and above) for its JPEG
+#   frames, decoded by --decoder.
+# --decoder: the JPEG decoder for image/jpeg caps (default: the board's
+#   hardware decoder when GStreamer has one, v4l2jpegdec (Raspberry Pi) or
+#   nvjpegdec (Jetson), else jpegdec).
+# --convert: the converter between the camera and the tracker (default
+#   videoconvert, which passes the formats the tracker takes as they are:
+#   I420, NV12, RGB, BGR, RGBx, BGRx). Cameras that give buffers in device
+#   memory need the platform's: on a Jetson, nvarguscamerasrc gives
+#   video/x-raw(memory:NVMM), which --convert nvvidconv brings into system
+#   memory (docs/plugins.md, "Cameras").
 # --mode: mcvtbin's (auto: async, since a camera is live: the streaming
 #   thread never waits for the verifier).
 # --sink display (default): autovideosink; fakesink: sync=true, for a
@@ -29,14 +40,16 @@ usage() { sed -n '5,7p' "$0" | sed '1s/^#   /usage: /; 2,$s/^#/ /'; }
 
 source_desc="v4l2src device=/dev/video0"
 caps=video/x-raw,width=1280,height=720,framerate=30/1
-mode=auto sink=display results= num_buffers= init_box=
+mode=auto sink=display results= num_buffers= init_box= decoder= convert=videoconvert
 while [ $# -gt 0 ]; do
   case "$1" in
-    --init-box|--source|--caps|--mode|--sink|--results|--num-buffers)
+    --init-box|--source|--caps|--decoder|--convert|--mode|--sink|--results|--num-buffers)
       [ $# -ge 2 ] || die "$1 needs a value" ;;&
     --init-box) init_box=$2; shift 2 ;;
     --source) source_desc=$2; shift 2 ;;
     --caps) caps=$2; shift 2 ;;
+    --decoder) decoder=$2; shift 2 ;;
+    --convert) convert=$2; shift 2 ;;
     --mode) mode=$2; shift 2 ;;
     --sink) sink=$2; shift 2 ;;
     --results) results=$2; shift 2 ;;
@@ -54,17 +67,45 @@ case "$sink" in display) sink_desc=(autovideosink) ;; fakesink) sink_desc=(fakes
 [ -z "$num_buffers" ] || [[ $num_buffers =~ ^[1-9][0-9]*$ ]] || die "--num-buffers '$num_buffers' is not a positive number"
 
 read -r -a source_args <<< "$source_desc"
-case "${source_args[0]}" in
+first=${source_args[0]}
+case "$first" in
   v4l2src)
     device=/dev/video0
-    for a in "${source_args[@]}"; do [[ $a == device=* ]] && device=${a#device=}; done
+    for a in "${source_args[@]}"; do
+      [ "$a" = "!" ] && break
+      [[ $a == device=* ]] && device=${a#device=}
+    done
     [ -e "$device" ] || die "no camera at $device (pass --source, e.g. \"libcamerasrc\" or \"videotestsrc is-live=true\")" ;;
 esac
-gst-inspect-1.0 "${source_args[0]}" >/dev/null 2>&1 || die "no GStreamer element ${source_args[0]} (from --source)"
-mcvt_find_plugin
-[ -z "$num_buffers" ] || source_args+=("num-buffers=$num_buffers")
+gst-inspect-1.0 "$first" >/dev/null 2>&1 || die "no GStreamer element $first (from --source)"
+# num-buffers belongs to the source, the chain's first element, whatever
+# follows it.
+if [ -n "$num_buffers" ]; then
+  gst-inspect-1.0 "$first" 2>/dev/null | grep -q '^  num-buffers ' \
+    || die "--num-buffers: $first (the first element of --source) has no num-buffers property"
+  source_args=("$first" "num-buffers=$num_buffers" "${source_args[@]:1}")
+fi
 
-pipeline=("${source_args[@]}" ! "$caps" ! videoconvert
+# A JPEG camera's frames are decoded on the board's decoder if it has one.
+decode=()
+if [[ $caps == image/jpeg* ]]; then
+  if [ -z "$decoder" ]; then
+    for d in v4l2jpegdec nvjpegdec jpegdec; do
+      gst-inspect-1.0 "$d" >/dev/null 2>&1 && { decoder=$d; break; }
+    done
+  fi
+  [ -n "$decoder" ] || die "no JPEG decoder for --caps $caps (install gstreamer1.0-plugins-good for jpegdec)"
+  read -r -a decoder_args <<< "$decoder"
+  gst-inspect-1.0 "${decoder_args[0]}" >/dev/null 2>&1 || die "no GStreamer element ${decoder_args[0]} (from --decoder)"
+  decode=(! "${decoder_args[@]}")
+elif [ -n "$decoder" ]; then
+  die "--decoder is for JPEG cameras (--caps image/jpeg,...)"
+fi
+read -r -a convert_args <<< "$convert"
+gst-inspect-1.0 "${convert_args[0]}" >/dev/null 2>&1 || die "no GStreamer element ${convert_args[0]} (from --convert)"
+mcvt_find_plugin
+
+pipeline=("${source_args[@]}" ! "$caps" "${decode[@]}" ! "${convert_args[@]}"
   ! "video/x-raw,format={I420,NV12,RGB,BGR,RGBx,BGRx}"
   ! mcvtbin "init-box=$init_box" "mode=$mode")
 [ -z "$results" ] || pipeline+=(! mcvtresults "location=$results" "json-location=$results.jsonl")

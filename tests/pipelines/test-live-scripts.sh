@@ -5,7 +5,8 @@
 #   track-sequence.sh on the same frames, and writes the overlay video;
 # - a live source (videotestsrc is-live=true, the camera script's --source)
 #   gives one box per frame, following the ball;
-# - no camera device, or a bad box, is a clear error.
+# - an MJPEG camera (a live source encoding JPEG) is decoded and tracked;
+# - no camera device, a bad box, a missing converter, is a clear error.
 #
 #   test-live-scripts.sh PIPELINES_DIR   (MCVT_SHARED_DIR: the shared folder)
 set -euo pipefail
@@ -38,6 +39,24 @@ assert moved > 50, f"the box moved only {moved:.0f} px while the ball circles"
 assert all(-30 < b[0] < 640 and -30 < b[1] < 360 for b in boxes), "a box left the frame"
 print(f"camera: 60 boxes, the box moved up to {moved:.0f} px with the ball")
 PY
+
+# An MJPEG camera (issue 12: --caps image/jpeg could not link, and
+# --num-buffers went to the chain's last element): a live source encoding
+# JPEG stands in for it; the script decodes (jpegdec here, no hardware
+# decoder) and puts num-buffers on the source.
+"$dir/track-camera.sh" --source "videotestsrc is-live=true pattern=ball ! video/x-raw,width=640,height=360,framerate=30/1 ! jpegenc" \
+  --caps image/jpeg --init-box 290,150,60,60 --num-buffers 30 --sink fakesink \
+  --results "$tmp/mjpeg.txt" > "$tmp/mjpeg.out"
+[ "$(wc -l < "$tmp/mjpeg.txt")" -eq 30 ] || fail "MJPEG camera: $(wc -l < "$tmp/mjpeg.txt") lines, not 30"
+grep -q "videotestsrc num-buffers=30 is-live=true" "$tmp/mjpeg.out" \
+  || fail "num-buffers is not on the source: $(grep gst-launch "$tmp/mjpeg.out")"
+grep -q "image/jpeg ! jpegdec !" "$tmp/mjpeg.out" || fail "no decoder after image/jpeg: $(grep gst-launch "$tmp/mjpeg.out")"
+if "$dir/track-camera.sh" --source "videotestsrc is-live=true" --decoder jpegdec --init-box 1,2,3,4 \
+  2> "$tmp/err"; then fail "--decoder accepted without image/jpeg caps"; fi
+grep -q "image/jpeg" "$tmp/err" || fail "the --decoder error does not say why: $(cat "$tmp/err")"
+if "$dir/track-camera.sh" --source "videotestsrc is-live=true" --convert nvvidconv-nowhere --init-box 1,2,3,4 \
+  2> "$tmp/err"; then fail "a missing converter accepted"; fi
+grep -q "nvvidconv-nowhere" "$tmp/err" || fail "the --convert error does not name it: $(cat "$tmp/err")"
 
 if [ ! -e /dev/video0 ]; then
   if "$dir/track-camera.sh" --init-box 1,2,3,4 2> "$tmp/err"; then fail "no camera accepted"; fi
