@@ -56,9 +56,9 @@ work_size (int width, int height)
   return cv::Size (WORK_WIDTH, std::max (1, (int) std::lround ((double) height * WORK_WIDTH / width)));
 }
 
-/* @image as a gray picture of @size (Y planes are gray already).
- * Converting before resizing lets the resizing run on one channel instead
- * of three, the cheaper order. */
+/* @image as a gray picture of @size (Y planes and GRAY8 are gray already;
+ * 4:2:2 gives its Y bytes). Converting before resizing lets the resizing
+ * run on one channel instead of three, the cheaper order. */
 static cv::Mat
 work_frame (const McvtImage *image, cv::Size size)
 {
@@ -68,9 +68,18 @@ work_frame (const McvtImage *image, cv::Size size)
   switch (image->format) {
     case MCVT_FORMAT_I420:
     case MCVT_FORMAT_NV12:
+    case MCVT_FORMAT_GRAY8:
       cv::resize (cv::Mat (image->height, image->width, CV_8UC1,
               (void *) image->plane[0], image->stride[0]), gray, size, 0, 0, cv::INTER_AREA);
       return gray;
+    case MCVT_FORMAT_YUY2:
+      code = cv::COLOR_YUV2GRAY_YUY2;
+      channels = 2;
+      break;
+    case MCVT_FORMAT_UYVY:
+      code = cv::COLOR_YUV2GRAY_UYVY;
+      channels = 2;
+      break;
     case MCVT_FORMAT_RGB:
       code = cv::COLOR_RGB2GRAY;
       channels = 3;

@@ -5,13 +5,44 @@
 
 #include <stddef.h>
 
+/* The bytes a row of @width pixels takes in plane 0 of @format; 0 for a
+ * format the library does not know. */
+static long
+row_bytes (McvtFormat format, int width)
+{
+  switch (format) {
+    case MCVT_FORMAT_RGB:
+    case MCVT_FORMAT_BGR:
+      return 3L * width;
+    case MCVT_FORMAT_RGBX:
+    case MCVT_FORMAT_BGRX:
+      return 4L * width;
+    case MCVT_FORMAT_YUY2:
+    case MCVT_FORMAT_UYVY:
+      /* whole Y U Y V pairs: an odd last pixel has its pair's chroma */
+      return 4L * ((width + 1L) / 2);
+    case MCVT_FORMAT_I420:
+    case MCVT_FORMAT_NV12:
+    case MCVT_FORMAT_GRAY8:
+      return width;  /* a byte of luma a pixel in plane 0 */
+  }
+  return 0;
+}
+
+static int
+is_planar (McvtFormat format)
+{
+  return format == MCVT_FORMAT_I420 || format == MCVT_FORMAT_NV12;
+}
+
 McvtStatus
 mcvt_image_init_packed (McvtImage *image, McvtFormat format, int width,
     int height, const uint8_t *data, int stride)
 {
-  if (format != MCVT_FORMAT_RGB && format != MCVT_FORMAT_BGR
-      && format != MCVT_FORMAT_RGBX && format != MCVT_FORMAT_BGRX)
+  if ((unsigned) format > MCVT_FORMAT_GRAY8 || is_planar (format))
     return MCVT_ERROR_UNSUPPORTED_FORMAT;
+  if (stride < row_bytes (format, width))
+    return MCVT_ERROR_INVALID_ARGUMENT;
   image->format = format;
   image->width = width;
   image->height = height;
@@ -36,7 +67,7 @@ mcvt_image_init_planar (McvtImage *image, McvtFormat format, int width,
   int y_stride = round_up_4 (width);
   size_t y_size = (size_t) y_stride * height;  /* Y rows only, no plane padding */
 
-  if (format != MCVT_FORMAT_I420 && format != MCVT_FORMAT_NV12)
+  if (!is_planar (format))
     return MCVT_ERROR_UNSUPPORTED_FORMAT;
   if (width % 2 || height % 2)
     return MCVT_ERROR_INVALID_ARGUMENT;
@@ -64,22 +95,20 @@ mcvt_image_init_planar (McvtImage *image, McvtFormat format, int width,
 McvtStatus
 mcvt_image_check (const McvtImage *im, McvtError *error)
 {
-  int planar;
-
   if (!im)
     return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "no image given");
-  if ((unsigned) im->format > MCVT_FORMAT_NV12)
+  if ((unsigned) im->format > MCVT_FORMAT_GRAY8)
     return mcvt_set_error (error, MCVT_ERROR_UNSUPPORTED_FORMAT,
         "unsupported pixel format %d", (int) im->format);
   if (im->width < 1 || im->height < 1)
     return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
         "image %dx%d is empty", im->width, im->height);
-  planar = im->format == MCVT_FORMAT_I420 || im->format == MCVT_FORMAT_NV12;
-  if (!im->plane[0] || (planar && !im->plane[1])
+  if (!im->plane[0] || (is_planar (im->format) && !im->plane[1])
       || (im->format == MCVT_FORMAT_I420 && !im->plane[2]))
     return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "image plane missing");
-  if (im->stride[0] < im->width)
+  if (im->stride[0] < row_bytes (im->format, im->width))
     return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
-        "image stride %d is shorter than its width %d", im->stride[0], im->width);
+        "image stride %d is shorter than a row of %d pixels (%ld bytes)", im->stride[0],
+        im->width, row_bytes (im->format, im->width));
   return MCVT_OK;
 }

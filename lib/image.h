@@ -9,7 +9,8 @@ extern "C" {
 #endif
 
 /* MCVT_OK when @image names a known format, a non-empty size, the planes its
- * format needs and a first-plane stride covering its width; otherwise an
+ * format needs and a first-plane stride covering a row of its width in its
+ * format (3 bytes a pixel for RGB, 2 for YUY2, ...); otherwise an
  * error saying which. */
 McvtStatus mcvt_image_check (const McvtImage *image, McvtError *error);
 

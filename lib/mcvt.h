@@ -38,7 +38,8 @@ typedef struct {
 /* ------------------------------------------------------------------ images */
 
 /* Pixel formats as cameras and decoders deliver them. Packed formats use
- * plane 0 only; I420 has Y, U, V planes; NV12 has Y and interleaved UV. */
+ * plane 0 only; I420 has Y, U, V planes; NV12 has Y and interleaved UV.
+ * New formats are added at the end, so the values of the others stay. */
 typedef enum {
   MCVT_FORMAT_RGB,
   MCVT_FORMAT_BGR,
@@ -46,6 +47,14 @@ typedef enum {
   MCVT_FORMAT_BGRX,
   MCVT_FORMAT_I420,
   MCVT_FORMAT_NV12,
+  /* Packed 4:2:2, two bytes a pixel, chroma shared by each pair of pixels
+   * (USB webcams): YUY2 is Y0 U Y1 V, UYVY is U Y0 V Y1. Full-range BT.601,
+   * as for I420 and NV12. */
+  MCVT_FORMAT_YUY2,
+  MCVT_FORMAT_UYVY,
+  /* One byte of luma a pixel (thermal cameras), read as R = G = B = Y: the
+   * Colour-Names cue then sees only shades of grey. */
+  MCVT_FORMAT_GRAY8,
 } McvtFormat;
 
 /* A borrowed view of one frame: the tracker reads the pixels it needs during
@@ -57,8 +66,11 @@ typedef struct {
   int stride[3]; /* bytes per row of each plane */
 } McvtImage;
 
-/* Fills @image for a packed format (RGB, BGR, RGBX, BGRX) with rows of
- * @stride bytes. Returns MCVT_ERROR_UNSUPPORTED_FORMAT for a planar format. */
+/* Fills @image for a one-plane format (RGB, BGR, RGBX, BGRX, YUY2, UYVY,
+ * GRAY8) with rows of @stride bytes. Returns MCVT_ERROR_UNSUPPORTED_FORMAT
+ * for a planar format, MCVT_ERROR_INVALID_ARGUMENT for a stride shorter
+ * than a row (3 or 4 bytes a pixel for RGB, 2 for YUY2 and UYVY, whose odd
+ * last pixel still takes a whole 4-byte pair, 1 for GRAY8). */
 McvtStatus mcvt_image_init_packed (McvtImage *image, McvtFormat format,
     int width, int height, const uint8_t *data, int stride);
 

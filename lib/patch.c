@@ -53,6 +53,15 @@ lerp (float a, float b, float w)
   return a + (b - a) * w;
 }
 
+/* Full-range BT.601 (JPEG's YCbCr), @u and @v centred on 0, into out[0..2]. */
+static void
+yuv_to_rgb (float y, float u, float v, float *out)
+{
+  out[0] = clamp_255 (y + 1.402f * v);
+  out[1] = clamp_255 (y - 0.344136f * u - 0.714136f * v);
+  out[2] = clamp_255 (y + 1.772f * u);
+}
+
 static void
 sample_packed (const McvtImage *im, const Tap *cols, const Tap *rows,
     int out_width, int out_height, float *out)
@@ -105,9 +114,54 @@ sample_yuv (const McvtImage *im, const Tap *cols, const Tap *rows,
       float y = lerp (lerp (y0[x0], y0[x1], wx), lerp (y1[x0], y1[x1], wx), wy);
       float u = lerp (lerp (u0[c0], u0[c1], wx), lerp (u1[c0], u1[c1], wx), wy) - 128.f;
       float v = lerp (lerp (v0[c0], v0[c1], wx), lerp (v1[c0], v1[c1], wx), wy) - 128.f;
-      out[0] = clamp_255 (y + 1.402f * v);
-      out[1] = clamp_255 (y - 0.344136f * u - 0.714136f * v);
-      out[2] = clamp_255 (y + 1.772f * u);
+      yuv_to_rgb (y, u, v, out);
+    }
+  }
+}
+
+/* YUY2 (Y0 U Y1 V) and UYVY (U Y0 V Y1): 4:2:2 in one plane, the chroma of
+ * each pair of pixels in the pair's 4 bytes. As in sample_yuv, luma is
+ * interpolated at full resolution and chroma at its own, here half the
+ * horizontal resolution and the full vertical one. */
+static void
+sample_422 (const McvtImage *im, const Tap *cols, const Tap *rows,
+    int out_width, int out_height, float *out)
+{
+  int uyvy = im->format == MCVT_FORMAT_UYVY;
+  int yo = uyvy ? 1 : 0, uo = uyvy ? 0 : 1, vo = uo + 2;  /* byte offsets in a pair */
+
+  for (int j = 0; j < out_height; j++) {
+    const uint8_t *r0 = im->plane[0] + (size_t) rows[j].i0 * im->stride[0];
+    const uint8_t *r1 = im->plane[0] + (size_t) rows[j].i1 * im->stride[0];
+    float wy = rows[j].w1;
+    for (int i = 0; i < out_width; i++, out += 3) {
+      int l0 = 2 * cols[i].i0 + yo, l1 = 2 * cols[i].i1 + yo;   /* luma bytes */
+      int p0 = (cols[i].i0 >> 1) * 4, p1 = (cols[i].i1 >> 1) * 4;  /* their pairs */
+      float wx = cols[i].w1;
+      float y = lerp (lerp (r0[l0], r0[l1], wx), lerp (r1[l0], r1[l1], wx), wy);
+      float u = lerp (lerp (r0[p0 + uo], r0[p1 + uo], wx),
+          lerp (r1[p0 + uo], r1[p1 + uo], wx), wy) - 128.f;
+      float v = lerp (lerp (r0[p0 + vo], r0[p1 + vo], wx),
+          lerp (r1[p0 + vo], r1[p1 + vo], wx), wy) - 128.f;
+      yuv_to_rgb (y, u, v, out);
+    }
+  }
+}
+
+/* GRAY8: luma only, every sample R = G = B = Y (what a gray pixel is in
+ * full-range BT.601, zero chroma). */
+static void
+sample_gray8 (const McvtImage *im, const Tap *cols, const Tap *rows,
+    int out_width, int out_height, float *out)
+{
+  for (int j = 0; j < out_height; j++) {
+    const uint8_t *r0 = im->plane[0] + (size_t) rows[j].i0 * im->stride[0];
+    const uint8_t *r1 = im->plane[0] + (size_t) rows[j].i1 * im->stride[0];
+    float wy = rows[j].w1;
+    for (int i = 0; i < out_width; i++, out += 3) {
+      int x0 = cols[i].i0, x1 = cols[i].i1;
+      float wx = cols[i].w1;
+      out[0] = out[1] = out[2] = lerp (lerp (r0[x0], r0[x1], wx), lerp (r1[x0], r1[x1], wx), wy);
     }
   }
 }
@@ -122,8 +176,23 @@ mcvt_sample_patch (const McvtImage *image, double cx, double cy,
 
   axis_taps (cols, out_width, cx, src_width, image->width);
   axis_taps (rows, out_height, cy, src_height, image->height);
-  if (image->format == MCVT_FORMAT_I420 || image->format == MCVT_FORMAT_NV12)
-    sample_yuv (image, cols, rows, out_width, out_height, out);
-  else
-    sample_packed (image, cols, rows, out_width, out_height, out);
+  switch (image->format) {
+    case MCVT_FORMAT_I420:
+    case MCVT_FORMAT_NV12:
+      sample_yuv (image, cols, rows, out_width, out_height, out);
+      break;
+    case MCVT_FORMAT_YUY2:
+    case MCVT_FORMAT_UYVY:
+      sample_422 (image, cols, rows, out_width, out_height, out);
+      break;
+    case MCVT_FORMAT_GRAY8:
+      sample_gray8 (image, cols, rows, out_width, out_height, out);
+      break;
+    case MCVT_FORMAT_RGB:
+    case MCVT_FORMAT_BGR:
+    case MCVT_FORMAT_RGBX:
+    case MCVT_FORMAT_BGRX:
+      sample_packed (image, cols, rows, out_width, out_height, out);
+      break;
+  }
 }
