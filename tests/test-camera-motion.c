@@ -47,7 +47,9 @@ static void
 test_known_motion (void)
 {
   const McvtFormat formats[] = { MCVT_FORMAT_RGB, MCVT_FORMAT_BGR, MCVT_FORMAT_RGBX,
-    MCVT_FORMAT_BGRX, MCVT_FORMAT_I420, MCVT_FORMAT_NV12 };
+    MCVT_FORMAT_BGRX, MCVT_FORMAT_I420, MCVT_FORMAT_NV12, MCVT_FORMAT_YUY2, MCVT_FORMAT_UYVY,
+    MCVT_FORMAT_GRAY8 };
+  McvtHomography i420 = { { 0 } };
   const char *sequence = test_shared_path ("data/UAV123_10fps/car14");
   int w, h;
   uint8_t *rgb = test_load_rgb (test_frame_path (sequence, 300), &w, &h);
@@ -82,12 +84,18 @@ test_known_motion (void)
       CHECK (miss < 0.3);
       CHECK_NEAR (z, 1 / zoom, 0.002);
     }
+    /* The camera formats' gray is I420's Y plane, byte for byte (the
+     * test's conversion gives all of them the same luma): the same fit. */
+    if (formats[f] == MCVT_FORMAT_I420)
+      i420 = m;
+    if (formats[f] >= MCVT_FORMAT_YUY2)
+      CHECK (memcmp (&m, &i420, sizeof m) == 0);
     mcvt_camera_motion_free (motion);
     free (pa);
     free (pb);
   }
   printf ("car14 frame 300 moved by (23.5, -14.25) and zoomed to 0.96, a block moved "
-      "apart: points found within %.3f px in all six formats\n", worst);
+      "apart: points found within %.3f px in all nine formats\n", worst);
   free (view);
   free (rgb);
 }

@@ -6,6 +6,7 @@
 #include "mcvt.h"
 #include "patch.h"
 #include "test-common.h"
+#include "test-image-io.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -167,6 +168,115 @@ test_patch_formats (void)
   CHECK (mcvt_image_init_packed (&im, MCVT_FORMAT_NV12, W, H, nv12, W) == MCVT_ERROR_UNSUPPORTED_FORMAT);
 }
 
+/* The camera formats (YUY2, UYVY, GRAY8) laid over the very bytes of an
+ * I420 frame: the 4:2:2 formats with each chroma row of I420 twice (4:2:0
+ * is 4:2:2 with pairs of rows sharing chroma), GRAY8 with the Y plane, the
+ * I420 frame's chroma then neutral. The same patch comes out, bit for bit:
+ * the same bytes, read through another layout. */
+static void
+test_patch_camera_layouts (void)
+{
+  enum { W = 32, H = 16 };
+  uint8_t rgb[W * H * 3], yuy2[W * H * 2], uyvy[W * H * 2];
+  McvtImage i420, im;
+  float ref[8 * 8 * 3], out[8 * 8 * 3];
+  char scratch[4096];
+
+  make_frame (rgb, W, H);
+  uint8_t *planes = test_convert_rgb (rgb, W, H, MCVT_FORMAT_I420, &i420);
+  for (int y = 0; y < H; y++)
+    for (int x = 0; x < W; x++) {
+      uint8_t luma = planes[y * W + x];
+      uint8_t u = planes[W * H + (y / 2) * (W / 2) + x / 2];
+      uint8_t v = planes[W * H * 5 / 4 + (y / 2) * (W / 2) + x / 2];
+      uint8_t *a = yuy2 + y * W * 2 + 4 * (x / 2), *b = uyvy + y * W * 2 + 4 * (x / 2);
+      a[2 * (x % 2)] = luma, a[1] = u, a[3] = v;
+      b[2 * (x % 2) + 1] = luma, b[0] = u, b[2] = v;
+    }
+  mcvt_sample_patch (&i420, 3.3, 2.7, 13.0, 9.0, 8, 8, ref, scratch);
+  CHECK (mcvt_image_init_packed (&im, MCVT_FORMAT_YUY2, W, H, yuy2, W * 2) == MCVT_OK);
+  mcvt_sample_patch (&im, 3.3, 2.7, 13.0, 9.0, 8, 8, out, scratch);
+  CHECK (memcmp (ref, out, sizeof ref) == 0);
+  CHECK (mcvt_image_init_packed (&im, MCVT_FORMAT_UYVY, W, H, uyvy, W * 2) == MCVT_OK);
+  mcvt_sample_patch (&im, 3.3, 2.7, 13.0, 9.0, 8, 8, out, scratch);
+  CHECK (memcmp (ref, out, sizeof ref) == 0);
+
+  memset (planes + W * H, 128, W * H / 2);  /* no chroma: gray */
+  mcvt_sample_patch (&i420, 20.6, 9.1, 17.0, 11.0, 8, 8, ref, scratch);
+  CHECK (mcvt_image_init_packed (&im, MCVT_FORMAT_GRAY8, W, H, planes, W) == MCVT_OK);
+  mcvt_sample_patch (&im, 20.6, 9.1, 17.0, 11.0, 8, 8, out, scratch);
+  CHECK (memcmp (ref, out, sizeof ref) == 0);
+  free (planes);
+
+  /* Rows shorter than the format's: refused when the view is made. */
+  CHECK (mcvt_image_init_packed (&im, MCVT_FORMAT_YUY2, W, H, yuy2, W * 2 - 1)
+      == MCVT_ERROR_INVALID_ARGUMENT);
+  CHECK (mcvt_image_init_packed (&im, MCVT_FORMAT_UYVY, 31, H, uyvy, 62)
+      == MCVT_ERROR_INVALID_ARGUMENT);  /* 31 pixels take 16 pairs, 64 bytes */
+  CHECK (mcvt_image_init_packed (&im, MCVT_FORMAT_UYVY, 31, H, uyvy, 64) == MCVT_OK);
+  CHECK (mcvt_image_init_packed (&im, MCVT_FORMAT_GRAY8, W, H, yuy2, W - 1)
+      == MCVT_ERROR_INVALID_ARGUMENT);
+  CHECK (mcvt_image_init_packed (&im, MCVT_FORMAT_RGB, W, H, rgb, W * 3 - 1)
+      == MCVT_ERROR_INVALID_ARGUMENT);
+}
+
+/* Mean and largest absolute difference of two patches of @n floats. */
+static void
+patch_difference (const float *a, const float *b, int n, double *mean, double *max)
+{
+  *mean = *max = 0;
+  for (int i = 0; i < n; i++) {
+    double d = fabs (a[i] - b[i]);
+    *mean += d / n;
+    *max = d > *max ? d : *max;
+  }
+}
+
+/* A real frame (car14 of UAV123, 1280 x 720) converted to the camera formats
+ * by the test's own code samples the RGB frame's patch within what the
+ * conversion loses: 4:2:2 the chroma of every other pixel in a row, as
+ * close to RGB as I420 (which loses it on every other row too); GRAY8 is
+ * the luma, R = G = B, within the rounding of the luma to a byte. */
+static void
+test_patch_camera_formats_real_frame (void)
+{
+  enum { S = 64 };
+  const McvtFormat formats[] = { MCVT_FORMAT_I420, MCVT_FORMAT_YUY2, MCVT_FORMAT_UYVY,
+    MCVT_FORMAT_GRAY8 };
+  static float ref[S * S * 3], out[S * S * 3], luma[S * S * 3];
+  static char scratch[8192];
+  double mean[4], max[4];
+  McvtImage rgb_image;
+  int w, h;
+  uint8_t *rgb = test_load_rgb (test_frame_path (test_shared_path ("data/UAV123_10fps/car14"),
+          1), &w, &h);
+
+  CHECK (rgb != NULL);
+  if (!rgb)
+    return;
+  mcvt_image_init_packed (&rgb_image, MCVT_FORMAT_RGB, w, h, rgb, 3 * w);
+  /* around the frame's centre, at a fractional position, scaled down */
+  mcvt_sample_patch (&rgb_image, w / 2.0 + 0.3, h / 2.0 - 0.6, 150.0, 130.0, S, S, ref, scratch);
+  for (int i = 0; i < S * S; i++)
+    luma[3 * i] = luma[3 * i + 1] = luma[3 * i + 2] =
+        0.299f * ref[3 * i] + 0.587f * ref[3 * i + 1] + 0.114f * ref[3 * i + 2];
+  for (int k = 0; k < 4; k++) {
+    McvtImage im;
+    uint8_t *pixels = test_convert_rgb (rgb, w, h, formats[k], &im);
+    mcvt_sample_patch (&im, w / 2.0 + 0.3, h / 2.0 - 0.6, 150.0, 130.0, S, S, out, scratch);
+    patch_difference (formats[k] == MCVT_FORMAT_GRAY8 ? luma : ref, out, S * S * 3,
+        &mean[k], &max[k]);
+    free (pixels);
+  }
+  printf ("car14 frame 1, a 64x64 patch against RGB's: I420 mean %.2f max %.1f, YUY2 %.2f "
+      "%.1f, UYVY %.2f %.1f; GRAY8 against RGB's luma %.2f %.2f\n", mean[0], max[0], mean[1],
+      max[1], mean[2], max[2], mean[3], max[3]);
+  CHECK (mean[1] <= mean[0] && mean[1] < 0.5 && max[1] < 8);
+  CHECK (mean[2] == mean[1] && max[2] == max[1]);  /* the same samples, another order */
+  CHECK (max[3] <= 0.5 + 1e-3);
+  free (rgb);
+}
+
 int
 main (void)
 {
@@ -181,6 +291,8 @@ main (void)
     fprintf (stderr, "%s\n", error.message);
   test_colornames_errors ();
   test_patch_formats ();
+  test_patch_camera_layouts ();
+  test_patch_camera_formats_real_frame ();
   mcvt_colornames_free (cn);
   return test_finish ();
 }

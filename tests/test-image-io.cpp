@@ -66,30 +66,78 @@ test_groundtruth (const char *sequence, int index, double box[4])
   return ok;
 }
 
+/* Full-range BT.601 of the RGB pixel @p, rounded. */
+static uint8_t
+luma (const uint8_t *p)
+{
+  return (uint8_t) std::lrint (0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2]);
+}
+
+static uint8_t
+chroma_u (const uint8_t *p)
+{
+  return (uint8_t) std::lrint (128 - 0.168736 * p[0] - 0.331264 * p[1] + 0.5 * p[2]);
+}
+
+static uint8_t
+chroma_v (const uint8_t *p)
+{
+  return (uint8_t) std::lrint (128 + 0.5 * p[0] - 0.418688 * p[1] - 0.081312 * p[2]);
+}
+
+/* 4:2:2 packed, each pair's chroma that of its left pixel (as the 4:2:0
+ * formats below take their block's top-left one). */
+static uint8_t *
+convert_422 (const uint8_t *rgb, int w, int h, McvtFormat format, McvtImage *image)
+{
+  int stride = 4 * ((w + 1) / 2);
+  int uyvy = format == MCVT_FORMAT_UYVY;
+  auto *out = static_cast<uint8_t *> (std::malloc ((size_t) stride * h));
+
+  for (int y = 0; y < h; y++)
+    for (int x = 0; x < w; x++) {
+      const uint8_t *p = rgb + 3 * ((size_t) y * w + x);
+      uint8_t *pair = out + (size_t) y * stride + 4 * (x / 2);
+      pair[2 * (x % 2) + uyvy] = luma (p);
+      if (x % 2 == 0) {
+        pair[uyvy ? 0 : 1] = chroma_u (p);
+        pair[uyvy ? 2 : 3] = chroma_v (p);
+        pair[2 + uyvy] = luma (p);  /* an odd width's last pair has no second pixel */
+      }
+    }
+  mcvt_image_init_packed (image, format, w, h, out, stride);
+  return out;
+}
+
 extern "C" uint8_t *
 test_convert_rgb (const uint8_t *rgb, int w, int h, McvtFormat format, McvtImage *image)
 {
   size_t n = (size_t) w * h;
   uint8_t *out;
 
+  if (format == MCVT_FORMAT_YUY2 || format == MCVT_FORMAT_UYVY)
+    return convert_422 (rgb, w, h, format, image);
+  if (format == MCVT_FORMAT_GRAY8) {
+    out = static_cast<uint8_t *> (std::malloc (n));
+    for (size_t i = 0; i < n; i++)
+      out[i] = luma (rgb + 3 * i);
+    mcvt_image_init_packed (image, format, w, h, out, w);
+    return out;
+  }
   if (format == MCVT_FORMAT_I420 || format == MCVT_FORMAT_NV12) {
     out = static_cast<uint8_t *> (std::malloc (n * 3 / 2));
-    for (size_t i = 0; i < n; i++) {
-      const uint8_t *p = rgb + 3 * i;
-      out[i] = (uint8_t) std::lrint (0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2]);
-    }
+    for (size_t i = 0; i < n; i++)
+      out[i] = luma (rgb + 3 * i);
     for (int y = 0; y < h / 2; y++)
       for (int x = 0; x < w / 2; x++) {
         const uint8_t *p = rgb + 3 * ((size_t) 2 * y * w + 2 * x);
-        double u = 128 - 0.168736 * p[0] - 0.331264 * p[1] + 0.5 * p[2];
-        double v = 128 + 0.5 * p[0] - 0.418688 * p[1] - 0.081312 * p[2];
         size_t c = (size_t) y * (w / 2) + x;
         if (format == MCVT_FORMAT_I420) {
-          out[n + c] = (uint8_t) std::lrint (u);
-          out[n + n / 4 + c] = (uint8_t) std::lrint (v);
+          out[n + c] = chroma_u (p);
+          out[n + n / 4 + c] = chroma_v (p);
         } else {
-          out[n + 2 * c] = (uint8_t) std::lrint (u);
-          out[n + 2 * c + 1] = (uint8_t) std::lrint (v);
+          out[n + 2 * c] = chroma_u (p);
+          out[n + 2 * c + 1] = chroma_v (p);
         }
       }
     mcvt_image_init_planar (image, format, w, h, out);

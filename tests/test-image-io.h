@@ -23,7 +23,8 @@ const char *test_frame_path (const char *sequence, int index);
 int test_groundtruth (const char *sequence, int index, double box[4]);
 
 /* Converts packed RGB into @format (the test's own full-range BT.601 for
- * YUV, the conversion the library inverts) and fills @image over it.
+ * YUV, the conversion the library inverts; chroma that of the top-left
+ * pixel of its block or pair; GRAY8 the luma) and fills @image over it.
  * Returns the malloc'd pixels, to free() after the image's last use. */
 uint8_t *test_convert_rgb (const uint8_t *rgb, int w, int h, McvtFormat format,
     McvtImage *image);

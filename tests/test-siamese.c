@@ -342,13 +342,15 @@ test_determinism (McvtSiamese *s, McvtSiamese *other, const Frame *f)
 }
 
 /* 5. Every pixel format gives the score of RGB: packed formats exactly, YUV
- * (chroma at half resolution) within a small tolerance. */
+ * (chroma at half resolution) within a small tolerance. GRAY8 is not among
+ * them: a gray frame against the colour template scores what a different
+ * picture scores. */
 static void
 test_formats (McvtSiamese *s, const char *sequence, int index)
 {
   static const McvtFormat formats[] = { MCVT_FORMAT_BGR, MCVT_FORMAT_RGBX, MCVT_FORMAT_BGRX,
-    MCVT_FORMAT_I420, MCVT_FORMAT_NV12 };
-  static const char *const names[] = { "BGR", "RGBX", "BGRX", "I420", "NV12" };
+    MCVT_FORMAT_I420, MCVT_FORMAT_NV12, MCVT_FORMAT_YUY2, MCVT_FORMAT_UYVY };
+  static const char *const names[] = { "BGR", "RGBX", "BGRX", "I420", "NV12", "YUY2", "UYVY" };
   Frame f;
 
   if (set_template (s, sequence) != 0 || load_frame (sequence, index, &f) != 0) {
@@ -365,7 +367,8 @@ test_formats (McvtSiamese *s, const char *sequence, int index)
     McvtImage image;
     uint8_t *pixels = test_convert_rgb (f.rgb, f.image.width, f.image.height, formats[i], &image);
     double t = evaluate_score (s, &image, &f.truth), d = evaluate_score (s, &image, &displaced);
-    int yuv = formats[i] == MCVT_FORMAT_I420 || formats[i] == MCVT_FORMAT_NV12;
+    int yuv = formats[i] != MCVT_FORMAT_BGR && formats[i] != MCVT_FORMAT_RGBX
+        && formats[i] != MCVT_FORMAT_BGRX;
     printf (", %s %.3f / %.3f", names[i], t, d);
     if (yuv) {
       CHECK_NEAR (t, rgb_true, 0.5);

@@ -970,11 +970,62 @@ test_network_tracks (void)
   mcvt_tracker_free (cf);
 }
 
+/* The largest distance between the centres of @a's and @b's first @n
+ * boxes, and the largest ratio of their widths (>= 1). */
+static void
+box_distance (const McvtBox *a, const McvtBox *b, int n, double *centre, double *size)
+{
+  *centre = 0;
+  *size = 1;
+  for (int i = 0; i < n; i++) {
+    double d = hypot (a[i].x + a[i].width / 2 - b[i].x - b[i].width / 2,
+        a[i].y + a[i].height / 2 - b[i].y - b[i].height / 2);
+    double r = a[i].width > b[i].width ? a[i].width / b[i].width : b[i].width / a[i].width;
+    *centre = fmax (*centre, d);
+    *size = fmax (*size, r);
+  }
+}
+
+/* The camera formats on boat5 (UAV123, 1280 x 720): YUY2 and UYVY, which
+ * keep more chroma than I420, give boxes close to I420's (the same pixels
+ * but the chroma of odd rows); UYVY is YUY2 in another byte order, the same
+ * boxes bit for bit. GRAY8 keeps the luma only: Colour-Names then sees
+ * shades of grey, and its boxes may drift further from I420's. */
+static void
+test_camera_formats (void)
+{
+  enum { N = 30 };
+  char sequence[4096];
+  McvtBox i420[N], yuy2[N], uyvy[N], gray8[N];
+  double centre, size, gray_centre, gray_size, gt[4];
+
+  snprintf (sequence, sizeof sequence, "%s", test_shared_path ("data/UAV123_10fps/boat5"));
+  CHECK (run (sequence, N, MCVT_FORMAT_I420, MCVT_CUES_ALL, i420) == N);
+  CHECK (run (sequence, N, MCVT_FORMAT_YUY2, MCVT_CUES_ALL, yuy2) == N);
+  CHECK (run (sequence, N, MCVT_FORMAT_UYVY, MCVT_CUES_ALL, uyvy) == N);
+  CHECK (run (sequence, N, MCVT_FORMAT_GRAY8, MCVT_CUES_ALL, gray8) == N);
+  box_distance (i420, yuy2, N, &centre, &size);
+  box_distance (i420, gray8, N, &gray_centre, &gray_size);
+  CHECK (test_groundtruth (sequence, N, gt) == 0);
+  printf ("boat5 frames 1-%d against I420: YUY2 centres at most %.2f px apart, widths "
+      "within %.4f; GRAY8 %.2f px, %.4f; IoU with the ground truth on frame %d: I420 %.3f, "
+      "YUY2 %.3f, GRAY8 %.3f\n", N, centre, size, gray_centre, gray_size, N, iou (&i420[N - 1], gt),
+      iou (&yuy2[N - 1], gt), iou (&gray8[N - 1], gt));
+  CHECK (memcmp (yuy2, uyvy, sizeof yuy2) == 0);
+  /* Measured: YUY2 0.00 px and one scale step (1.02), GRAY8 4.5 px and
+   * two steps, on a boat of 188 x 130 px; the bounds leave room for a
+   * step more. */
+  CHECK (centre <= 2 && size <= 1.02 * 1.02 + 1e-9);
+  CHECK (gray_centre <= 10 && gray_size <= 1.02 * 1.02 * 1.02 + 1e-9);
+  CHECK (iou (&yuy2[N - 1], gt) > 0.5 && iou (&gray8[N - 1], gt) > 0.5);
+}
+
 int
 main (void)
 {
   test_real_sequence_ends_on_target ();
   test_formats ();
+  test_camera_formats ();
   test_single_cues ();
   test_bad_input ();
   test_colornames_table_errors ();
