@@ -13,7 +13,8 @@
 # --caps: what to ask of the camera (default
 #   video/x-raw,width=1280,height=720,framerate=30/1); videoconvert then
 #   gives the tracker I420 unless the camera gives a format it takes itself
-#   (I420, NV12, RGB, BGR, RGBx, BGRx), in which case it is passed as it is.
+#   (I420, NV12, YUY2, UYVY, RGB, BGR, RGBx, BGRx, GRAY8: a USB webcam's
+#   YUY2, a thermal camera's GRAY8), in which case it is passed as it is.
 # --mode: mcvtbin's (auto: async, since a camera is live: the streaming
 #   thread never waits for the verifier).
 # --sink display (default): autovideosink; fakesink: sync=true, for a
@@ -65,7 +66,7 @@ mcvt_find_plugin
 [ -z "$num_buffers" ] || source_args+=("num-buffers=$num_buffers")
 
 pipeline=("${source_args[@]}" ! "$caps" ! videoconvert
-  ! "video/x-raw,format={I420,NV12,RGB,BGR,RGBx,BGRx}"
+  ! "video/x-raw,format={I420,NV12,YUY2,UYVY,RGB,BGR,RGBx,BGRx,GRAY8}"
   ! mcvtbin "init-box=$init_box" "mode=$mode")
 [ -z "$results" ] || pipeline+=(! mcvtresults "location=$results" "json-location=$results.jsonl")
 pipeline+=(! mcvtoverlay show-text=true ! videoconvert ! "${sink_desc[@]}")

@@ -38,7 +38,7 @@ mcvt_find_plugin
 
 mkdir -p "$out"
 pipeline=(filesrc "location=$video" ! decodebin ! videoconvert
-  ! "video/x-raw,format={I420,NV12,RGB,BGR,RGBx,BGRx}"
+  ! "video/x-raw,format={I420,NV12,YUY2,UYVY,RGB,BGR,RGBx,BGRx,GRAY8}"
   ! mcvtbin "init-box=$init_box" "mode=$mode"
   ! mcvtresults "location=$out/results.txt" "json-location=$out/results.jsonl")
 case "$sink" in

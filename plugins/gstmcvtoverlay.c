@@ -3,7 +3,8 @@
  * @title: mcvtoverlay
  *
  * Draws each #GstMcvtMeta of a buffer into the frame, in place and in the
- * frame's own format, the way the MCVT spec shows a frame's outputs:
+ * frame's own format (colour formats, YUY2 and UYVY in colour; GRAY8 in grey
+ * levels, see below), the way the MCVT spec shows a frame's outputs:
  *
  * - blue dashed box: the ISLR gate passed, the prediction is the output
  *   (also the box a track starts on);
@@ -13,6 +14,10 @@
  * - red dashed box: the correction candidate, when the verifier rejected
  *   the prediction;
  * - red solid box: the corrected output.
+ *
+ * In a GRAY8 frame the blue boxes are drawn white and the red ones black
+ * (the spec's blue and red would be two almost equal greys, luma 95 and
+ * 99), and roi-color as its luma.
  *
  * A region-of-interest meta that does not mirror a #GstMcvtMeta (another
  * tracker's, a detector's) is drawn as a solid box in roi-color. With
@@ -62,6 +67,7 @@ GST_DEBUG_CATEGORY_STATIC (gst_mcvt_overlay_debug);
 #define COLOUR_BLUE 0x2060ff
 #define COLOUR_RED 0xff2020
 #define COLOUR_WHITE 0xffffff
+#define COLOUR_BLACK 0x000000
 
 enum {
   PROP_0,
@@ -209,8 +215,8 @@ draw_tracks (GstVideoFrame *frame, Style *st, guint roi_color)
 /* ---------------------------------------------------------------- inset */
 
 /* The inset of @m at @top: the map's aspect, its longer side @size, both
- * sides and the left edge even, so that in I420 and NV12 no chroma block
- * is shared with the picture around it. */
+ * sides and the left edge even, so that in I420, NV12, YUY2 and UYVY no
+ * chroma block or pair is shared with the picture around it. */
 static GstMcvtBox
 inset_rect (const GstMcvtResponseMeta *m, gint size, gint frame_width, gint top)
 {
@@ -250,9 +256,13 @@ gst_mcvt_overlay_set_info (GstVideoFilter *filter, GstCaps *incaps, GstVideoInfo
     GstCaps *outcaps, GstVideoInfo *out_info)
 {
   GstMcvtOverlay *self = GST_MCVT_OVERLAY (filter);
+  /* In grey the spec's blue and red are two almost equal levels (95, 99):
+   * the two ends of the scale keep them apart, and each stands out on a
+   * dark or a bright picture. */
+  gboolean grey = GST_VIDEO_INFO_IS_GRAY (in_info);
 
-  mcvt_draw_colour (&self->blue, in_info, COLOUR_BLUE);
-  mcvt_draw_colour (&self->red, in_info, COLOUR_RED);
+  mcvt_draw_colour (&self->blue, in_info, grey ? COLOUR_WHITE : COLOUR_BLUE);
+  mcvt_draw_colour (&self->red, in_info, grey ? COLOUR_BLACK : COLOUR_RED);
   mcvt_draw_colour (&self->white, in_info, COLOUR_WHITE);
   mcvt_draw_grey_levels (self->grey, in_info);
   return TRUE;

@@ -25,6 +25,7 @@ mcvt_draw_colour (McvtDrawColour *colour, const GstVideoInfo *info, guint32 rgb)
     colour->value[2] = to_byte (b * 255);
     return;
   }
+  /* YUV and GRAY: GRAY8 has only the first component, the luma. */
   if (!gst_video_color_matrix_get_Kr_Kb (info->colorimetry.matrix, &kr, &kb)) {
     kr = 0.299;
     kb = 0.114;
@@ -57,7 +58,8 @@ mcvt_draw_fill (GstVideoFrame *frame, const McvtDrawColour *colour,
   if (x1 <= x0 || y1 <= y0)
     return;
   /* Component by component: each knows its plane, offset, pixel stride
-   * and subsampling, so one loop serves RGB, BGR, RGBx, BGRx, I420, NV12. */
+   * and subsampling, so one loop serves RGB, BGR, RGBx, BGRx, I420, NV12,
+   * YUY2 and UYVY (chroma once per pair of pixels) and GRAY8 (luma only). */
   for (guint c = 0; c < GST_VIDEO_FRAME_N_COMPONENTS (frame); c++) {
     guint8 *data = GST_VIDEO_FRAME_COMP_DATA (frame, c);
     gint stride = GST_VIDEO_FRAME_COMP_STRIDE (frame, c);

@@ -1,6 +1,6 @@
 /* Drawing into a mapped video frame in its own format: filled rectangles,
  * box outlines, 5x7 text and grey-level maps, for the packed RGB formats,
- * I420 and NV12. */
+ * I420, NV12, YUY2, UYVY and GRAY8. */
 #ifndef MCVT_DRAW_H
 #define MCVT_DRAW_H
 
@@ -23,7 +23,8 @@ typedef enum {
 } McvtLineStyle;
 
 /* @rgb (0xRRGGBB) in the components of @info's format: for YUV with the
- * colour matrix and range of its colorimetry (BT.601 when unknown). */
+ * colour matrix and range of its colorimetry (BT.601 when unknown); for
+ * GRAY8 the luma alone, the same way (a grey level). */
 void mcvt_draw_colour (McvtDrawColour *colour, const GstVideoInfo *info, guint32 rgb);
 
 /* Fills [x0, x1) x [y0, y1), clipped to the frame. Luma (and each RGB

@@ -11,6 +11,9 @@ mcvt_format_from_video_format (GstVideoFormat format, McvtFormat *out)
     case GST_VIDEO_FORMAT_BGRx: *out = MCVT_FORMAT_BGRX; return TRUE;
     case GST_VIDEO_FORMAT_I420: *out = MCVT_FORMAT_I420; return TRUE;
     case GST_VIDEO_FORMAT_NV12: *out = MCVT_FORMAT_NV12; return TRUE;
+    case GST_VIDEO_FORMAT_YUY2: *out = MCVT_FORMAT_YUY2; return TRUE;
+    case GST_VIDEO_FORMAT_UYVY: *out = MCVT_FORMAT_UYVY; return TRUE;
+    case GST_VIDEO_FORMAT_GRAY8: *out = MCVT_FORMAT_GRAY8; return TRUE;
     default: return FALSE;
   }
 }

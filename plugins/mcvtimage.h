@@ -9,8 +9,10 @@
 
 G_BEGIN_DECLS
 
-/* The caps format list of the elements: the formats libmcvt reads. */
-#define MCVT_VIDEO_FORMATS "{ I420, NV12, RGB, BGR, RGBx, BGRx }"
+/* The caps format list of the elements: the formats libmcvt reads, in
+ * order of preference (a source that offers several gives the first):
+ * colour before GRAY8, which leaves the Colour-Names cue only greys. */
+#define MCVT_VIDEO_FORMATS "{ I420, NV12, YUY2, UYVY, RGB, BGR, RGBx, BGRx, GRAY8 }"
 
 /* Fills @image with the planes and strides of @frame (which must stay
  * mapped while @image is used). Returns FALSE for a format libmcvt does not
