@@ -1,4 +1,4 @@
-/* mcvtoverlay in each of its six formats: it changes the pixels of a box's
+/* mcvtoverlay in each of its nine formats: it changes the pixels of a box's
  * edges and nothing else, in the right colour, and nothing at all on a
  * buffer without metas; with show-response, the response inset in its
  * corner, the map scaled with nearest neighbours, and nothing outside it. */
@@ -13,10 +13,11 @@
 #define H 120
 #define LINE 2
 
-static const gchar *formats[] = { "I420", "NV12", "RGB", "BGR", "RGBx", "BGRx" };
+static const gchar *formats[] = { "I420", "NV12", "YUY2", "UYVY", "RGB", "BGR", "RGBx", "BGRx",
+  "GRAY8" };
 static const GstMcvtBox box = { 40, 30, 60, 40 };
 
-/* A mid-grey frame (0x80 everywhere is grey in RGB and in YUV). */
+/* A mid-grey frame (0x80 everywhere is grey in RGB, in YUV and in GRAY8). */
 static GstBuffer *
 grey_frame (GstVideoInfo *info, const gchar *format)
 {
@@ -170,10 +171,22 @@ GST_START_TEST (test_plain_roi_solid_colour)
       fail_unless_equals_int (p[GST_VIDEO_FRAME_COMP_POFFSET (&frame, 1)], 255);    /* G */
       fail_unless_equals_int (p[GST_VIDEO_FRAME_COMP_POFFSET (&frame, 2)], 0);      /* B */
     } else {
-      /* Green in BT.601 limited range: Y = 16 + 219 x 0.587. */
-      const guint8 *y = (guint8 *) GST_VIDEO_FRAME_PLANE_DATA (&frame, 0)
-          + 30 * GST_VIDEO_FRAME_PLANE_STRIDE (&frame, 0) + 40;
-      fail_unless_equals_int (*y, 145);
+      /* Green in BT.601, limited range (YUV) or full (GRAY8): Y = 16 + 219
+       * x 0.587 or 255 x 0.587; in YUV Cb = 128 - 224 x 0.331264 and Cr =
+       * 128 - 224 x 0.418688, at the pixel's own chroma sample (the pair
+       * of YUY2 and UYVY, the 2x2 block of I420 and NV12). */
+      const guint8 *y = (guint8 *) GST_VIDEO_FRAME_COMP_DATA (&frame, 0)
+          + 30 * GST_VIDEO_FRAME_COMP_STRIDE (&frame, 0) + 40 * GST_VIDEO_FRAME_COMP_PSTRIDE (&frame, 0);
+      gboolean full = info.colorimetry.range == GST_VIDEO_COLOR_RANGE_0_255;
+
+      fail_unless_equals_int (GST_VIDEO_INFO_IS_GRAY (&info), full);
+      fail_unless_equals_int (*y, full ? 150 : 145);
+      for (guint c = 1; c < GST_VIDEO_FRAME_N_COMPONENTS (&frame); c++) {
+        const guint8 *chroma = (guint8 *) GST_VIDEO_FRAME_COMP_DATA (&frame, c)
+            + (30 >> GST_VIDEO_FORMAT_INFO_H_SUB (info.finfo, c)) * GST_VIDEO_FRAME_COMP_STRIDE (&frame, c)
+            + (40 >> GST_VIDEO_FORMAT_INFO_W_SUB (info.finfo, c)) * GST_VIDEO_FRAME_COMP_PSTRIDE (&frame, c);
+        fail_unless_equals_int (*chroma, c == 1 ? 54 : 34);
+      }
     }
     gst_video_frame_unmap (&frame);
     gst_buffer_unref (out);
@@ -253,6 +266,34 @@ GST_START_TEST (test_verifier_styles)
 }
 GST_END_TEST;
 
+/* GRAY8: the spec's blue and red would be two almost equal greys, so the
+ * blue boxes are white and the red ones black (docs/plugins.md). */
+GST_START_TEST (test_grey_styles)
+{
+  GstVideoInfo info;
+  GstBuffer *in = grey_frame (&info, "GRAY8"), *out;
+  GstMcvtMeta *m = add_track (in);
+
+  m->gate_passed = FALSE;
+  m->verified = TRUE;
+  for (gint corrected = 0; corrected <= 1; corrected++) {
+    GstVideoFrame frame;
+    const guint8 *p;
+
+    m->corrected = corrected;
+    m->state = corrected ? GST_MCVT_STATE_CORRECTED : GST_MCVT_STATE_VERIFIED;
+    out = overlay ("line-width=2", &info, in);
+    fail_unless_equals_int (compare (in, out, &info).band_luma, 384);  /* solid */
+    fail_unless (gst_video_frame_map (&frame, &info, out, GST_MAP_READ));
+    p = (guint8 *) GST_VIDEO_FRAME_PLANE_DATA (&frame, 0) + 30 * GST_VIDEO_FRAME_PLANE_STRIDE (&frame, 0) + 40;
+    fail_unless_equals_int (*p, corrected ? 0 : 255);
+    gst_video_frame_unmap (&frame);
+    gst_buffer_unref (out);
+  }
+  gst_buffer_unref (in);
+}
+GST_END_TEST;
+
 /* ------------------------------------------------------ response inset */
 
 /* Where the inset of a @mw x @mh map goes, as docs/plugins.md says: the
@@ -297,8 +338,9 @@ grey (const GstVideoInfo *info, guint c, guint level)
 typedef struct {
   guint outside;      /* samples outside the inset that differ from the frame without it */
   guint wrong;        /* samples inside it that are not what the map says */
-  guint inset;        /* samples inside it */
-  guint changed;      /* of those, the ones that differ from the frame without it */
+  guint inset;        /* first-component samples (luma, R or B) inside it: its pixels */
+  guint changed;      /* of those, the ones that differ from the frame without it
+                       * (the chroma of a grey map stays neutral, as the frame's) */
 } InsetDiff;
 
 /* @on (show-response) against @off (the same frame without it) and against
@@ -330,8 +372,8 @@ compare_inset (GstBuffer *on, GstBuffer *off, const GstVideoInfo *info,
           d.outside += va != vb;
           continue;
         }
-        d.inset++;
-        d.changed += va != vb;
+        d.inset += c == 0;
+        d.changed += c == 0 && va != vb;
         if (x == r.x || y == r.y || x >= r.x + r.w - (1 << wsub) || y >= r.y + r.h - (1 << hsub))
           level = 255;        /* the frame (or, for chroma, a block it touches) */
         else
@@ -361,7 +403,7 @@ add_map (GstBuffer *buf)
 
 /* On a grey frame with a track: the inset in the corner is the map, to the
  * pixel, and outside it the frame is the one drawn without it. */
-GST_START_TEST (test_response_inset_six_formats)
+GST_START_TEST (test_response_inset_all_formats)
 {
   for (guint f = 0; f < G_N_ELEMENTS (formats); f++) {
     GstVideoInfo info;
@@ -376,7 +418,7 @@ GST_START_TEST (test_response_inset_six_formats)
     d = compare_inset (on, off, &info, m, 40);
     fail_unless_equals_int (d.outside, 0);
     fail_unless_equals_int (d.wrong, 0);
-    fail_unless (d.inset > 0 && d.changed > d.inset / 2, "%s: %u of %u inset samples changed",
+    fail_unless (d.inset > 0 && d.changed > d.inset / 2, "%s: %u of %u inset pixels changed",
         formats[f], d.changed, d.inset);
     /* and without show-response the map is not drawn: only the box */
     fail_unless_equals_int (compare (in, off, &info).changed_outside, 0);
@@ -465,7 +507,7 @@ GST_START_TEST (test_response_inset_real_frames)
         gst_buffer_get_mcvt_response_meta (out[1][1]), 128);
     fail_unless_equals_int (d.outside, 0);
     fail_unless_equals_int (d.wrong, 0);
-    fail_unless (d.changed > d.inset / 2, "%s: %u of %u inset samples changed", formats[f],
+    fail_unless (d.changed > d.inset / 2, "%s: %u of %u inset pixels changed", formats[f],
         d.changed, d.inset);
     for (gint on = 0; on <= 1; on++)
       for (guint i = 0; i < 2; i++)
@@ -508,7 +550,8 @@ mcvtoverlay_suite (void)
   tcase_add_test (tc, test_no_meta_no_change);
   tcase_add_test (tc, test_show_text);
   tcase_add_test (tc, test_verifier_styles);
-  tcase_add_test (tc, test_response_inset_six_formats);
+  tcase_add_test (tc, test_grey_styles);
+  tcase_add_test (tc, test_response_inset_all_formats);
   tcase_add_test (tc, test_response_inset_odd_size_tall_map);
   tcase_add_test (tc, test_response_inset_real_frames);
   tcase_add_test (tc, test_response_properties);
