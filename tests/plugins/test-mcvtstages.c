@@ -1,7 +1,8 @@
 /* The MCVT stage elements and mcvtbin on real frames (decoded by jpegdec):
  * sync mode gives the library's boxes byte for byte, async mode never
  * blocks the streaming thread on the verifier, EOS loses no result, the
- * six formats, missing files, re-initialisation, the gate's thresholds. */
+ * nine formats (a camera's YUY2 without videoconvert), missing files,
+ * re-initialisation, the gate's thresholds. */
 #include "test-plugins-common.h"
 
 #include <math.h>
@@ -9,6 +10,7 @@
 #include <string.h>
 
 #include <glib/gstdio.h>
+#include <gst/app/gstappsink.h>
 
 #include "gstmcvtmeta.h"
 #include "mcvt.h"
@@ -510,9 +512,10 @@ GST_END_TEST;
 
 /* ----------------------------------------------------------- the caps */
 
-GST_START_TEST (test_caps_six_formats)
+GST_START_TEST (test_caps_all_formats)
 {
-  static const gchar *formats[] = { "I420", "NV12", "RGB", "BGR", "RGBx", "BGRx" };
+  static const gchar *formats[] = { "I420", "NV12", "YUY2", "UYVY", "RGB", "BGR", "RGBx",
+    "BGRx", "GRAY8" };
   static const gchar *elements[] = { "features", "cftrack", "fusion", "gate", "verify",
     "update"
   };
@@ -561,6 +564,84 @@ GST_START_TEST (test_caps_six_formats)
     gst_caps_unref (caps);
     g_ptr_array_unref (frames);
   }
+}
+GST_END_TEST;
+
+/* The centroid of the pixels brighter than mid-grey in the luma of a YUY2
+ * frame (Y at every other byte): where videotestsrc's white ball is. */
+static void
+ball_centre (GstBuffer *buf, const GstVideoInfo *info, gdouble *x, gdouble *y)
+{
+  GstVideoFrame frame;
+  gdouble sx = 0, sy = 0, n = 0;
+
+  fail_unless (gst_video_frame_map (&frame, info, buf, GST_MAP_READ));
+  for (gint r = 0; r < GST_VIDEO_INFO_HEIGHT (info); r++) {
+    const guint8 *row = (guint8 *) GST_VIDEO_FRAME_PLANE_DATA (&frame, 0)
+        + (gsize) r * GST_VIDEO_FRAME_PLANE_STRIDE (&frame, 0);
+    for (gint c = 0; c < GST_VIDEO_INFO_WIDTH (info); c++)
+      if (row[2 * c] > 128)
+        sx += c + 0.5, sy += r + 0.5, n++;
+  }
+  gst_video_frame_unmap (&frame);
+  fail_unless (n > 0, "no ball in the frame");
+  *x = sx / n;
+  *y = sy / n;
+}
+
+/* A USB webcam's YUY2 straight into mcvtbin: videotestsrc's ball, no
+ * videoconvert anywhere in the pipeline, a track on every frame, its box
+ * on the ball (found by the test in the frame's own luma) as it moves. */
+GST_START_TEST (test_bin_yuy2_camera)
+{
+  GstElement *pipeline = gst_parse_launch ("videotestsrc num-buffers=30 pattern=ball ! "
+      "video/x-raw,format=YUY2,width=320,height=240 ! mcvtbin name=bin "
+      "init-box=135,95,50,50 ! appsink name=sink sync=false", NULL);
+  GstElement *sink = gst_bin_get_by_name (GST_BIN (pipeline), "sink");
+  GstIterator *it = gst_bin_iterate_recurse (GST_BIN (pipeline));
+  GValue item = G_VALUE_INIT;
+  GstSample *sample;
+  gdouble first_x = NAN, first_y = NAN, moved = 0, worst = 0;
+  guint frames = 0;
+
+  while (gst_iterator_next (it, &item) == GST_ITERATOR_OK) {
+    GstElementFactory *f = gst_element_get_factory (g_value_get_object (&item));
+    fail_if (f && g_str_equal (GST_OBJECT_NAME (f), "videoconvert"), "a videoconvert");
+    g_value_reset (&item);
+  }
+  g_value_unset (&item);
+  gst_iterator_free (it);
+  fail_unless (gst_element_set_state (pipeline, GST_STATE_PLAYING) != GST_STATE_CHANGE_FAILURE);
+  while ((sample = gst_app_sink_pull_sample (GST_APP_SINK (sink)))) {
+    GstBuffer *buf = gst_sample_get_buffer (sample);
+    GstMcvtMeta *m = gst_buffer_get_mcvt_meta (buf);
+    GstVideoInfo info;
+    gdouble bx, by, cx, cy;
+
+    fail_unless (gst_video_info_from_caps (&info, gst_sample_get_caps (sample)));
+    fail_unless_equals_int (GST_VIDEO_INFO_FORMAT (&info), GST_VIDEO_FORMAT_YUY2);
+    fail_unless (m != NULL, "frame %u: no GstMcvtMeta", frames);
+    fail_unless (gst_buffer_get_video_region_of_interest_meta (buf) != NULL);
+    ball_centre (buf, &info, &bx, &by);
+    cx = m->box.x + m->box.width / 2;
+    cy = m->box.y + m->box.height / 2;
+    if (frames == 0)
+      first_x = bx, first_y = by;
+    moved = MAX (moved, hypot (bx - first_x, by - first_y));
+    worst = MAX (worst, hypot (cx - bx, cy - by));
+    frames++;
+    gst_sample_unref (sample);
+  }
+  GST_INFO ("YUY2 ball: moved up to %.1f px, the box's centre at most %.2f px from it",
+      moved, worst);
+  fail_unless_equals_int (frames, 30);
+  fail_unless (moved > 50, "the ball moved %.1f px only", moved);
+  /* measured: 3.19 px, while the ball moves up to 146 px from where it
+   * started */
+  fail_unless (worst < 6, "the box's centre was %.2f px from the ball", worst);
+  gst_element_set_state (pipeline, GST_STATE_NULL);
+  gst_object_unref (sink);
+  gst_object_unref (pipeline);
 }
 GST_END_TEST;
 
@@ -1019,7 +1100,8 @@ mcvtstages_suite (void)
   tcase_add_test (tc, test_lost_roi);
   tcase_add_test (tc, test_queue_between_stages);
   tcase_add_test (tc, test_sync_verdict_timeout);
-  tcase_add_test (tc, test_caps_six_formats);
+  tcase_add_test (tc, test_caps_all_formats);
+  tcase_add_test (tc, test_bin_yuy2_camera);
   tcase_add_test (tc, test_gate_thresholds_reach_the_tracker);
   tcase_add_test (tc, test_reinit_through_bin);
   tcase_add_test (tc, test_bin_cancel_and_messages);

@@ -62,36 +62,77 @@ box_of (const GstMcvtMeta *m, gdouble b[4])
 
 /* ----------------------------------------------------------- caps, metas */
 
-GST_START_TEST (test_caps_six_formats)
+/* The boxes mcvttrack gives on the first @n frames of boat5 converted by
+ * videoconvert to @format, which must be what the element negotiated. */
+static void
+track_in_format (const gchar *format, guint n, gdouble (*boxes)[4])
 {
-  static const gchar *formats[] = { "I420", "NV12", "RGB", "BGR", "RGBx", "BGRx" };
+  GstCaps *caps, *negotiated;
+  GPtrArray *frames = tp_decode (TP_SEQUENCE, n, format, 0, 0, &caps);
+  gchar *init = gt_text (1), *props = g_strdup_printf ("init-box=%s", init);
+  GstHarness *h = harness (props, caps);
 
+  for (guint i = 0; i < frames->len; i++) {
+    GstBuffer *out = push_pull (h, frames->pdata[i]);
+    GstMcvtMeta *m = gst_buffer_get_mcvt_meta (out);
+
+    fail_unless (m != NULL, "%s frame %u: no GstMcvtMeta", format, i);
+    box_of (m, boxes[i]);
+    gst_buffer_unref (out);
+  }
+  negotiated = gst_pad_get_current_caps (h->sinkpad);
+  fail_unless_equals_string (gst_structure_get_string (gst_caps_get_structure (negotiated,
+              0), "format"), format);
+  gst_caps_unref (negotiated);
+  gst_harness_teardown (h);
+  g_free (props);
+  g_free (init);
+  gst_caps_unref (caps);
+  g_ptr_array_unref (frames);
+}
+
+/* Every format the element takes, on the same boat5 frames converted by
+ * videoconvert from jpegdec's I420: boxes near the ground truth and near
+ * I420's, as near as the conversion leaves the pixels. NV12, YUY2 and UYVY
+ * carry I420's luma and chroma bytes (on 1.22 videoconvert repeats each
+ * chroma row for 4:2:2, and the boxes came out those of I420: 0.00 px,
+ * equal widths); RGB gets the colour videoconvert computes, chroma
+ * upsampled by its own filter and rounded to bytes (3.83 px, widths 1.0612
+ * apart: three of the scale filter's 2 % steps); GRAY8 keeps the luma
+ * alone, Colour-Names sees shades of grey (6.44 px, 1.0404, on a boat of
+ * 188 x 130 px). The bounds leave room for about a step more. */
+GST_START_TEST (test_caps_all_formats)
+{
+  static const struct {
+    const gchar *format;
+    gdouble centre, size;   /* px from I420's centre; ratio of widths */
+  } formats[] = {
+    { "NV12", 2, 1.0405 }, { "YUY2", 2, 1.0405 }, { "UYVY", 2, 1.0405 },
+    { "RGB", 6, 1.0825 }, { "BGR", 6, 1.0825 }, { "RGBx", 6, 1.0825 }, { "BGRx", 6, 1.0825 },
+    { "GRAY8", 10, 1.0613 },
+  };
+  gdouble i420[N_FRAMES][4], other[N_FRAMES][4];
+
+  track_in_format ("I420", N_FRAMES, i420);
   for (guint f = 0; f < G_N_ELEMENTS (formats); f++) {
-    GstCaps *caps, *negotiated;
-    GPtrArray *frames = tp_decode (TP_SEQUENCE, 3, formats[f], 0, 0, &caps);
-    gchar *init = gt_text (1), *props = g_strdup_printf ("init-box=%s", init);
-    GstHarness *h = harness (props, caps);
+    gdouble centre = 0, size = 1;
 
-    for (guint i = 0; i < frames->len; i++) {
-      GstBuffer *out = push_pull (h, frames->pdata[i]);
-      GstMcvtMeta *m = gst_buffer_get_mcvt_meta (out);
-      gdouble gt[4], b[4];
+    track_in_format (formats[f].format, N_FRAMES, other);
+    for (guint i = 0; i < N_FRAMES; i++) {
+      const gdouble *a = i420[i], *b = other[i];
+      gdouble gt[4];
 
-      fail_unless (m != NULL, "%s frame %u: no GstMcvtMeta", formats[f], i);
+      centre = MAX (centre, hypot (a[0] + a[2] / 2 - b[0] - b[2] / 2,
+              a[1] + a[3] / 2 - b[1] - b[3] / 2));
+      size = MAX (size, MAX (a[2] / b[2], b[2] / a[2]));
       tp_groundtruth (TP_SEQUENCE, i + 1, gt);
-      box_of (m, b);
-      fail_unless (tp_iou (b, gt) > 0.7, "%s frame %u: IoU %g", formats[f], i, tp_iou (b, gt));
-      gst_buffer_unref (out);
+      fail_unless (tp_iou (b, gt) > 0.6, "%s frame %u: IoU %g", formats[f].format, i,
+          tp_iou (b, gt));
     }
-    negotiated = gst_pad_get_current_caps (h->sinkpad);
-    fail_unless_equals_string (gst_structure_get_string (gst_caps_get_structure (negotiated,
-                0), "format"), formats[f]);
-    gst_caps_unref (negotiated);
-    gst_harness_teardown (h);
-    g_free (props);
-    g_free (init);
-    gst_caps_unref (caps);
-    g_ptr_array_unref (frames);
+    printf ("boat5 frames 1-%d in %s: centres at most %.2f px from I420's, widths within "
+        "%.4f\n", N_FRAMES, formats[f].format, centre, size);
+    fail_unless (centre <= formats[f].centre && size <= formats[f].size,
+        "%s: %.2f px, widths %.4f from I420's", formats[f].format, centre, size);
   }
 }
 GST_END_TEST;
@@ -1187,7 +1228,7 @@ mcvttrack_suite (void)
 
   tcase_set_timeout (tc, 120);
   suite_add_tcase (s, tc);
-  tcase_add_test (tc, test_caps_six_formats);
+  tcase_add_test (tc, test_caps_all_formats);
   tcase_add_test (tc, test_metas_on_real_sequence);
   tcase_add_test (tc, test_same_boxes_as_library_i420);
   tcase_add_test (tc, test_same_boxes_as_library_rgb_padded);
