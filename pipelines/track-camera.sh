@@ -21,7 +21,8 @@
 #   nvjpegdec (Jetson), else jpegdec).
 # --convert: the converter between the camera and the tracker (default
 #   videoconvert, which passes the formats the tracker takes as they are:
-#   I420, NV12, RGB, BGR, RGBx, BGRx). Cameras that give buffers in device
+#   I420, NV12, YUY2, UYVY, RGB, BGR, RGBx, BGRx, GRAY8: a USB webcam's
+#   YUY2, a thermal camera's GRAY8). Cameras that give buffers in device
 #   memory need the platform's: on a Jetson, nvarguscamerasrc gives
 #   video/x-raw(memory:NVMM), which --convert nvvidconv brings into system
 #   memory (docs/plugins.md, "Cameras").
@@ -106,7 +107,7 @@ gst-inspect-1.0 "${convert_args[0]}" >/dev/null 2>&1 || die "no GStreamer elemen
 mcvt_find_plugin
 
 pipeline=("${source_args[@]}" ! "$caps" "${decode[@]}" ! "${convert_args[@]}"
-  ! "video/x-raw,format={I420,NV12,RGB,BGR,RGBx,BGRx}"
+  ! "video/x-raw,format={I420,NV12,YUY2,UYVY,RGB,BGR,RGBx,BGRx,GRAY8}"
   ! mcvtbin "init-box=$init_box" "mode=$mode")
 [ -z "$results" ] || pipeline+=(! mcvtresults "location=$results" "json-location=$results.jsonl")
 pipeline+=(! mcvtoverlay show-text=true ! videoconvert ! "${sink_desc[@]}")
