@@ -22,7 +22,10 @@
  * A region-of-interest meta that does not mirror a #GstMcvtMeta (another
  * tracker's, a detector's) is drawn as a solid box in roi-color. With
  * show-text, the track id, state and confidence, the ISLR of each cue (dB)
- * and the verifier's scores are written above the box. A buffer without
+ * and the verifier's scores are written above the box, in text-color on a
+ * black plate, text-size frame pixels per font pixel (by default one per
+ * 240 rows of the frame: 21-pixel lines at 720p, which stay readable after
+ * H.264 at 4 Mb/s). A buffer without
  * such metas passes untouched.
  *
  * With show-response, each #GstMcvtResponseMeta (mcvttrack's or mcvtfusion's
@@ -46,6 +49,7 @@
 
 #include "gstmcvtmeta.h"
 #include "mcvtdraw.h"
+#include "mcvtfont.h"
 #include "mcvtimage.h"
 
 GST_DEBUG_CATEGORY_STATIC (gst_mcvt_overlay_debug);
@@ -53,6 +57,12 @@ GST_DEBUG_CATEGORY_STATIC (gst_mcvt_overlay_debug);
 
 #define DEFAULT_PROP_LINE_WIDTH 2
 #define DEFAULT_PROP_SHOW_TEXT FALSE
+#define DEFAULT_PROP_TEXT_SIZE 0
+#define DEFAULT_PROP_TEXT_COLOR 0xffffff
+#define MAX_TEXT_SIZE 32
+/* text-size 0: a font pixel per this many frame rows (21-pixel lines at
+ * 720p), the size that stays readable after H.264 at a few Mb/s */
+#define TEXT_ROWS_PER_FONT_PIXEL 240
 #define DEFAULT_PROP_ROI_COLOR 0x00ff00
 #define DEFAULT_PROP_SHOW_RESPONSE FALSE
 #define DEFAULT_PROP_RESPONSE_SIZE 128
@@ -73,6 +83,8 @@ enum {
   PROP_0,
   PROP_LINE_WIDTH,
   PROP_SHOW_TEXT,
+  PROP_TEXT_SIZE,
+  PROP_TEXT_COLOR,
   PROP_ROI_COLOR,
   PROP_SHOW_RESPONSE,
   PROP_RESPONSE_SIZE,
@@ -93,8 +105,9 @@ GST_ELEMENT_REGISTER_DEFINE (mcvtoverlay, "mcvtoverlay", GST_RANK_NONE,
 typedef struct {
   gint line_width;
   gboolean show_text;
-  const McvtDrawColour *blue, *red, *white, *grey;  /* the element's, from set_info */
-  McvtDrawColour roi;  /* per frame: roi-color may change while playing */
+  gint text_scale;     /* frame pixels per font pixel */
+  const McvtDrawColour *blue, *red, *white, *black, *grey;  /* the element's, from set_info */
+  McvtDrawColour roi, text;  /* per frame: roi-color, text-color may change while playing */
   gboolean show_response;
   gint response_size;
 } Style;
@@ -142,13 +155,14 @@ describe (const GstMcvtMeta *m, GString *lines[3])
   return n;
 }
 
-/* Above the box, or below its top edge when there is no room above. */
+/* Above the box, or below its top edge when there is no room above, each
+ * line on a black plate one font pixel wider all round: thin glyphs on a
+ * busy picture are what an encoder smears first. */
 static void
-draw_text (GstVideoFrame *frame, const Style *st, const McvtDrawColour *colour,
-    const GstMcvtMeta *m)
+draw_text (GstVideoFrame *frame, const Style *st, const GstMcvtMeta *m)
 {
   GString *lines[3] = { g_string_new (NULL), g_string_new (NULL), g_string_new (NULL) };
-  gint scale = MAX (1, st->line_width / 2);
+  gint scale = st->text_scale;
   gint step = MCVT_DRAW_TEXT_HEIGHT (scale) + 2 * scale;
   gint n = describe (m, lines);
   gint x = (gint) CLAMP (round (m->box.x), 0, GST_VIDEO_FRAME_WIDTH (frame));
@@ -156,8 +170,12 @@ draw_text (GstVideoFrame *frame, const Style *st, const McvtDrawColour *colour,
 
   if (y < 0)
     y = (gint) CLAMP (round (m->box.y), 0, GST_VIDEO_FRAME_HEIGHT (frame)) + st->line_width + scale;
-  for (gint i = 0; i < n; i++)
-    mcvt_draw_text (frame, colour, x, y + i * step, scale, lines[i]->str);
+  for (gint i = 0; i < n; i++) {
+    gint width = (gint) lines[i]->len * (MCVT_FONT_WIDTH + 1) * scale;
+    mcvt_draw_fill (frame, st->black, x, y + i * step, x + width + scale,
+        y + i * step + step);
+    mcvt_draw_text (frame, &st->text, x + scale, y + i * step + scale, scale, lines[i]->str);
+  }
   for (gint i = 0; i < 3; i++)
     g_string_free (lines[i], TRUE);
 }
@@ -167,11 +185,8 @@ draw_text (GstVideoFrame *frame, const Style *st, const McvtDrawColour *colour,
 static void
 draw_track (GstVideoFrame *frame, const Style *st, const GstMcvtMeta *m)
 {
-  const McvtDrawColour *text_colour = st->blue;
-
   if (m->corrected) {
     mcvt_draw_box (frame, st->red, &m->box, st->line_width, MCVT_LINE_SOLID);
-    text_colour = st->red;
   } else if (m->verified && !isfinite (m->correct_score)) {
     /* Confirmed (no correction was searched): whatever state that led to,
      * verified or re-acquired. */
@@ -186,7 +201,7 @@ draw_track (GstVideoFrame *frame, const Style *st, const GstMcvtMeta *m)
         m->gate_passed ? MCVT_LINE_DASHED : MCVT_LINE_DOTTED);
   }
   if (st->show_text)
-    draw_text (frame, st, text_colour, m);
+    draw_text (frame, st, m);
 }
 
 /* Every track's boxes, then every plain ROI meta's. */
@@ -264,6 +279,7 @@ gst_mcvt_overlay_set_info (GstVideoFilter *filter, GstCaps *incaps, GstVideoInfo
   mcvt_draw_colour (&self->blue, in_info, grey ? COLOUR_WHITE : COLOUR_BLUE);
   mcvt_draw_colour (&self->red, in_info, grey ? COLOUR_BLACK : COLOUR_RED);
   mcvt_draw_colour (&self->white, in_info, COLOUR_WHITE);
+  mcvt_draw_colour (&self->black, in_info, COLOUR_BLACK);
   mcvt_draw_grey_levels (self->grey, in_info);
   return TRUE;
 }
@@ -274,12 +290,13 @@ gst_mcvt_overlay_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *fram
   GstMcvtOverlay *self = GST_MCVT_OVERLAY (filter);
   GstBuffer *buf = frame->buffer;
   gboolean tracks, maps;
-  guint roi_color;
+  guint roi_color, text_size, text_color;
   Style st;
 
   st.blue = &self->blue;
   st.red = &self->red;
   st.white = &self->white;
+  st.black = &self->black;
   st.grey = self->grey;
   GST_OBJECT_LOCK (self);
   st.line_width = (gint) self->line_width;
@@ -287,7 +304,13 @@ gst_mcvt_overlay_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *fram
   st.show_response = self->show_response;
   st.response_size = (gint) self->response_size;
   roi_color = self->roi_color;
+  text_size = self->text_size;
+  text_color = self->text_color;
   GST_OBJECT_UNLOCK (self);
+  st.text_scale = text_size ? (gint) text_size
+      : MAX (1, (GST_VIDEO_FRAME_HEIGHT (frame) + TEXT_ROWS_PER_FONT_PIXEL / 2)
+      / TEXT_ROWS_PER_FONT_PIXEL);
+  mcvt_draw_colour (&st.text, &frame->info, text_color);
 
   tracks = gst_buffer_get_mcvt_meta (buf) || gst_buffer_get_video_region_of_interest_meta (buf);
   maps = st.show_response && gst_buffer_get_mcvt_response_meta (buf);
@@ -313,6 +336,12 @@ gst_mcvt_overlay_set_property (GObject *object, guint prop_id, const GValue *val
       break;
     case PROP_SHOW_TEXT:
       self->show_text = g_value_get_boolean (value);
+      break;
+    case PROP_TEXT_SIZE:
+      self->text_size = g_value_get_uint (value);
+      break;
+    case PROP_TEXT_COLOR:
+      self->text_color = g_value_get_uint (value);
       break;
     case PROP_ROI_COLOR:
       self->roi_color = g_value_get_uint (value);
@@ -344,6 +373,12 @@ gst_mcvt_overlay_get_property (GObject *object, guint prop_id, GValue *value,
     case PROP_SHOW_TEXT:
       g_value_set_boolean (value, self->show_text);
       break;
+    case PROP_TEXT_SIZE:
+      g_value_set_uint (value, self->text_size);
+      break;
+    case PROP_TEXT_COLOR:
+      g_value_set_uint (value, self->text_color);
+      break;
     case PROP_ROI_COLOR:
       g_value_set_uint (value, self->roi_color);
       break;
@@ -374,12 +409,21 @@ gst_mcvt_overlay_class_init (GstMcvtOverlayClass *klass)
 
   g_object_class_install_property (gobject_class, PROP_LINE_WIDTH,
       g_param_spec_uint ("line-width", "Line width",
-          "Width of the box outlines in pixels, drawn inside the box (text is drawn "
-          "at half this scale, at least 1)", 1, 64, DEFAULT_PROP_LINE_WIDTH, rw));
+          "Width of the box outlines in pixels, drawn inside the box", 1, 64,
+          DEFAULT_PROP_LINE_WIDTH, rw));
   g_object_class_install_property (gobject_class, PROP_SHOW_TEXT,
       g_param_spec_boolean ("show-text", "Show text",
           "Write the track id, state, confidence, per-cue ISLR (dB) and verifier "
-          "scores above each track's box", DEFAULT_PROP_SHOW_TEXT, rw));
+          "scores above each track's box, on a black plate", DEFAULT_PROP_SHOW_TEXT, rw));
+  g_object_class_install_property (gobject_class, PROP_TEXT_SIZE,
+      g_param_spec_uint ("text-size", "Text size",
+          "Frame pixels per pixel of the 5x7 font (a line is 9 times this high); 0: "
+          "from the frame, one per 240 rows (3 at 720p, 5 at 1080p), readable after "
+          "H.264 at a few Mb/s", 0, MAX_TEXT_SIZE, DEFAULT_PROP_TEXT_SIZE, rw));
+  g_object_class_install_property (gobject_class, PROP_TEXT_COLOR,
+      g_param_spec_uint ("text-color", "Text colour",
+          "Colour (0xRRGGBB) of the text (its plate is black; in GRAY8 the colour's "
+          "luma)", 0, 0xffffff, DEFAULT_PROP_TEXT_COLOR, rw));
   g_object_class_install_property (gobject_class, PROP_ROI_COLOR,
       g_param_spec_uint ("roi-color", "ROI colour",
           "Colour (0xRRGGBB) of the solid box drawn for a region-of-interest meta "
@@ -421,6 +465,8 @@ gst_mcvt_overlay_init (GstMcvtOverlay *self)
 {
   self->line_width = DEFAULT_PROP_LINE_WIDTH;
   self->show_text = DEFAULT_PROP_SHOW_TEXT;
+  self->text_size = DEFAULT_PROP_TEXT_SIZE;
+  self->text_color = DEFAULT_PROP_TEXT_COLOR;
   self->roi_color = DEFAULT_PROP_ROI_COLOR;
   self->show_response = DEFAULT_PROP_SHOW_RESPONSE;
   self->response_size = DEFAULT_PROP_RESPONSE_SIZE;

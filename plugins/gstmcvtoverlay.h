@@ -17,13 +17,15 @@ struct _GstMcvtOverlay {
   /* Properties: under the object lock. */
   guint line_width;
   gboolean show_text;
+  guint text_size;
+  guint text_color;
   guint roi_color;
   gboolean show_response;
   guint response_size;
 
   /* The fixed colours in the negotiated format (set_info), so that frames
    * do not convert them again. */
-  McvtDrawColour blue, red, white, grey[256];
+  McvtDrawColour blue, red, white, black, grey[256];
 };
 
 GST_ELEMENT_REGISTER_DECLARE (mcvtoverlay);
