@@ -228,6 +228,63 @@ GST_START_TEST (test_show_text)
 }
 GST_END_TEST;
 
+/* The rows above a 720p track's box that @properties' text covers, and the
+ * brightest luma written there. */
+static gint
+text_rows_720p (const gchar *properties, gint *brightest)
+{
+  const GstMcvtBox at = { 600, 400, 100, 80 };
+  GstVideoInfo info;
+  GstVideoFrame frame;
+  GstBuffer *in, *out;
+  GstMcvtMeta *m;
+  gint top = -1;
+
+  gst_video_info_set_format (&info, GST_VIDEO_FORMAT_I420, 1280, 720);
+  in = gst_buffer_new_and_alloc (GST_VIDEO_INFO_SIZE (&info));
+  gst_buffer_memset (in, 0, 0x80, GST_VIDEO_INFO_SIZE (&info));
+  m = gst_buffer_add_mcvt_meta (in);
+  m->state = GST_MCVT_STATE_TRACKING;
+  m->gate_passed = TRUE;
+  m->confidence = 0.9;
+  m->box = m->predicted = at;
+  out = overlay (properties, &info, in);
+  fail_unless (gst_video_frame_map (&frame, &info, out, GST_MAP_READ));
+  *brightest = 0;
+  for (gint y = 0; y < (gint) at.y; y++) {
+    const guint8 *row = (const guint8 *) GST_VIDEO_FRAME_COMP_DATA (&frame, 0)
+        + y * GST_VIDEO_FRAME_COMP_STRIDE (&frame, 0);
+    for (gint x = 0; x < 1280; x++)
+      if (row[x] != 0x80) {
+        top = top < 0 ? y : top;
+        *brightest = MAX (*brightest, row[x]);
+      }
+  }
+  gst_video_frame_unmap (&frame);
+  gst_buffer_unref (out);
+  gst_buffer_unref (in);
+  return top < 0 ? 0 : (gint) at.y - top;
+}
+
+/* Issue 12: 7-pixel text was unreadable at 720p after H.264. By default the
+ * text is sized from the frame (3 frame pixels per font pixel at 720p: one
+ * line, two with the ISLRs, 9 x 3 rows each) on a black plate, in
+ * text-color; text-size sets the scale. */
+GST_START_TEST (test_text_size_from_frame)
+{
+  gint bright, rows_auto, rows_1, rows_4;
+
+  rows_auto = text_rows_720p ("show-text=true", &bright);
+  fail_unless_equals_int (rows_auto, 9 * 3);
+  fail_unless (bright >= 235, "the text is not white: luma %d", bright);
+  rows_1 = text_rows_720p ("show-text=true text-size=1", &bright);
+  fail_unless_equals_int (rows_1, 9);
+  rows_4 = text_rows_720p ("show-text=true text-size=4 text-color=0x808080", &bright);
+  fail_unless_equals_int (rows_4, 9 * 4);
+  fail_unless (bright < 200, "text-color grey drawn at luma %d", bright);
+}
+GST_END_TEST;
+
 /* The verifier's outcomes: solid blue when verified, red when corrected
  * (the candidate dashed when the prediction was kept). */
 GST_START_TEST (test_verifier_styles)
@@ -549,6 +606,7 @@ mcvtoverlay_suite (void)
   tcase_add_test (tc, test_plain_roi_solid_colour);
   tcase_add_test (tc, test_no_meta_no_change);
   tcase_add_test (tc, test_show_text);
+  tcase_add_test (tc, test_text_size_from_frame);
   tcase_add_test (tc, test_verifier_styles);
   tcase_add_test (tc, test_grey_styles);
   tcase_add_test (tc, test_response_inset_all_formats);
