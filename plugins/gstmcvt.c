@@ -1,11 +1,15 @@
-/* The mcvt plugin: mcvttrack, mcvtoverlay, mcvtresults, and the stage by
- * stage elements mcvtfeatures ... mcvtupdate (docs/plugins.md). */
+/* The mcvt plugin: mcvttrack, mcvtoverlay, mcvtresults, the stage by stage
+ * elements mcvtfeatures ... mcvtupdate, and mcvtgpio where libgpiod is
+ * found (docs/plugins.md). */
 #include <gst/gst.h>
 
 #include "gstmcvtbin.h"
 #include "gstmcvtcftrack.h"
 #include "gstmcvtfeatures.h"
 #include "gstmcvtfusion.h"
+#ifdef HAVE_MCVT_GPIO
+#include "gstmcvtgpio.h"
+#endif
 #include "gstmcvtgate.h"
 #include "gstmcvtoverlay.h"
 #include "gstmcvtresults.h"
@@ -27,6 +31,9 @@ plugin_init (GstPlugin *plugin)
   ok |= GST_ELEMENT_REGISTER (mcvtgate, plugin);
   ok |= GST_ELEMENT_REGISTER (mcvtverify, plugin);
   ok |= GST_ELEMENT_REGISTER (mcvtupdate, plugin);
+#ifdef HAVE_MCVT_GPIO
+  ok |= GST_ELEMENT_REGISTER (mcvtgpio, plugin);
+#endif
   /* After its children: its class looks their properties up. */
   ok |= GST_ELEMENT_REGISTER (mcvtbin, plugin);
   return ok;

@@ -95,10 +95,27 @@ if gst_analytics_dep.found()
   gstmcvt_c_args += '-DHAVE_GST_ANALYTICS'
 endif
 
+# mcvtgpio over libgpiod: its 1.x and 2.x APIs differ (2.x requests lines
+# through line settings, line config and request config), so one backend
+# file per API behind mcvtgpio-lines.h, chosen here. 1.5 is the first 1.x
+# with the bias flags trigger-bias needs.
+gpiod_dep = dependency('libgpiod', version : '>= 1.5', required : get_option('gpio'))
+mcvt_gpio_sources = []
+if gpiod_dep.found()
+  if gpiod_dep.version().version_compare('>= 2.0')
+    mcvt_gpio_backend = files('mcvtgpio-v2.c')
+  else
+    mcvt_gpio_backend = files('mcvtgpio-v1.c')
+  endif
+  mcvt_gpio_sources = files('gstmcvtgpio.c', 'mcvtgpiologic.c') + mcvt_gpio_backend
+  gstmcvt_sources += mcvt_gpio_sources
+  gstmcvt_c_args += '-DHAVE_MCVT_GPIO'
+endif
+
 gstmcvt = shared_module('gstmcvt', gstmcvt_sources,
   c_args : gstmcvt_c_args,
   dependencies : [mcvt_dep, gstmcvtmeta_dep, gst_dep, gst_base_dep, gst_video_dep,
-    gst_analytics_dep, m_dep],
+    gst_analytics_dep, gpiod_dep, m_dep],
   install : true,
   install_dir : plugins_install_dir)
 
