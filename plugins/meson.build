@@ -101,13 +101,14 @@ endif
 # with the bias flags trigger-bias needs.
 gpiod_dep = dependency('libgpiod', version : '>= 1.5', required : get_option('gpio'))
 mcvt_gpio_sources = []
+mcvt_gpio_logic_sources = files('mcvtgpiologic.c')   # also compiled into its test
 if gpiod_dep.found()
   if gpiod_dep.version().version_compare('>= 2.0')
     mcvt_gpio_backend = files('mcvtgpio-v2.c')
   else
     mcvt_gpio_backend = files('mcvtgpio-v1.c')
   endif
-  mcvt_gpio_sources = files('gstmcvtgpio.c', 'mcvtgpiologic.c') + mcvt_gpio_backend
+  mcvt_gpio_sources = files('gstmcvtgpio.c') + mcvt_gpio_logic_sources + mcvt_gpio_backend
   gstmcvt_sources += mcvt_gpio_sources
   gstmcvt_c_args += '-DHAVE_MCVT_GPIO'
 endif

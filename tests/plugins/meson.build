@@ -30,9 +30,31 @@ foreach name : plugin_tests
     timeout : 300)
 endforeach
 
+# mcvtgpio (only where the plugin has it, the gpio option): its logic as
+# pure functions (compiled in), the element without GPIO hardware, and the
+# libgpiod calls against the kernel's gpio-sim, skipped (exit 77) where the
+# machine has none.
+if gpiod_dep.found()
+  exe = executable('test-mcvtgpiologic', ['test-mcvtgpiologic.c', 'test-plugins-common.c',
+      mcvt_gpio_logic_sources],
+    dependencies : [mcvt_dep, gstmcvtmeta_dep, gst_check_dep, gst_app_dep, gst_video_dep, m_dep])
+  test('mcvtgpiologic', exe, suite : 'plugins', env : plugins_test_env, depends : gstmcvt,
+    timeout : 300)
+  foreach name : ['mcvtgpio', 'mcvtgpio-sim']
+    exe = executable('test-' + name, ['test-' + name + '.c', 'test-plugins-common.c'],
+      dependencies : [mcvt_dep, gstmcvtmeta_dep, gst_check_dep, gst_app_dep, gst_video_dep,
+        m_dep])
+    test(name, exe, suite : 'plugins', env : plugins_test_env, depends : gstmcvt,
+      timeout : 300)
+  endforeach
+endif
+
 bash = find_program('bash')
+# mcvtgpio's line runs with on-missing=warn: without its chip (here), a
+# warning and the frames pass.
 test('launch-lines', bash,
-  args : [files('test-launch-lines.sh'), meson.project_source_root() / 'plugins'],
+  args : [files('test-launch-lines.sh'), meson.project_source_root() / 'plugins']
+    + (gpiod_dep.found() ? ['mcvtgpio'] : []),
   suite : 'plugins', env : plugins_test_env, depends : gstmcvt, timeout : 120)
 # The script looks for the plugin in $MCVT_BUILD_DIR/plugins: this build's.
 track_sequence_env = environment(plugins_test_vars
