@@ -2,15 +2,17 @@
 # Each element's example launch line, as gst-inspect-1.0 prints it, must be
 # the one in its source's documentation comment, and must run: gst-launch-1.0
 # exits 0 and the files it names are written in full.
-#   test-launch-lines.sh PLUGINS_SOURCE_DIR
+#   test-launch-lines.sh PLUGINS_SOURCE_DIR [ELEMENT...]
+# (the ELEMENTs: those built only with an optional dependency, e.g. mcvtgpio)
 set -euo pipefail
 src=$1
+shift
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 for element in mcvttrack mcvtoverlay mcvtresults mcvtfeatures mcvtcftrack mcvtfusion mcvtgate \
-    mcvtverify mcvtupdate mcvtbin; do
+    mcvtverify mcvtupdate mcvtbin "$@"; do
   page=$(gst-inspect-1.0 "$element") || fail "gst-inspect-1.0 $element"
   klass=$(sed -n 's/^  Klass *//p' <<< "$page")
   description=$(sed -n 's/^  Description *//p' <<< "$page" | head -n 1)  # the element's, not the plugin's
