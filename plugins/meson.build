@@ -101,7 +101,10 @@ endif
 # with the bias flags trigger-bias needs.
 gpiod_dep = dependency('libgpiod', version : '>= 1.5', required : get_option('gpio'))
 mcvt_gpio_sources = []
-mcvt_gpio_logic_sources = files('mcvtgpiologic.c')   # also compiled into its test
+# Also compiled into the tests: the logic into its own, the element with
+# what it takes from the plugin into the one over a fake chip.
+mcvt_gpio_logic_sources = files('mcvtgpiologic.c')
+mcvt_gpio_element_sources = files('gstmcvtgpio.c', 'mcvtprops.c', 'mcvtinit.c', 'mcvtbox.c')
 if gpiod_dep.found()
   if gpiod_dep.version().version_compare('>= 2.0')
     mcvt_gpio_backend = files('mcvtgpio-v2.c')

@@ -40,6 +40,18 @@ if gpiod_dep.found()
     dependencies : [mcvt_dep, gstmcvtmeta_dep, gst_check_dep, gst_app_dep, gst_video_dep, m_dep])
   test('mcvtgpiologic', exe, suite : 'plugins', env : plugins_test_env, depends : gstmcvt,
     timeout : 300)
+  # The element's own code over mcvtgpio-fake.c in place of libgpiod. No
+  # plugin is loaded: the built one would register the element's types a
+  # second time.
+  exe = executable('test-mcvtgpio-fake', ['test-mcvtgpio-fake.c', 'mcvtgpio-fake.c',
+      mcvt_gpio_element_sources, mcvt_gpio_logic_sources],
+    dependencies : [mcvt_dep, gstmcvtmeta_dep, gst_check_dep, gst_base_dep, gst_video_dep,
+      m_dep])
+  test('mcvtgpio-fake', exe, suite : 'plugins', timeout : 300,
+    env : environment(plugins_test_vars + {
+      'GST_PLUGIN_PATH' : '', 'GST_PLUGIN_PATH_1_0' : '',
+      'GST_PLUGIN_SYSTEM_PATH' : '', 'GST_PLUGIN_SYSTEM_PATH_1_0' : '',
+      'GST_REGISTRY' : meson.current_build_dir() / 'registry-fake.bin'}))
   foreach name : ['mcvtgpio', 'mcvtgpio-sim']
     exe = executable('test-' + name, ['test-' + name + '.c', 'test-plugins-common.c'],
       dependencies : [mcvt_dep, gstmcvtmeta_dep, gst_check_dep, gst_app_dep, gst_video_dep,
