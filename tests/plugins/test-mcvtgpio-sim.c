@@ -260,7 +260,7 @@ GST_START_TEST (test_button_cancels_and_starts)
   GstHarness *h;
   GstElement *tracker, *gpio;
   GstBus *bus;
-  GPtrArray *messages;
+  GPtrArray *all, *messages;
   GstMcvtBox box;
   gint width, height;
 
@@ -284,10 +284,12 @@ GST_START_TEST (test_button_cancels_and_starts)
   g_usleep (200 * 1000);
   fail_unless (push_tracked (h, frames, 1, NULL));
   fail_if (push_tracked (h, frames, 2, NULL));
-  messages = tp_named (tp_pop_element_messages (bus), "mcvt-cancel");
+  all = tp_pop_element_messages (bus);
+  messages = tp_named (all, "mcvt-cancel");
   fail_unless_equals_int (messages->len, 1);
   tp_check_control_message (messages->pdata[0], GST_OBJECT (tracker), 0, 2, "signal", gt);
   g_ptr_array_unref (messages);
+  g_ptr_array_unref (all);
 
   /* Released: a rising edge, not the trigger's. */
   g_object_set (gpio, "trigger-action", 0 /* init-point */, NULL);
