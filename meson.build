@@ -57,3 +57,14 @@ subdir('plugins')
 subdir('tools')
 subdir('data')
 subdir('tests')
+
+# libFuzzer targets (fuzz/run.sh; docs/robustness.md, Fuzzing): only clang
+# has -fsanitize=fuzzer.
+if get_option('fuzzing')
+  if cc.get_id() != 'clang'
+    error('-Dfuzzing=true needs clang as the C compiler (libFuzzer, -fsanitize=fuzzer); '
+      + 'this build uses ' + cc.get_id() + ': set up a new build directory with '
+      + 'CC=clang CXX=clang++ meson setup build-fuzz -Dfuzzing=true')
+  endif
+  subdir('fuzz')
+endif

@@ -1,0 +1,52 @@
+# libFuzzer targets (-Dfuzzing=true, clang only; fuzz/run.sh builds the seed
+# corpora and runs them; docs/robustness.md, Fuzzing). Each target compiles
+# the sources it fuzzes itself, so that they are instrumented (coverage,
+# AddressSanitizer, UndefinedBehaviorSanitizer) without the rest of the
+# build being so. UBSan aborts on its first report, so that libFuzzer
+# counts it as a crash and keeps the input.
+fuzz_args = ['-fsanitize=fuzzer,address,undefined', '-fno-sanitize-recover=all',
+  '-fno-omit-frame-pointer', '-g', '-O1', '-D_XOPEN_SOURCE=700']
+fuzz_link_args = ['-fsanitize=fuzzer,address,undefined']
+
+lib_inc = include_directories('../lib')
+plugins_inc = include_directories('../plugins')
+bench_dir_inc = include_directories('../tools/bench')
+
+fuzz_targets = {
+  # the init-box text (plugins/mcvtbox.c) and mcvt_box_clip() (lib/box.c)
+  'fuzz-init-box' : {
+    'sources' : files('fuzz-init-box.c', '../plugins/mcvtbox.c', '../lib/box.c',
+      '../lib/error.c'),
+    'inc' : [lib_inc, plugins_inc],
+    'deps' : [gst_dep, m_dep],
+  },
+  # mcvt-bench's box files (tools/bench/boxfile.c)
+  'fuzz-boxfile' : {
+    'sources' : files('fuzz-boxfile.c', '../tools/bench/boxfile.c',
+      '../tools/bench/error.c'),
+    'inc' : [bench_dir_inc],
+    'deps' : [glib_dep, m_dep],
+  },
+  # the Colour-Names table loader (lib/colornames.c)
+  'fuzz-colornames' : {
+    'sources' : files('fuzz-colornames.c', '../lib/colornames.c', '../lib/error.c'),
+    'inc' : [lib_inc],
+    'deps' : [m_dep],
+  },
+  # mcvt_sample_patch() (lib/patch.c) behind mcvt_image_check() (lib/image.c)
+  'fuzz-patch' : {
+    'sources' : files('fuzz-patch.c', '../lib/patch.c', '../lib/image.c',
+      '../lib/error.c'),
+    'inc' : [lib_inc],
+    'deps' : [m_dep],
+  },
+}
+
+foreach name, t : fuzz_targets
+  executable(name, t['sources'],
+    c_args : fuzz_args,
+    link_args : fuzz_link_args,
+    include_directories : t['inc'],
+    dependencies : t['deps'],
+    install : false)
+endforeach
