@@ -11,6 +11,25 @@
  * half seen). */
 #define MIN_INSIDE 0.5
 
+/* One axis of a box at @pos, @size long, cut to 0..@frame: *@start and
+ * *@len. A side inside the frame keeps its value: (pos + size) - pos need
+ * not be size in doubles (7 + 7.8 - 7 is 7.800000000000001), and a box
+ * wholly inside must come back as it is, or mcvt_init_request_fit() warns
+ * that it was cut. */
+static void
+clip_axis (double pos, double size, int frame, double *start, double *len)
+{
+  double end = pos + size;
+
+  if (pos >= 0 && end <= frame) {
+    *start = pos;
+    *len = size;
+  } else {
+    *start = fmax (pos, 0);
+    *len = fmin (end, frame) - *start;
+  }
+}
+
 McvtStatus
 mcvt_box_clip (const McvtBox *box, int width, int height, McvtBox *clipped, McvtError *error)
 {
@@ -23,15 +42,16 @@ mcvt_box_clip (const McvtBox *box, int width, int height, McvtBox *clipped, Mcvt
     return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
         "box %gx%g is smaller than one pixel", box->width, box->height);
 
-  double x0 = fmax (box->x, 0), y0 = fmax (box->y, 0);
-  double x1 = fmin (box->x + box->width, width), y1 = fmin (box->y + box->height, height);
-  double inside = x1 > x0 && y1 > y0 ? (x1 - x0) * (y1 - y0) / (box->width * box->height) : 0;
-  if (inside < MIN_INSIDE || x1 - x0 < 1 || y1 - y0 < 1)
+  double x0, cw, y0, ch;
+  clip_axis (box->x, box->width, width, &x0, &cw);
+  clip_axis (box->y, box->height, height, &y0, &ch);
+  double inside = cw > 0 && ch > 0 ? cw * ch / (box->width * box->height) : 0;
+  if (inside < MIN_INSIDE || cw < 1 || ch < 1)
     return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
         "box (%g, %g, %g, %g) is %s the %dx%d image (%.0f %% of it inside, at least "
         "%.0f %% must be)", box->x, box->y, box->width, box->height,
         inside > 0 ? "mostly outside" : "outside", width, height, 100 * inside,
         100 * MIN_INSIDE);
-  *clipped = (McvtBox) { x0, y0, x1 - x0, y1 - y0 };
+  *clipped = (McvtBox) { x0, y0, cw, ch };
   return MCVT_OK;
 }

@@ -192,6 +192,13 @@ test_bad_input (void)
   CHECK (clipped.width == 64 && clipped.height == 20);
   CHECK (mcvt_box_clip (&(McvtBox) { 10, 10, 20, 20 }, 64, 48, &clipped, &error) == MCVT_OK);
   CHECK (clipped.x == 10 && clipped.y == 10 && clipped.width == 20 && clipped.height == 20);
+  /* Wholly inside: the box itself, even where (x + w) - x is not w in
+   * doubles (found by fuzz/fuzz-init-box). */
+  CHECK (mcvt_box_clip (&(McvtBox) { 7, 7, 7.8, 7.8 }, 1280, 720, &clipped, &error) == MCVT_OK);
+  CHECK (clipped.x == 7 && clipped.y == 7 && clipped.width == 7.8 && clipped.height == 7.8);
+  /* Cut on one side only: the other side keeps its value. */
+  CHECK (mcvt_box_clip (&(McvtBox) { 7, -2, 7.8, 7.8 }, 1280, 720, &clipped, &error) == MCVT_OK);
+  CHECK (clipped.x == 7 && clipped.width == 7.8 && clipped.y == 0);
 
   /* Such a box is fine; so are a box as large as the frame, a tiny box, and
    * a big frame. */
