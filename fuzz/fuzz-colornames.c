@@ -35,8 +35,17 @@ LLVMFuzzerTestOneInput (const uint8_t *data, size_t size)
     const uint8_t *fill = data + 2;
     size_t n = size > 2 ? size - 2 : 0;
     file_size = TABLE_BYTES + delta;
-    for (size_t i = 0; i < file_size; i++)
-      file[i] = n ? fill[i % n] : 0;
+    /* the pattern once, then doubled */
+    size_t done = n < file_size ? n : file_size;
+    if (n)
+      memcpy (file, fill, done);
+    else
+      memset (file, 0, done = file_size);
+    while (done < file_size) {
+      size_t k = done < file_size - done ? done : file_size - done;
+      memcpy (file + done, file, k);
+      done += k;
+    }
     fuzz_write_file (path, file, file_size);
   }
 
