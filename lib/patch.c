@@ -34,6 +34,10 @@ axis_taps (Tap *taps, int n, double centre, double src_extent, int size)
     /* The output pixel's centre; -0.5 turns a continuous coordinate into a
      * pixel-centre index. */
     double pos = start + step * (i + 0.5) - 0.5;
+    /* Beyond the frame both taps are its edge pixel whatever the weight:
+     * clamped there first, so that a far-off centre (1e111 in the fuzzer)
+     * never reaches the int conversion, which it would overflow. */
+    pos = fmin (fmax (pos, -1.0), (double) size);
     double f = floor (pos);
     taps[i].i0 = clamp_int ((int) f, 0, size - 1);
     taps[i].i1 = clamp_int ((int) f + 1, 0, size - 1);
