@@ -59,6 +59,9 @@ double
 bench_confidence_roc_auc (const BenchConfidence *c)
 {
   guint n = c->samples->len;
+  /* No sample, no array: qsort () and g_memdup2 () must not see NULL. */
+  if (n == 0)
+    return NAN;
   ConfidenceSample *s = g_memdup2 (c->samples->data, n * sizeof *s);
   double good = 0, good_ranks = 0;
 
