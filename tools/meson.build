@@ -32,3 +32,6 @@ mcvt_bench_opencv = shared_module('mcvt-bench-opencv', bench_opencv_sources,
 # making a sequence when no real one is at hand (both used by setup.sh).
 subdir('annotate')
 subdir('synth')
+
+# Sanitizer runs: meson test setups 'asan' and 'tsan' (tools/sanitize/run.sh).
+subdir('sanitize')
