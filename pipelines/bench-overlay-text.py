@@ -8,6 +8,9 @@ share of glyph pixels still brighter than mid-grey, of plate pixels still
 darker, and the mean contrast between the two. A measurement, not a test.
 
   pipelines/bench-overlay-text.py [SHARED_DIR]     (in `meson devenv -C build`)
+
+Needs python3-gi (setup.sh installs it) and python3-numpy (apt-get install
+python3-numpy).
 """
 import os
 import sys
