@@ -82,7 +82,10 @@ gst-inspect-1.0 "$first" >/dev/null 2>&1 || die "no GStreamer element $first (fr
 # num-buffers belongs to the source, the chain's first element, whatever
 # follows it.
 if [ -n "$num_buffers" ]; then
-  gst-inspect-1.0 "$first" 2>/dev/null | grep -q '^  num-buffers ' \
+  # read whole first: grep -q would close the pipe under gst-inspect-1.0,
+  # and pipefail would take its SIGPIPE for a missing property
+  page=$(gst-inspect-1.0 "$first" 2>/dev/null)
+  grep -q '^  num-buffers ' <<< "$page" \
     || die "--num-buffers: $first (the first element of --source) has no num-buffers property"
   source_args=("$first" "num-buffers=$num_buffers" "${source_args[@]:1}")
 fi
