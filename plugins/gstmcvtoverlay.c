@@ -28,6 +28,11 @@
  * H.264 at 4 Mb/s). A buffer without
  * such metas passes untouched.
  *
+ * Where downstream takes #GstVideoOverlayCompositionMeta (it says so in an
+ * allocation query), the frame is not written: the drawing is attached as
+ * the buffer's overlay composition, a transparent frame-sized rectangle,
+ * for downstream to blend.
+ *
  * With show-response, each #GstMcvtResponseMeta (mcvttrack's or mcvtfusion's
  * response-map) is drawn as a grey-level inset in the top-right corner,
  * black to white from the map's minimum to its peak, centred on where the
@@ -106,8 +111,9 @@ typedef struct {
   gint line_width;
   gboolean show_text;
   gint text_scale;     /* frame pixels per font pixel */
-  const McvtDrawColour *blue, *red, *white, *black, *grey;  /* the element's, from set_info */
+  const McvtDrawColour *blue, *red, *white, *black, *grey;  /* a palette of the element's */
   McvtDrawColour roi, text;  /* per frame: roi-color, text-color may change while playing */
+  guint text_color;
   gboolean show_response;
   gint response_size;
 } Style;
@@ -204,11 +210,11 @@ draw_track (GstVideoFrame *frame, const Style *st, const GstMcvtMeta *m)
     draw_text (frame, st, m);
 }
 
-/* Every track's boxes, then every plain ROI meta's. */
+/* Every track's boxes of @buf, then every plain ROI meta's, into @frame
+ * (the buffer's own frame, or the composition's canvas). */
 static void
-draw_tracks (GstVideoFrame *frame, Style *st, guint roi_color)
+draw_tracks (GstBuffer *buf, GstVideoFrame *frame, Style *st, guint roi_color)
 {
-  GstBuffer *buf = frame->buffer;
   gpointer state = NULL;
   GstMeta *meta;
 
@@ -245,13 +251,13 @@ inset_rect (const GstMcvtResponseMeta *m, gint size, gint frame_width, gint top)
 
 /* One inset per GstMcvtResponseMeta, down the right edge, over the boxes. */
 static void
-draw_insets (GstVideoFrame *frame, const Style *st)
+draw_insets (GstBuffer *buf, GstVideoFrame *frame, const Style *st)
 {
   gpointer state = NULL;
   GstMeta *meta;
   gint top = INSET_MARGIN;
 
-  while ((meta = gst_buffer_iterate_meta_filtered (frame->buffer, &state,
+  while ((meta = gst_buffer_iterate_meta_filtered (buf, &state,
               GST_MCVT_RESPONSE_META_API_TYPE))) {
     const GstMcvtResponseMeta *m = (const GstMcvtResponseMeta *) meta;
     GstMcvtBox r;
@@ -266,6 +272,45 @@ draw_insets (GstVideoFrame *frame, const Style *st)
   }
 }
 
+/* Whether downstream takes GstVideoOverlayCompositionMeta (a hardware
+ * compositor, a GL or VA sink), asked with an allocation query of its own
+ * on the new caps: an in-place transform makes none (GstBaseTransform
+ * skips decide_allocation for it). Such a downstream blends the drawing
+ * itself, and the frame, which may be shared or in device memory, is not
+ * written. */
+static gboolean
+downstream_composes (GstMcvtOverlay *self, GstCaps *caps)
+{
+  GstQuery *query = gst_query_new_allocation (caps, FALSE);
+  gboolean yes = gst_pad_peer_query (GST_BASE_TRANSFORM_SRC_PAD (self), query)
+      && gst_query_find_allocation_meta (query, GST_VIDEO_OVERLAY_COMPOSITION_META_API_TYPE,
+      NULL);
+
+  gst_query_unref (query);
+  GST_DEBUG_OBJECT (self, "downstream %s overlay compositions", yes ? "takes" : "does not take");
+  return yes;
+}
+
+static void
+fill_palette (McvtDrawPalette *p, const GstVideoInfo *info, gboolean grey)
+{
+  mcvt_draw_colour (&p->blue, info, grey ? COLOUR_WHITE : COLOUR_BLUE);
+  mcvt_draw_colour (&p->red, info, grey ? COLOUR_BLACK : COLOUR_RED);
+  mcvt_draw_colour (&p->white, info, COLOUR_WHITE);
+  mcvt_draw_colour (&p->black, info, COLOUR_BLACK);
+  mcvt_draw_grey_levels (p->grey, info);
+}
+
+static void
+use_palette (Style *st, const McvtDrawPalette *p)
+{
+  st->blue = &p->blue;
+  st->red = &p->red;
+  st->white = &p->white;
+  st->black = &p->black;
+  st->grey = p->grey;
+}
+
 static gboolean
 gst_mcvt_overlay_set_info (GstVideoFilter *filter, GstCaps *incaps, GstVideoInfo *in_info,
     GstCaps *outcaps, GstVideoInfo *out_info)
@@ -276,11 +321,47 @@ gst_mcvt_overlay_set_info (GstVideoFilter *filter, GstCaps *incaps, GstVideoInfo
    * dark or a bright picture. */
   gboolean grey = GST_VIDEO_INFO_IS_GRAY (in_info);
 
-  mcvt_draw_colour (&self->blue, in_info, grey ? COLOUR_WHITE : COLOUR_BLUE);
-  mcvt_draw_colour (&self->red, in_info, grey ? COLOUR_BLACK : COLOUR_RED);
-  mcvt_draw_colour (&self->white, in_info, COLOUR_WHITE);
-  mcvt_draw_colour (&self->black, in_info, COLOUR_BLACK);
-  mcvt_draw_grey_levels (self->grey, in_info);
+  fill_palette (&self->frame_palette, in_info, grey);
+  /* the composition's canvas: the frame's size in the overlay format */
+  gst_video_info_set_format (&self->canvas_info, GST_VIDEO_OVERLAY_COMPOSITION_FORMAT_RGB,
+      GST_VIDEO_INFO_WIDTH (in_info), GST_VIDEO_INFO_HEIGHT (in_info));
+  fill_palette (&self->canvas_palette, &self->canvas_info, FALSE);
+  self->compose = downstream_composes (self, outcaps);
+  return TRUE;
+}
+
+/* Draws @buf's metas into a transparent canvas of the frame's size and
+ * attaches it as the buffer's overlay composition. */
+static gboolean
+compose (GstMcvtOverlay *self, GstBuffer *buf, Style *st, guint roi_color, gboolean tracks,
+    gboolean maps)
+{
+  GstVideoInfo *info = &self->canvas_info;
+  GstBuffer *canvas = gst_buffer_new_allocate (NULL, GST_VIDEO_INFO_SIZE (info), NULL);
+  GstVideoOverlayRectangle *rect;
+  GstVideoOverlayComposition *comp;
+  GstVideoFrame frame;
+
+  gst_buffer_memset (canvas, 0, 0, GST_VIDEO_INFO_SIZE (info));   /* transparent */
+  gst_buffer_add_video_meta (canvas, GST_VIDEO_FRAME_FLAG_NONE, GST_VIDEO_INFO_FORMAT (info),
+      GST_VIDEO_INFO_WIDTH (info), GST_VIDEO_INFO_HEIGHT (info));
+  if (!gst_video_frame_map (&frame, info, canvas, GST_MAP_WRITE)) {
+    gst_buffer_unref (canvas);
+    return FALSE;
+  }
+  mcvt_draw_colour (&st->text, info, st->text_color);
+  if (tracks)
+    draw_tracks (buf, &frame, st, roi_color);
+  if (maps)
+    draw_insets (buf, &frame, st);
+  gst_video_frame_unmap (&frame);
+  rect = gst_video_overlay_rectangle_new_raw (canvas, 0, 0, GST_VIDEO_INFO_WIDTH (info),
+      GST_VIDEO_INFO_HEIGHT (info), GST_VIDEO_OVERLAY_FORMAT_FLAG_NONE);
+  comp = gst_video_overlay_composition_new (rect);
+  gst_buffer_add_video_overlay_composition_meta (buf, comp);
+  gst_video_overlay_composition_unref (comp);
+  gst_video_overlay_rectangle_unref (rect);
+  gst_buffer_unref (canvas);
   return TRUE;
 }
 
@@ -293,11 +374,6 @@ gst_mcvt_overlay_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *fram
   guint roi_color, text_size, text_color;
   Style st;
 
-  st.blue = &self->blue;
-  st.red = &self->red;
-  st.white = &self->white;
-  st.black = &self->black;
-  st.grey = self->grey;
   GST_OBJECT_LOCK (self);
   st.line_width = (gint) self->line_width;
   st.show_text = self->show_text;
@@ -310,14 +386,26 @@ gst_mcvt_overlay_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *fram
   st.text_scale = text_size ? (gint) text_size
       : MAX (1, (GST_VIDEO_FRAME_HEIGHT (frame) + TEXT_ROWS_PER_FONT_PIXEL / 2)
       / TEXT_ROWS_PER_FONT_PIXEL);
-  mcvt_draw_colour (&st.text, &frame->info, text_color);
+  st.text_color = text_color;
 
   tracks = gst_buffer_get_mcvt_meta (buf) || gst_buffer_get_video_region_of_interest_meta (buf);
   maps = st.show_response && gst_buffer_get_mcvt_response_meta (buf);
+  if (!tracks && !maps)
+    return GST_FLOW_OK;
+  if (self->compose) {
+    use_palette (&st, &self->canvas_palette);
+    if (!compose (self, buf, &st, roi_color, tracks, maps)) {
+      GST_ELEMENT_ERROR (self, RESOURCE, FAILED, ("Cannot map the overlay's canvas"), (NULL));
+      return GST_FLOW_ERROR;
+    }
+    return GST_FLOW_OK;
+  }
+  use_palette (&st, &self->frame_palette);
+  mcvt_draw_colour (&st.text, &frame->info, text_color);
   if (tracks)
-    draw_tracks (frame, &st, roi_color);
+    draw_tracks (buf, frame, &st, roi_color);
   if (maps)
-    draw_insets (frame, &st);
+    draw_insets (buf, frame, &st);
   return GST_FLOW_OK;
 }
 

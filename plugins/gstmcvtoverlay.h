@@ -24,8 +24,12 @@ struct _GstMcvtOverlay {
   guint response_size;
 
   /* The fixed colours in the negotiated format (set_info), so that frames
-   * do not convert them again. */
-  McvtDrawColour blue, red, white, black, grey[256];
+   * do not convert them again, and in the composition's BGRA canvas. */
+  McvtDrawPalette frame_palette, canvas_palette;
+  GstVideoInfo canvas_info;
+  /* Downstream takes GstVideoOverlayCompositionMeta (asked in set_info):
+   * the drawing goes into a canvas attached to the frame, not the frame. */
+  gboolean compose;
 };
 
 GST_ELEMENT_REGISTER_DECLARE (mcvtoverlay);

@@ -19,6 +19,8 @@ mcvt_draw_colour (McvtDrawColour *colour, const GstVideoInfo *info, guint32 rgb)
   gint offset[GST_VIDEO_MAX_COMPONENTS], scale[GST_VIDEO_MAX_COMPONENTS];
   gdouble kr, kb, y;
 
+  /* opaque where a format has alpha (the composition's BGRA canvas) */
+  colour->value[3] = 255;
   if (GST_VIDEO_INFO_IS_RGB (info)) {
     colour->value[0] = to_byte (r * 255);
     colour->value[1] = to_byte (g * 255);

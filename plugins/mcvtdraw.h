@@ -16,6 +16,11 @@ typedef struct {
   guint8 value[GST_VIDEO_MAX_COMPONENTS];
 } McvtDrawColour;
 
+/* The fixed colours the overlay draws with, in one format. */
+typedef struct {
+  McvtDrawColour blue, red, white, black, grey[256];
+} McvtDrawPalette;
+
 typedef enum {
   MCVT_LINE_SOLID,
   MCVT_LINE_DASHED,

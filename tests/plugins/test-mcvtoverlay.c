@@ -285,6 +285,55 @@ GST_START_TEST (test_text_size_from_frame)
 }
 GST_END_TEST;
 
+/* Issue 12: where downstream takes GstVideoOverlayCompositionMeta (here
+ * the harness's sink says so in the allocation query), the frame is not
+ * written: the drawing comes as one frame-sized rectangle, transparent but
+ * for the box's edges and the text, and blending it gives the box. */
+GST_START_TEST (test_composition_meta)
+{
+  for (guint f = 0; f < G_N_ELEMENTS (formats); f++) {
+    GstVideoInfo info;
+    GstBuffer *in = grey_frame (&info, formats[f]), *out, *blended;
+    GstHarness *h = gst_harness_new_parse ("mcvtoverlay show-text=true");
+    GstVideoOverlayCompositionMeta *cm;
+    GstVideoOverlayRectangle *rect;
+    GstVideoFrame frame;
+    GstBuffer *pixels;
+    GstMapInfo map;
+    guint opaque = 0;
+
+    add_track (in);
+    gst_harness_add_propose_allocation_meta (h, GST_VIDEO_OVERLAY_COMPOSITION_META_API_TYPE, NULL);
+    gst_harness_set_src_caps (h, gst_video_info_to_caps (&info));
+    fail_unless_equals_int (gst_harness_push (h, gst_buffer_ref (in)), GST_FLOW_OK);
+    out = gst_harness_pull (h);
+    fail_unless_equals_int (compare (in, out, &info).changed, 0);
+    cm = gst_buffer_get_video_overlay_composition_meta (out);
+    fail_unless (cm != NULL, "%s: no composition meta", formats[f]);
+    fail_unless_equals_int (gst_video_overlay_composition_n_rectangles (cm->overlay), 1);
+    rect = gst_video_overlay_composition_get_rectangle (cm->overlay, 0);
+    pixels = gst_video_overlay_rectangle_get_pixels_unscaled_raw (rect,
+        GST_VIDEO_OVERLAY_FORMAT_FLAG_NONE);
+    fail_unless (gst_buffer_map (pixels, &map, GST_MAP_READ));
+    for (gsize i = 3; i < map.size; i += 4)
+      opaque += map.data[i] != 0;
+    gst_buffer_unmap (pixels, &map);
+    /* the outline and the text, not the whole frame */
+    fail_unless (opaque > 100 && opaque < W * H / 4, "%s: %u opaque pixels", formats[f], opaque);
+
+    blended = gst_buffer_copy_deep (out);
+    fail_unless (gst_video_frame_map (&frame, &info, blended, GST_MAP_READWRITE));
+    fail_unless (gst_video_overlay_composition_blend (cm->overlay, &frame));
+    gst_video_frame_unmap (&frame);
+    fail_unless (compare (in, blended, &info).changed > 0, "%s: blending drew nothing", formats[f]);
+    gst_buffer_unref (blended);
+    gst_buffer_unref (out);
+    gst_buffer_unref (in);
+    gst_harness_teardown (h);
+  }
+}
+GST_END_TEST;
+
 /* The verifier's outcomes: solid blue when verified, red when corrected
  * (the candidate dashed when the prediction was kept). */
 GST_START_TEST (test_verifier_styles)
@@ -607,6 +656,7 @@ mcvtoverlay_suite (void)
   tcase_add_test (tc, test_no_meta_no_change);
   tcase_add_test (tc, test_show_text);
   tcase_add_test (tc, test_text_size_from_frame);
+  tcase_add_test (tc, test_composition_meta);
   tcase_add_test (tc, test_verifier_styles);
   tcase_add_test (tc, test_grey_styles);
   tcase_add_test (tc, test_response_inset_all_formats);
