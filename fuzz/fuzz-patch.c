@@ -12,36 +12,14 @@
  * bounded (s32 / 256 each, pixels); mode 1, the centre from any double
  * bit pattern, kept to what the callers pass (the tracker clamps its centre
  * to the frame, 0..width): a non-finite one becomes 0, a finite one is
- * taken modulo four times the frame's side. A centre of 1e111 is outside
- * that contract: (int) floor (pos) in axis_taps() would overflow. */
+ * taken modulo four times the frame's side (axis_taps() clamps far-off
+ * positions too, since a centre of 1e111 overflowed its int conversion). */
 #include "fuzz-common.h"
 
 #include "image.h"
 #include "patch.h"
 
 #include <math.h>
-
-/* Plane 0's bytes per row (image.c's row_bytes()). */
-static long
-row_bytes (McvtFormat format, int width)
-{
-  switch (format) {
-    case MCVT_FORMAT_RGB:
-    case MCVT_FORMAT_BGR:
-      return 3L * width;
-    case MCVT_FORMAT_RGBX:
-    case MCVT_FORMAT_BGRX:
-      return 4L * width;
-    case MCVT_FORMAT_YUY2:
-    case MCVT_FORMAT_UYVY:
-      return 4L * ((width + 1L) / 2);
-    case MCVT_FORMAT_I420:
-    case MCVT_FORMAT_NV12:
-    case MCVT_FORMAT_GRAY8:
-      return width;
-  }
-  return 1;
-}
 
 static uint8_t *
 plane_new (FuzzInput *in, long stride, long row, long rows)
@@ -80,7 +58,10 @@ LLVMFuzzerTestOneInput (const uint8_t *data, size_t size)
   sw = (int32_t) fuzz_u32 (&in) / 256.0;
   sh = (int32_t) fuzz_u32 (&in) / 256.0;
 
-  long row = row_bytes (format, width);
+  /* an unknown format still gets a byte, to be refused by the check */
+  long row = mcvt_image_row_bytes (format, width);
+  if (row < 1)
+    row = 1;
   long stride0 = row + pad0;
   if (stride0 < 1)
     stride0 = 1;

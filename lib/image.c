@@ -5,10 +5,8 @@
 
 #include <stddef.h>
 
-/* The bytes a row of @width pixels takes in plane 0 of @format; 0 for a
- * format the library does not know. */
-static long
-row_bytes (McvtFormat format, int width)
+long
+mcvt_image_row_bytes (McvtFormat format, int width)
 {
   switch (format) {
     case MCVT_FORMAT_RGB:
@@ -41,7 +39,7 @@ mcvt_image_init_packed (McvtImage *image, McvtFormat format, int width,
 {
   if ((unsigned) format > MCVT_FORMAT_GRAY8 || is_planar (format))
     return MCVT_ERROR_UNSUPPORTED_FORMAT;
-  if (stride < row_bytes (format, width))
+  if (stride < mcvt_image_row_bytes (format, width))
     return MCVT_ERROR_INVALID_ARGUMENT;
   image->format = format;
   image->width = width;
@@ -106,9 +104,9 @@ mcvt_image_check (const McvtImage *im, McvtError *error)
   if (!im->plane[0] || (is_planar (im->format) && !im->plane[1])
       || (im->format == MCVT_FORMAT_I420 && !im->plane[2]))
     return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "image plane missing");
-  if (im->stride[0] < row_bytes (im->format, im->width))
+  if (im->stride[0] < mcvt_image_row_bytes (im->format, im->width))
     return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
         "image stride %d is shorter than a row of %d pixels (%ld bytes)", im->stride[0],
-        im->width, row_bytes (im->format, im->width));
+        im->width, mcvt_image_row_bytes (im->format, im->width));
   return MCVT_OK;
 }

@@ -14,6 +14,11 @@ extern "C" {
  * error saying which. */
 McvtStatus mcvt_image_check (const McvtImage *image, McvtError *error);
 
+/* The bytes a row of @width pixels takes in plane 0 of @format (whole
+ * Y U Y V pairs for 4:2:2, a byte of luma for the planar formats); 0 for a
+ * format the library does not know. */
+long mcvt_image_row_bytes (McvtFormat format, int width);
+
 #ifdef __cplusplus
 }
 #endif
