@@ -4,6 +4,7 @@ lib_sources = files(
   'box.c',
   'camera-motion.cpp',
   'colornames.c',
+  'depthwise-conv.cpp',
   'error.c',
   'fhog.c',
   'fft.c',

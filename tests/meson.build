@@ -6,6 +6,7 @@ test_env.set('MCVT_SHARED_DIR', shared_dir)
 unit_tests = {
   # name : [sources]
   'camera-motion' : ['test-camera-motion.c'],
+  'depthwise-conv' : ['test-depthwise-conv.cpp'],
   'evaluation' : ['test-evaluation.c'],
   'features' : ['test-features.c'],
   'fhog' : ['test-fhog.c'],
@@ -18,7 +19,7 @@ unit_tests = {
 # run on ../shared/data.
 foreach name, sources : unit_tests
   exe = executable('test-' + name, sources + ['test-common.c', 'test-image-io.cpp'],
-    dependencies : [mcvt_internal_dep, m_dep, opencv['core'], opencv['imgcodecs'], opencv['imgproc']])
+    dependencies : [mcvt_internal_dep, m_dep, opencv['core'], opencv['imgcodecs'], opencv['imgproc'], opencv['dnn']])
   test(name, exe, suite : 'unit', env : test_env, timeout : 300)
 endforeach
 subdir('bench')
