@@ -30,7 +30,7 @@ out=out/main
 packages=(meson ninja-build pkg-config gcc g++ libfftw3-dev libjpeg62-turbo-dev libopencv-dev libopencv-contrib-dev
   libglib2.0-dev libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev
   gstreamer1.0-tools gstreamer1.0-plugins-base gstreamer1.0-plugins-good
-  gstreamer1.0-plugins-bad gstreamer1.0-plugins-ugly gstreamer1.0-opencv libgpiod-dev python3
+  gstreamer1.0-plugins-bad gstreamer1.0-plugins-ugly gstreamer1.0-libav gstreamer1.0-opencv libgpiod-dev python3
   gobject-introspection libgirepository1.0-dev gir1.2-gstreamer-1.0 gir1.2-gst-plugins-base-1.0
   python3-gi)
 

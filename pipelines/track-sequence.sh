@@ -57,28 +57,11 @@ case "$mode" in auto|sync|async) ;; *) die "unknown mode '$mode' (auto, sync or 
 [ "$mode" = auto ] || [ "$tracker" = mcvt ] || die "--mode is for --tracker mcvt (the verifier's branch)"
 
 # ------------------------------------------------------------ the sequence
-[ -d "$seq" ] || die "$seq: no such folder"
-[ -d "$seq/img" ] || die "$seq: no img/ folder (expected the OTB layout: img/*.jpg and groundtruth_rect.txt)"
-[ -f "$seq/groundtruth_rect.txt" ] || die "$seq: no groundtruth_rect.txt"
-mapfile -t frames < <(cd "$seq/img" && ls | grep -E '\.jpg$' | sort)
-[ ${#frames[@]} -gt 0 ] || die "$seq/img: no .jpg frames"
-[[ ${frames[0]} =~ ^(.*[^0-9])?([0-9]+)\.jpg$ ]] \
-  || die "$seq/img/${frames[0]}: no frame number before .jpg"
-prefix=${BASH_REMATCH[1]}
-digits=${BASH_REMATCH[2]}
-start=$((10#$digits))
-stop=$((start + ${#frames[@]} - 1))
-last=$(printf "%s%0${#digits}d.jpg" "$prefix" "$stop")
-[ "${frames[-1]}" = "$last" ] \
-  || die "$seq/img: frames are not numbered ${frames[0]}..$last without gaps (last is ${frames[-1]})"
-
-read -r gt_line < "$seq/groundtruth_rect.txt" || die "$seq/groundtruth_rect.txt: empty"
-IFS=', 	' read -r -a box <<< "${gt_line%$'\r'}"
-[ ${#box[@]} -eq 4 ] || die "$seq/groundtruth_rect.txt:1: expected x,y,w,h, found '$gt_line'"
-for v in "${box[@]}"; do
-  [[ $v =~ ^-?[0-9]+(\.[0-9]*)?$ ]] || die "$seq/groundtruth_rect.txt:1: '$gt_line' is not a box (the target must be visible on the first frame)"
-done
-init_box="${box[0]},${box[1]},${box[2]},${box[3]}"
+. "$(dirname "${BASH_SOURCE[0]}")/sequence.sh"
+mcvt_sequence "$seq"
+frames=("${seq_frames[@]}")
+box=("${seq_box[@]}")
+init_box=$seq_init_box
 
 # -------------------------------------------------------------- the plugin
 . "$(dirname "${BASH_SOURCE[0]}")/find-plugin.sh"
@@ -91,8 +74,8 @@ json=$out/results.jsonl
 log=$out/gst-launch.log
 # The queue puts decoding on a thread of its own: the next frame is decoded
 # while the tracker works on this one (a board has more than one core).
-pipeline=(multifilesrc "location=$seq/img/$prefix%0${#digits}d.jpg" "index=$start"
-  "stop-index=$stop" caps=image/jpeg,framerate=10/1 ! jpegdec ! queue max-size-buffers=4)
+pipeline=(multifilesrc "location=$seq_pattern" "index=$seq_start"
+  "stop-index=$seq_stop" caps=image/jpeg,framerate=10/1 ! jpegdec ! queue max-size-buffers=4)
 
 round() { printf '%.0f' "$1"; }
 # The overlay shows the fused response map too; without one nobody looks.

@@ -1,5 +1,6 @@
 /* The mcvt plugin: mcvttrack, mcvtoverlay, mcvtresults, the stage by stage
- * elements mcvtfeatures ... mcvtupdate, and mcvtgpio where libgpiod is
+ * elements mcvtfeatures ... mcvtupdate, mcvtklvenc and mcvtklvdec (the
+ * track as KLV to a ground station and back), and mcvtgpio where libgpiod is
  * found (docs/plugins.md). */
 #include <gst/gst.h>
 
@@ -11,6 +12,8 @@
 #include "gstmcvtgpio.h"
 #endif
 #include "gstmcvtgate.h"
+#include "gstmcvtklvdec.h"
+#include "gstmcvtklvenc.h"
 #include "gstmcvtoverlay.h"
 #include "gstmcvtresults.h"
 #include "gstmcvttrack.h"
@@ -31,6 +34,8 @@ plugin_init (GstPlugin *plugin)
   ok |= GST_ELEMENT_REGISTER (mcvtgate, plugin);
   ok |= GST_ELEMENT_REGISTER (mcvtverify, plugin);
   ok |= GST_ELEMENT_REGISTER (mcvtupdate, plugin);
+  ok |= GST_ELEMENT_REGISTER (mcvtklvenc, plugin);
+  ok |= GST_ELEMENT_REGISTER (mcvtklvdec, plugin);
 #ifdef HAVE_MCVT_GPIO
   ok |= GST_ELEMENT_REGISTER (mcvtgpio, plugin);
 #endif

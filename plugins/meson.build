@@ -73,6 +73,8 @@ gstmcvt_sources = files(
   'gstmcvtfeatures.c',
   'gstmcvtfusion.c',
   'gstmcvtgate.c',
+  'gstmcvtklvdec.c',
+  'gstmcvtklvenc.c',
   'gstmcvtoverlay.c',
   'gstmcvtresults.c',
   'gstmcvttrack.c',
@@ -83,8 +85,10 @@ gstmcvt_sources = files(
   'mcvtframeclock.c',
   'mcvtfont.c',
   'mcvtbox.c',
+  'mcvtcapturetime.c',
   'mcvtimage.c',
   'mcvtinit.c',
+  'mcvtklvcodec.c',
   'mcvtprops.c',
   'mcvtresponse.c',
   'mcvtresultsline.c',
@@ -95,6 +99,9 @@ if gst_analytics_dep.found()
   gstmcvt_sources += files('mcvtanalytics.c')
   gstmcvt_c_args += '-DHAVE_GST_ANALYTICS'
 endif
+
+# The KLV codec (pure functions), compiled into its own test too.
+mcvt_klv_codec_sources = files('mcvtklvcodec.c')
 
 # mcvtgpio over libgpiod: its 1.x and 2.x APIs differ (2.x requests lines
 # through line settings, line config and request config), so one backend

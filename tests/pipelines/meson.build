@@ -8,3 +8,8 @@ test('library-equality', find_program('bash'),
 test('live-scripts', find_program('bash'),
   args : [files('test-live-scripts.sh'), meson.project_source_root() / 'pipelines'],
   suite : 'pipelines', env : track_sequence_env, depends : gstmcvt, timeout : 300)
+# The ground link over 127.0.0.1 (issue 14): stream-ground.sh to
+# ground-station.sh, UDP then SRT; the ground's results are the board's.
+test('ground-loopback', find_program('bash'),
+  args : [files('test-ground-loopback.sh'), meson.project_source_root() / 'pipelines'],
+  suite : 'pipelines', env : track_sequence_env, depends : gstmcvt, timeout : 120)

@@ -30,6 +30,18 @@ foreach name : plugin_tests
     timeout : 300)
 endforeach
 
+# The KLV codec as pure functions (compiled in, like mcvtgpiologic).
+exe = executable('test-mcvtklvcodec', ['test-mcvtklvcodec.c', 'test-plugins-common.c',
+    mcvt_klv_codec_sources],
+  dependencies : [mcvt_dep, gstmcvtmeta_dep, gst_check_dep, gst_app_dep, gst_video_dep, m_dep])
+test('mcvtklvcodec', exe, suite : 'plugins', env : plugins_test_env, timeout : 120)
+# mcvtklvenc and mcvtklvdec as elements; the codec makes the test's KLV.
+exe = executable('test-mcvtklv', ['test-mcvtklv.c', 'test-plugins-common.c',
+    mcvt_klv_codec_sources],
+  dependencies : [mcvt_dep, gstmcvtmeta_dep, gst_check_dep, gst_app_dep, gst_video_dep, m_dep])
+test('mcvtklv', exe, suite : 'plugins', env : plugins_test_env, depends : gstmcvt,
+  timeout : 120)
+
 # mcvtgpio (only where the plugin has it, the gpio option): its logic as
 # pure functions (compiled in), the element without GPIO hardware, and the
 # libgpiod calls against the kernel's gpio-sim, skipped (exit 77) where the

@@ -12,7 +12,7 @@ trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 for element in mcvttrack mcvtoverlay mcvtresults mcvtfeatures mcvtcftrack mcvtfusion mcvtgate \
-    mcvtverify mcvtupdate mcvtbin "$@"; do
+    mcvtverify mcvtupdate mcvtbin mcvtklvenc mcvtklvdec "$@"; do
   page=$(gst-inspect-1.0 "$element") || fail "gst-inspect-1.0 $element"
   klass=$(sed -n 's/^  Klass *//p' <<< "$page")
   description=$(sed -n 's/^  Description *//p' <<< "$page" | head -n 1)  # the element's, not the plugin's
@@ -39,6 +39,11 @@ paste -d, "$tmp/ball.txt" "$tmp/ball-bin.txt" | awk -F, '
   { dx = ($1 + $3 / 2) - ($5 + $7 / 2); dy = ($2 + $4 / 2) - ($6 + $8 / 2)
     if (dx * dx + dy * dy > 25) { print "frame " NR ": " $0; bad = 1 } }
   END { exit bad }' >&2 || fail "mcvtbin's boxes are more than 5 px from mcvttrack's"
+# mcvtklvenc's line writes the ball's track to a results file and as KLV
+# in MPEG-TS; mcvtklvdec's gets it back from the file: the same boxes.
+[ "$(wc -l < "$tmp/ball-board.txt")" -eq 60 ] || fail "ball-board.txt does not have 60 lines"
+cmp "$tmp/ball-board.txt" "$tmp/ball-ground.txt" \
+  || fail "the boxes mcvtklvdec read from mcvtklvenc's file are not those written before it"
 pngs=("$tmp"/ball-*.png)
 [ ${#pngs[@]} -eq 60 ] || fail "${#pngs[@]} PNG frames, not 60"
 echo "ok"

@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# The ground link for real, over 127.0.0.1 (issue 14): pipelines/
+# stream-ground.sh sends boat5's first 60 frames (tracked by mcvtbin,
+# H.264 and the track as KLV in MPEG-TS) to pipelines/ground-station.sh,
+# which puts the track back on the decoded frames and writes its results
+# file. The ground's results must be the board's, line for line and byte
+# for byte (the KLV carries the box as doubles), and its states,
+# confidences and track ids too; over UDP, then over SRT (40 frames, of
+# which SRT's live mode drops what is still in flight when the board
+# closes the connection: its 125 ms of latency and what the ground had not
+# read yet, up to 12 frames here under load; the first 28 must be there
+# and equal).
+#
+#   test-ground-loopback.sh PIPELINES_DIR   (MCVT_SHARED_DIR: the shared folder)
+set -euo pipefail
+dir=$1
+seq=${MCVT_SHARED_DIR:?}/data/UAV123_10fps/boat5
+[ -d "$seq" ] || { echo "no $seq"; exit 77; }
+tmp=$(mktemp -d)
+ground=
+cleanup() {
+  [ -z "$ground" ] || kill -TERM "$ground" 2>/dev/null || true
+  rm -rf "$tmp"
+}
+trap cleanup EXIT
+fail() { echo "FAIL: $*" >&2; for f in "$tmp"/*.log; do echo "--- $f"; tail -n 20 "$f"; done >&2; exit 1; }
+
+# A port of this run's own, so that runs in parallel do not meet.
+port=$((20000 + $$ % 20000))
+
+# waits up to $2 seconds for the command $1 to succeed
+wait_for() {
+  local i
+  for ((i = 0; i < $2 * 10; i++)); do eval "$1" && return 0; sleep 0.1; done
+  return 1
+}
+
+run() {
+  local transport=$1 frames=$2 least=$3 name=$1
+  "$dir/ground-station.sh" --transport "$transport" --port "$port" --sink none \
+    --results "$tmp/$name-ground.txt" --json "$tmp/$name-ground.jsonl" > "$tmp/$name-ground.log" 2>&1 &
+  ground=$!
+  wait_for "grep -q 'Setting pipeline to PLAYING' '$tmp/$name-ground.log'" 10 \
+    || fail "$name: the ground station did not start"
+  "$dir/stream-ground.sh" --sequence "$seq" --frames "$frames" --fps 20 --transport "$transport" \
+    --port "$port" --results "$tmp/$name-board.txt" --json "$tmp/$name-board.jsonl" \
+    > "$tmp/$name-board.log" 2>&1 || fail "$name: the board's pipeline failed"
+  [ "$(wc -l < "$tmp/$name-board.txt")" -eq "$frames" ] || fail "$name: the board wrote $(wc -l < "$tmp/$name-board.txt") lines, not $frames"
+  # Frames still on their way: the ground has them within seconds.
+  wait_for "[ \$(wc -l < '$tmp/$name-ground.txt') -ge $frames ]" $([ $least -eq $frames ] && echo 15 || echo 2) \
+    || [ "$(wc -l < "$tmp/$name-ground.txt")" -ge "$least" ] \
+    || fail "$name: the ground has $(wc -l < "$tmp/$name-ground.txt") of $frames frames"
+  # (over SRT the ground ends by itself, with EOS, when the board hangs up)
+  kill -TERM "$ground" 2>/dev/null || true
+  wait "$ground" || fail "$name: the ground station did not end cleanly"
+  ground=
+  received=$(wc -l < "$tmp/$name-ground.txt")
+  [ "$received" -ge "$least" ] || fail "$name: the ground has $received of $frames frames"
+  # (what SRT did deliver of the frames in flight may lack its KLV)
+  cmp <(head -n "$least" "$tmp/$name-board.txt") <(head -n "$least" "$tmp/$name-ground.txt") \
+    || fail "$name: the ground's boxes are not the board's: $(diff "$tmp/$name-board.txt" "$tmp/$name-ground.txt" | head -n 4)"
+  /usr/bin/python3 - "$tmp/$name-board.jsonl" "$tmp/$name-ground.jsonl" "$least" <<'PY' || fail "$name: the states differ"
+import json, sys
+least = int(sys.argv[3])
+board = [json.loads(l) for l in open(sys.argv[1])][:least]
+ground = [json.loads(l) for l in open(sys.argv[2])][:least]
+for b, g in zip(board, ground):
+    for key in ("frame", "track-id", "state", "confidence", "initialised", "box", "verified", "corrected"):
+        assert b.get(key) == g.get(key), (b["frame"], key, b.get(key), g.get(key))
+assert board[0]["initialised"] and all(b["state"] for b in board), "the board did not track"
+states = sorted(set(b["state"] for b in board))
+print(f"{len(board)} frames, states {states}: the ground's equal the board's")
+PY
+  echo "$name: $frames frames sent, $received received; the ground's results are the board's"
+}
+
+run udp 60 60
+gst-inspect-1.0 srtsink > /dev/null 2>&1 || fail "srtsink is missing (gstreamer1.0-plugins-bad)"
+run srt 40 28
