@@ -5,7 +5,7 @@
 # KLV (mcvtklvenc: ST 0601 with ST 0903 VMTI), frame-accurate, over UDP or
 # SRT (docs/ground-station.md).
 #
-#   pipelines/stream-ground.sh [--sequence SEQ_DIR [--frames N] [--fps N] | --source "ELEMENT PROP=V ..." [--caps CAPS] [--num-buffers N]] [--init-box x,y,w,h|none] [--tracker mcvt|mcvt-cf] [--mode auto|sync|async] [--transport udp|srt] [--host HOST] [--port PORT] [--bitrate KBPS] [--results FILE] [--json FILE]
+#   pipelines/stream-ground.sh [--sequence SEQ_DIR [--frames N] [--fps N] | --source "ELEMENT PROP=V ..." [--caps CAPS] [--num-buffers N]] [--init-box x,y,w,h|none] [--tracker mcvt|mcvt-cf] [--mode auto|sync|async] [--transport udp|srt] [--host HOST] [--port PORT] [--bitrate KBPS] [--results FILE] [--json FILE] [--select-port PORT] [--messages]
 #
 # --sequence SEQ_DIR: the frames of a sequence in the OTB layout, decoded by
 #   jpegdec and paced at --fps (default 10, the rate of ../shared/data's) by
@@ -22,6 +22,10 @@
 #   for the connection: nothing is sent before the ground answers).
 # --results FILE / --json FILE: the board's own mcvtresults files (the
 #   boxes before encoding, to compare with the ground's).
+# --select-port PORT: target selection from the ground (mcvtselect before
+#   the tracker listens there for pipelines/select-target.sh's commands).
+# --messages: gst-launch -m, the bus messages on stdout (mcvt-select,
+#   mcvt-init, mcvt-state, ...).
 #
 # Runs until the source ends (gst-launch -e: Ctrl-C or SIGTERM ends the
 # stream cleanly, so the results files are complete).
@@ -33,16 +37,17 @@ here=$(dirname "${BASH_SOURCE[0]}")
 
 sequence= frames= fps=10 source="v4l2src device=/dev/video0" caps= num_buffers=
 init_box= tracker=mcvt mode=auto transport=udp host=127.0.0.1 port=5600 bitrate=2000
-results= json=
+results= json= select_port= messages=
 while [ $# -gt 0 ]; do
   case "$1" in
-    --sequence|--frames|--fps|--source|--caps|--num-buffers|--init-box|--tracker|--mode|--transport|--host|--port|--bitrate|--results|--json)
+    --sequence|--frames|--fps|--source|--caps|--num-buffers|--init-box|--tracker|--mode|--transport|--host|--port|--bitrate|--results|--json|--select-port)
       [ $# -ge 2 ] || die "$1 needs a value"
       v=$2; opt=${1#--}; shift 2
       case "$opt" in
-        num-buffers) num_buffers=$v ;; init-box) init_box=$v ;;
+        num-buffers) num_buffers=$v ;; init-box) init_box=$v ;; select-port) select_port=$v ;;
         *) printf -v "$opt" '%s' "$v" ;;
       esac ;;
+    --messages) messages=-m; shift ;;
     -h|--help) usage; exit 0 ;;
     *) usage >&2; die "unknown argument $1" ;;
   esac
@@ -50,7 +55,8 @@ done
 case "$tracker" in mcvt|mcvt-cf) ;; *) die "unknown tracker '$tracker' (mcvt or mcvt-cf)" ;; esac
 case "$mode" in auto|sync|async) ;; *) die "unknown mode '$mode' (auto, sync or async)" ;; esac
 case "$transport" in udp|srt) ;; *) die "unknown transport '$transport' (udp or srt)" ;; esac
-for n in "$fps" "$port" "$bitrate" ${frames:+"$frames"} ${num_buffers:+"$num_buffers"}; do
+for n in "$fps" "$port" "$bitrate" ${frames:+"$frames"} ${num_buffers:+"$num_buffers"} \
+    ${select_port:+"$select_port"}; do
   [[ $n =~ ^[1-9][0-9]*$ ]] || die "'$n' is not a positive whole number"
 done
 
@@ -81,7 +87,10 @@ fi
 
 # ------------------------------------------------------------ the tracker
 # The queue decodes the next frame while the tracker works on this one.
+# mcvtselect goes right before the tracker: the box it hands over must
+# apply to the frame it pushes next.
 pipeline+=(! queue max-size-buffers=4)
+[ -z "$select_port" ] || pipeline+=(! mcvtselect tracker=tracker "port=$select_port")
 case "$tracker" in
   mcvt) pipeline+=(! mcvtbin name=tracker "mode=$mode") ;;
   mcvt-cf) pipeline+=(! mcvttrack name=tracker) ;;
@@ -107,4 +116,4 @@ case "$transport" in
 esac
 
 echo "stream-ground.sh: ${sequence:-$source} -> $transport $host:$port" >&2
-exec gst-launch-1.0 -e "${pipeline[@]}"
+exec gst-launch-1.0 -e $messages "${pipeline[@]}"

@@ -1,6 +1,7 @@
 /* The mcvt plugin: mcvttrack, mcvtoverlay, mcvtresults, the stage by stage
  * elements mcvtfeatures ... mcvtupdate, mcvtklvenc and mcvtklvdec (the
- * track as KLV to a ground station and back), and mcvtgpio where libgpiod is
+ * track as KLV to a ground station and back), mcvtselect (target selection
+ * from the ground), and mcvtgpio where libgpiod is
  * found (docs/plugins.md). */
 #include <gst/gst.h>
 
@@ -16,6 +17,7 @@
 #include "gstmcvtklvenc.h"
 #include "gstmcvtoverlay.h"
 #include "gstmcvtresults.h"
+#include "gstmcvtselect.h"
 #include "gstmcvttrack.h"
 #include "gstmcvtupdate.h"
 #include "gstmcvtverify.h"
@@ -36,6 +38,7 @@ plugin_init (GstPlugin *plugin)
   ok |= GST_ELEMENT_REGISTER (mcvtupdate, plugin);
   ok |= GST_ELEMENT_REGISTER (mcvtklvenc, plugin);
   ok |= GST_ELEMENT_REGISTER (mcvtklvdec, plugin);
+  ok |= GST_ELEMENT_REGISTER (mcvtselect, plugin);
 #ifdef HAVE_MCVT_GPIO
   ok |= GST_ELEMENT_REGISTER (mcvtgpio, plugin);
 #endif

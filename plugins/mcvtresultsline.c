@@ -4,6 +4,7 @@
 #include <math.h>
 
 #include "mcvtbox.h"
+#include "mcvtcapturetime.h"
 
 static const gchar *cue_names[GST_MCVT_N_CUES] = { "hog", "gray", "cn" };
 
@@ -121,12 +122,16 @@ mcvt_results_append_json (GString *s, GstBuffer *buffer, guint64 frame)
 {
   GstMcvtMeta *meta = gst_buffer_get_mcvt_meta (buffer);
   GstVideoRegionOfInterestMeta *roi = gst_buffer_get_video_region_of_interest_meta (buffer);
+  guint64 capture_us;
 
   g_string_append_printf (s, "{\"frame\":%" G_GUINT64_FORMAT, frame);
   if (GST_BUFFER_PTS_IS_VALID (buffer))
     g_string_append_printf (s, ",\"pts\":%" G_GUINT64_FORMAT, GST_BUFFER_PTS (buffer));
   else
     g_string_append (s, ",\"pts\":null");
+  /* the frame's name in a target selection (mcvtselect, mcvtklvdec) */
+  if (mcvt_capture_time_get (buffer, &capture_us))
+    g_string_append_printf (s, ",\"capture-time\":%" G_GUINT64_FORMAT, capture_us);
   if (meta) {
     json_track (s, meta);
   } else if (roi) {

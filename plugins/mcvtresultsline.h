@@ -15,7 +15,8 @@ gboolean mcvt_results_box (GstBuffer *buffer, GstMcvtBox *box);
 void mcvt_results_append_otb (GString *s, GstBuffer *buffer);
 
 /* Appends one JSON object and a newline describing @buffer, the @frame-th
- * buffer: its pts, and the state of its first GstMcvtMeta, else the box
+ * buffer: its pts, its capture time (microseconds since 1970 UTC) when it
+ * has a timestamp/x-unix reference meta, and the state of its first GstMcvtMeta, else the box
  * of its first region-of-interest meta, else "state": null, "box": null.
  * Non-finite numbers are null. */
 void mcvt_results_append_json (GString *s, GstBuffer *buffer, guint64 frame);

@@ -3,6 +3,8 @@ gst_req = '>= 1.22'
 gst_dep = dependency('gstreamer-1.0', version : gst_req)
 gst_base_dep = dependency('gstreamer-base-1.0', version : gst_req)
 gst_video_dep = dependency('gstreamer-video-1.0', version : gst_req)
+# mcvtselect's UDP listener (GSocket).
+gio_dep = dependency('gio-2.0')
 
 # The GstAnalytics metas (gst-plugins-bad's library, GStreamer 1.24 on): the
 # analytics option; auto builds them where the library is found, and
@@ -77,6 +79,7 @@ gstmcvt_sources = files(
   'gstmcvtklvenc.c',
   'gstmcvtoverlay.c',
   'gstmcvtresults.c',
+  'gstmcvtselect.c',
   'gstmcvttrack.c',
   'gstmcvtupdate.c',
   'gstmcvtverify.c',
@@ -92,6 +95,7 @@ gstmcvt_sources = files(
   'mcvtprops.c',
   'mcvtresponse.c',
   'mcvtresultsline.c',
+  'mcvtselectproto.c',
   'mcvtstate.c',
 )
 gstmcvt_c_args = ['-DPACKAGE="mcvt"', '-DVERSION="' + meson.project_version() + '"']
@@ -100,8 +104,10 @@ if gst_analytics_dep.found()
   gstmcvt_c_args += '-DHAVE_GST_ANALYTICS'
 endif
 
-# The KLV codec (pure functions), compiled into its own test too.
+# The KLV codec and the selection protocol (pure functions), compiled into
+# their own tests too.
 mcvt_klv_codec_sources = files('mcvtklvcodec.c')
+mcvt_select_proto_sources = files('mcvtselectproto.c')
 
 # mcvtgpio over libgpiod: its 1.x and 2.x APIs differ (2.x requests lines
 # through line settings, line config and request config), so one backend
@@ -127,7 +133,7 @@ endif
 gstmcvt = shared_module('gstmcvt', gstmcvt_sources,
   c_args : gstmcvt_c_args,
   dependencies : [mcvt_dep, gstmcvtmeta_dep, gst_dep, gst_base_dep, gst_video_dep,
-    gst_analytics_dep, gpiod_dep, m_dep],
+    gio_dep, gst_analytics_dep, gpiod_dep, m_dep],
   install : true,
   install_dir : plugins_install_dir)
 

@@ -13,3 +13,8 @@ test('live-scripts', find_program('bash'),
 test('ground-loopback', find_program('bash'),
   args : [files('test-ground-loopback.sh'), meson.project_source_root() / 'pipelines'],
   suite : 'pipelines', env : track_sequence_env, depends : gstmcvt, timeout : 120)
+# Target selection from the ground (issue 14, item 3): a box for a frame the
+# ground saw starts the board's track on that frame; cancel; a point.
+test('ground-select', find_program('bash'),
+  args : [files('test-ground-select.sh'), meson.project_source_root() / 'pipelines'],
+  suite : 'pipelines', env : track_sequence_env, depends : gstmcvt, timeout : 120)

@@ -35,6 +35,11 @@ exe = executable('test-mcvtklvcodec', ['test-mcvtklvcodec.c', 'test-plugins-comm
     mcvt_klv_codec_sources],
   dependencies : [mcvt_dep, gstmcvtmeta_dep, gst_check_dep, gst_app_dep, gst_video_dep, m_dep])
 test('mcvtklvcodec', exe, suite : 'plugins', env : plugins_test_env, timeout : 120)
+# The target-selection protocol (compiled in).
+exe = executable('test-mcvtselectproto', ['test-mcvtselectproto.c', 'test-plugins-common.c',
+    mcvt_select_proto_sources],
+  dependencies : [mcvt_dep, gstmcvtmeta_dep, gst_check_dep, gst_app_dep, gst_video_dep, m_dep])
+test('mcvtselectproto', exe, suite : 'plugins', env : plugins_test_env, timeout : 120)
 # mcvtklvenc and mcvtklvdec as elements; the codec makes the test's KLV.
 exe = executable('test-mcvtklv', ['test-mcvtklv.c', 'test-plugins-common.c',
     mcvt_klv_codec_sources],

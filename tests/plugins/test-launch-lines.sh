@@ -12,7 +12,7 @@ trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 for element in mcvttrack mcvtoverlay mcvtresults mcvtfeatures mcvtcftrack mcvtfusion mcvtgate \
-    mcvtverify mcvtupdate mcvtbin mcvtklvenc mcvtklvdec "$@"; do
+    mcvtverify mcvtupdate mcvtbin mcvtklvenc mcvtklvdec mcvtselect "$@"; do
   page=$(gst-inspect-1.0 "$element") || fail "gst-inspect-1.0 $element"
   klass=$(sed -n 's/^  Klass *//p' <<< "$page")
   description=$(sed -n 's/^  Description *//p' <<< "$page" | head -n 1)  # the element's, not the plugin's
@@ -44,6 +44,8 @@ paste -d, "$tmp/ball.txt" "$tmp/ball-bin.txt" | awk -F, '
 [ "$(wc -l < "$tmp/ball-board.txt")" -eq 60 ] || fail "ball-board.txt does not have 60 lines"
 cmp "$tmp/ball-board.txt" "$tmp/ball-ground.txt" \
   || fail "the boxes mcvtklvdec read from mcvtklvenc's file are not those written before it"
+# mcvtselect passes every frame to the tracker after it.
+cmp "$tmp/ball.txt" "$tmp/ball-select.txt" || fail "mcvtselect's line tracks differently from mcvtresults'"
 pngs=("$tmp"/ball-*.png)
 [ ${#pngs[@]} -eq 60 ] || fail "${#pngs[@]} PNG frames, not 60"
 echo "ok"
