@@ -51,8 +51,18 @@ def run(description, seek=False, timeout_s=120):
         return False
 
     def on_buffer(pad, info):
+        # Between the SEEK_AT-th buffer and the seek's flush, the frames
+        # already on their way (a decoder with frame threads has several)
+        # are not counted: the main loop issues the seek a moment later.
+        if info.type & Gst.PadProbeType.EVENT_FLUSH:
+            if info.get_event().type == Gst.EventType.FLUSH_STOP:
+                seen["seeking"] = False
+            return Gst.PadProbeReturn.OK
+        if seen.get("seeking"):
+            return Gst.PadProbeReturn.DROP
         seen["buffers"] += 1
         if seek and seen["buffers"] == SEEK_AT:
+            seen["seeking"] = True
             GLib.idle_add(do_seek)
         return Gst.PadProbeReturn.OK
 
@@ -67,7 +77,8 @@ def run(description, seek=False, timeout_s=120):
 
     res = pipeline.get_by_name("res")
     if res:
-        res.get_static_pad("sink").add_probe(Gst.PadProbeType.BUFFER, on_buffer)
+        res.get_static_pad("sink").add_probe(
+            Gst.PadProbeType.BUFFER | Gst.PadProbeType.EVENT_FLUSH, on_buffer)
     bus = pipeline.get_bus()
     bus.add_signal_watch()
     bus.connect("message", on_message)
