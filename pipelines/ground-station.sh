@@ -5,7 +5,7 @@
 # (mcvtoverlay: the box from the metadata, not from the pixels), shows or
 # records it, and writes the results file (docs/ground-station.md).
 #
-#   pipelines/ground-station.sh [--transport udp|srt] [--port PORT] [--sink display|none|FILE.mp4] [--record FILE.ts] [--results FILE] [--json FILE]
+#   pipelines/ground-station.sh [--transport udp|srt] [--port PORT] [--sink display|none|FILE.mp4] [--record FILE.ts] [--results FILE] [--json FILE] [--print]
 #
 # --transport udp (default): udpsrc on --port (5600); srt: srtsrc as an
 #   SRT listener on --port, which the board calls.
@@ -14,6 +14,8 @@
 # --record FILE.ts: also the stream as received, untouched.
 # --results FILE / --json FILE: mcvtresults' OTB and JSON-lines files of
 #   the boxes the KLV carries.
+# --print: prints the pipeline (gst-launch-1.0's syntax) instead of running
+#   it, for a tool that runs it itself (pipelines/bench-latency.py).
 #
 # Runs until the sender's stream is stopped here: Ctrl-C (gst-launch -e)
 # or SIGTERM end it cleanly, the files complete.
@@ -23,12 +25,13 @@ die() { echo "ground-station.sh: $*" >&2; exit 1; }
 usage() { sed -n '8p' "$0" | sed 's/^#   /usage: /'; }
 here=$(dirname "${BASH_SOURCE[0]}")
 
-transport=udp port=5600 sink=display record= results= json=
+transport=udp port=5600 sink=display record= results= json= print=
 while [ $# -gt 0 ]; do
   case "$1" in
     --transport|--port|--sink|--record|--results|--json)
       [ $# -ge 2 ] || die "$1 needs a value"
       printf -v "${1#--}" '%s' "$2"; shift 2 ;;
+    --print) print=1; shift ;;
     -h|--help) usage; exit 0 ;;
     *) usage >&2; die "unknown argument $1" ;;
   esac
@@ -87,6 +90,7 @@ case "$sink" in
   *) die "--sink '$sink': display, none or a FILE.mp4" ;;
 esac
 
+if [ -n "$print" ]; then echo "${pipeline[*]}"; exit 0; fi
 echo "ground-station.sh: $transport $port -> $sink" >&2
 # gst-launch in the background, so that SIGTERM (which a script run in the
 # background by another cannot turn into SIGINT itself) ends the stream

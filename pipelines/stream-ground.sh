@@ -13,6 +13,8 @@
 #   init box defaults to the first ground-truth line.
 # --source: a live source (default v4l2src device=/dev/video0), a chain
 #   allowed ("A ! B"), then --caps; --num-buffers goes to its first element.
+#   When the board cannot keep up with it, frames are dropped before the
+#   tracker (the newest two wait), so the latency stays bounded.
 # --init-box x,y,w,h starts the track on the first frame; none: no track
 #   until one is selected (a camera without --init-box starts without).
 # --tracker mcvt (default): mcvtbin, the verifier on its own branch;
@@ -23,7 +25,8 @@
 # --results FILE / --json FILE: the board's own mcvtresults files (the
 #   boxes before encoding, to compare with the ground's).
 # --select-port PORT: target selection from the ground (mcvtselect before
-#   the tracker listens there for pipelines/select-target.sh's commands).
+#   the tracker listens there for pipelines/select-target.sh's commands; 0:
+#   a port the system picks).
 # --messages: gst-launch -m, the bus messages on stdout (mcvt-select,
 #   mcvt-init, mcvt-state, ...).
 #
@@ -55,10 +58,10 @@ done
 case "$tracker" in mcvt|mcvt-cf) ;; *) die "unknown tracker '$tracker' (mcvt or mcvt-cf)" ;; esac
 case "$mode" in auto|sync|async) ;; *) die "unknown mode '$mode' (auto, sync or async)" ;; esac
 case "$transport" in udp|srt) ;; *) die "unknown transport '$transport' (udp or srt)" ;; esac
-for n in "$fps" "$port" "$bitrate" ${frames:+"$frames"} ${num_buffers:+"$num_buffers"} \
-    ${select_port:+"$select_port"}; do
+for n in "$fps" "$port" "$bitrate" ${frames:+"$frames"} ${num_buffers:+"$num_buffers"}; do
   [[ $n =~ ^[1-9][0-9]*$ ]] || die "'$n' is not a positive whole number"
 done
+[ -z "$select_port" ] || [[ $select_port =~ ^[0-9]+$ ]] || die "--select-port '$select_port' is not a port (0: any)"
 
 . "$here/find-plugin.sh"
 mcvt_find_plugin
@@ -87,9 +90,17 @@ fi
 
 # ------------------------------------------------------------ the tracker
 # The queue decodes the next frame while the tracker works on this one.
-# mcvtselect goes right before the tracker: the box it hands over must
-# apply to the frame it pushes next.
-pipeline+=(! queue max-size-buffers=4)
+# From a live source it keeps the newest two frames and drops the older
+# ones: a board slower than its camera then skips frames, instead of
+# falling further behind with every frame (the latency grew without bound
+# with the verifier on 2 busy cores, docs/ground-station.md). A sequence
+# keeps every frame. mcvtselect goes right before the tracker: the box it
+# hands over must apply to the frame it pushes next.
+if [ -n "$sequence" ]; then
+  pipeline+=(! queue max-size-buffers=4)
+else
+  pipeline+=(! queue max-size-buffers=2 max-size-bytes=0 max-size-time=0 leaky=downstream)
+fi
 [ -z "$select_port" ] || pipeline+=(! mcvtselect tracker=tracker "port=$select_port")
 case "$tracker" in
   mcvt) pipeline+=(! mcvtbin name=tracker "mode=$mode") ;;

@@ -9,7 +9,7 @@
 # which SRT's live mode drops what is still in flight when the board
 # closes the connection: its 125 ms of latency and what the ground had not
 # read yet, up to 12 frames here under load; the first 28 must be there
-# and equal).
+# and equal); then a live source, 45 frames at 30 fps.
 #
 #   test-ground-loopback.sh PIPELINES_DIR   (MCVT_SHARED_DIR: the shared folder)
 set -euo pipefail
@@ -35,14 +35,16 @@ wait_for() {
   return 1
 }
 
+# run NAME TRANSPORT FRAMES LEAST SOURCE-ARGUMENTS...
 run() {
-  local transport=$1 frames=$2 least=$3 name=$1
+  local name=$1 transport=$2 frames=$3 least=$4
+  shift 4
   "$dir/ground-station.sh" --transport "$transport" --port "$port" --sink none \
     --results "$tmp/$name-ground.txt" --json "$tmp/$name-ground.jsonl" > "$tmp/$name-ground.log" 2>&1 &
   ground=$!
   wait_for "grep -q 'Setting pipeline to PLAYING' '$tmp/$name-ground.log'" 10 \
     || fail "$name: the ground station did not start"
-  "$dir/stream-ground.sh" --sequence "$seq" --frames "$frames" --fps 20 --transport "$transport" \
+  "$dir/stream-ground.sh" "$@" --transport "$transport" \
     --port "$port" --results "$tmp/$name-board.txt" --json "$tmp/$name-board.jsonl" \
     > "$tmp/$name-board.log" 2>&1 || fail "$name: the board's pipeline failed"
   [ "$(wc -l < "$tmp/$name-board.txt")" -eq "$frames" ] || fail "$name: the board wrote $(wc -l < "$tmp/$name-board.txt") lines, not $frames"
@@ -74,6 +76,11 @@ PY
   echo "$name: $frames frames sent, $received received; the ground's results are the board's"
 }
 
-run udp 60 60
+run udp udp 60 60 --sequence "$seq" --frames 60 --fps 20
 gst-inspect-1.0 srtsink > /dev/null 2>&1 || fail "srtsink is missing (gstreamer1.0-plugins-bad)"
-run srt 40 28
+run srt srt 40 28 --sequence "$seq" --frames 40 --fps 20
+# A live source (the camera's path: a leaky queue before the tracker), the
+# correlation filters alone: the ground has what the board tracked.
+run live udp 45 45 --source "videotestsrc is-live=true pattern=ball" \
+  --caps video/x-raw,width=640,height=360,framerate=30/1 --num-buffers 45 --fps 30 \
+  --init-box 290,150,60,60 --tracker mcvt-cf
