@@ -40,6 +40,12 @@ exe = executable('test-mcvtselectproto', ['test-mcvtselectproto.c', 'test-plugin
     mcvt_select_proto_sources],
   dependencies : [mcvt_dep, gstmcvtmeta_dep, gst_check_dep, gst_app_dep, gst_video_dep, m_dep])
 test('mcvtselectproto', exe, suite : 'plugins', env : plugins_test_env, timeout : 120)
+# mcvtselect in a pipeline, its commands sent over loopback UDP.
+exe = executable('test-mcvtselect', ['test-mcvtselect.c', 'test-plugins-common.c'],
+  dependencies : [mcvt_dep, gstmcvtmeta_dep, gst_check_dep, gst_app_dep, gst_video_dep, gio_dep,
+    m_dep])
+test('mcvtselect', exe, suite : 'plugins', env : plugins_test_env, depends : gstmcvt,
+  timeout : 120)
 # mcvtklvenc and mcvtklvdec as elements; the codec makes the test's KLV.
 exe = executable('test-mcvtklv', ['test-mcvtklv.c', 'test-plugins-common.c',
     mcvt_klv_codec_sources],
