@@ -3,6 +3,8 @@ gst_req = '>= 1.22'
 gst_dep = dependency('gstreamer-1.0', version : gst_req)
 gst_base_dep = dependency('gstreamer-base-1.0', version : gst_req)
 gst_video_dep = dependency('gstreamer-video-1.0', version : gst_req)
+# mcvtselect's UDP listener (GSocket).
+gio_dep = dependency('gio-2.0')
 
 # The GstAnalytics metas (gst-plugins-bad's library, GStreamer 1.24 on): the
 # analytics option; auto builds them where the library is found, and
@@ -73,8 +75,11 @@ gstmcvt_sources = files(
   'gstmcvtfeatures.c',
   'gstmcvtfusion.c',
   'gstmcvtgate.c',
+  'gstmcvtklvdec.c',
+  'gstmcvtklvenc.c',
   'gstmcvtoverlay.c',
   'gstmcvtresults.c',
+  'gstmcvtselect.c',
   'gstmcvttrack.c',
   'gstmcvtupdate.c',
   'gstmcvtverify.c',
@@ -83,11 +88,14 @@ gstmcvt_sources = files(
   'mcvtframeclock.c',
   'mcvtfont.c',
   'mcvtbox.c',
+  'mcvtcapturetime.c',
   'mcvtimage.c',
   'mcvtinit.c',
+  'mcvtklvcodec.c',
   'mcvtprops.c',
   'mcvtresponse.c',
   'mcvtresultsline.c',
+  'mcvtselectproto.c',
   'mcvtstate.c',
 )
 gstmcvt_c_args = ['-DPACKAGE="mcvt"', '-DVERSION="' + meson.project_version() + '"']
@@ -95,6 +103,11 @@ if gst_analytics_dep.found()
   gstmcvt_sources += files('mcvtanalytics.c')
   gstmcvt_c_args += '-DHAVE_GST_ANALYTICS'
 endif
+
+# The KLV codec and the selection protocol (pure functions), compiled into
+# their own tests too.
+mcvt_klv_codec_sources = files('mcvtklvcodec.c')
+mcvt_select_proto_sources = files('mcvtselectproto.c')
 
 # mcvtgpio over libgpiod: its 1.x and 2.x APIs differ (2.x requests lines
 # through line settings, line config and request config), so one backend
@@ -120,7 +133,7 @@ endif
 gstmcvt = shared_module('gstmcvt', gstmcvt_sources,
   c_args : gstmcvt_c_args,
   dependencies : [mcvt_dep, gstmcvtmeta_dep, gst_dep, gst_base_dep, gst_video_dep,
-    gst_analytics_dep, gpiod_dep, m_dep],
+    gio_dep, gst_analytics_dep, gpiod_dep, m_dep],
   install : true,
   install_dir : plugins_install_dir)
 
