@@ -37,3 +37,9 @@ test('install', find_program('bash'),
     prefix / get_option('bindir'), prefix / get_option('datadir'), installed_assets_dir,
     python_gi.full_path(), gst_dep.get_variable(pkgconfig : 'pluginsdir')],
   suite : 'install', env : test_env, timeout : 600)
+
+# meson test --benchmark: NanoTrack's networks with OpenCV's depthwise
+# convolutions against lib/depthwise-conv's, alternately in one process.
+bench_network = executable('bench-network', ['bench-network.cpp', 'test-common.c'],
+  dependencies : [mcvt_internal_dep, opencv['core'], opencv['dnn']])
+benchmark('network-speed', bench_network, env : test_env, timeout : 300)
