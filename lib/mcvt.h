@@ -221,7 +221,7 @@ typedef struct {
    * a loss. Its own box (McvtVerdict.tracked) replaces the prediction, the
    * filters learning there, when its logit reaches hidden_score; otherwise
    * the target is taken as hidden. 0: the network only verifies the frames
-   * the gate doubts, with tau1, tau2 and hidden_score deciding. Default 4
+   * the gate doubts, with tau1, tau2 and hidden_score deciding. Default 2
    * (docs/protocol.md). */
   int network_interval;
   int sticky_doubt;            /* once the gate fails, verify every frame until a verification passes (the reference's rule) */
