@@ -1,12 +1,21 @@
 /* Capture times in UTC on buffers (mcvtcapturetime.h). */
 #include "mcvtcapturetime.h"
 
+/* One reference, taken on the first call and kept for the life of the
+ * process: gst_static_caps_get returns a new reference on every call. */
 GstCaps *
 mcvt_capture_time_caps (void)
 {
-  static GstStaticCaps caps = GST_STATIC_CAPS ("timestamp/x-unix");
+  static GstStaticCaps static_caps = GST_STATIC_CAPS ("timestamp/x-unix");
+  static GstCaps *caps = NULL;
 
-  return gst_static_caps_get (&caps);
+  if (g_once_init_enter (&caps)) {
+    GstCaps *c = gst_static_caps_get (&static_caps);
+
+    GST_MINI_OBJECT_FLAG_SET (c, GST_MINI_OBJECT_FLAG_MAY_BE_LEAKED);
+    g_once_init_leave (&caps, c);
+  }
+  return caps;
 }
 
 gboolean
