@@ -52,6 +52,10 @@ GST_DEBUG_CATEGORY_STATIC (gst_mcvt_klv_dec_debug);
 /* A KLV buffer and a frame are the same frame's within this: both PTS come
  * from the same 90 kHz clock of the transport stream. */
 #define MATCH_TOLERANCE (GST_MSECOND)
+/* KLV this much later than a frame is another stream's (the board
+ * restarted, its PTS went back): it is dropped, not waited for. KLV runs
+ * ahead of its frames by the video's decoding delay, far less than this. */
+#define STALE_AHEAD GST_SECOND
 /* KLV waiting for frames: more means frames are lost; the oldest go. */
 #define MAX_PENDING 256
 #define MAX_WARNINGS 10
@@ -85,9 +89,10 @@ clear_pending (GstMcvtKlvDec *self)
   g_queue_clear_full (&self->pending, g_free);
 }
 
-/* The KLV of the frame of @pts, under the lock: drops what is older; NULL
- * when the oldest left is a later frame's or there is none yet (*@later
- * tells which). Free it with g_free. */
+/* The KLV of the frame of @pts, under the lock: drops what is older, and
+ * what is more than STALE_AHEAD later (left from before a jump back of the
+ * PTS); NULL when the oldest left is a later frame's or there is none yet
+ * (*@later tells which). Free it with g_free. */
 static GstMcvtKlvDecEntry *
 take_match (GstMcvtKlvDec *self, GstClockTime pts, gboolean *later)
 {
@@ -98,6 +103,13 @@ take_match (GstMcvtKlvDec *self, GstClockTime pts, gboolean *later)
     if (e->pts + MATCH_TOLERANCE < pts) {
       GST_DEBUG_OBJECT (self, "KLV of %" GST_TIME_FORMAT " has no frame: dropped",
           GST_TIME_ARGS (e->pts));
+      g_free (g_queue_pop_head (&self->pending));
+      continue;
+    }
+    if (e->pts > pts + STALE_AHEAD) {
+      GST_DEBUG_OBJECT (self, "KLV of %" GST_TIME_FORMAT " is far after the frame of %"
+          GST_TIME_FORMAT ": another stream's, dropped", GST_TIME_ARGS (e->pts),
+          GST_TIME_ARGS (pts));
       g_free (g_queue_pop_head (&self->pending));
       continue;
     }
@@ -223,7 +235,7 @@ static GstFlowReturn
 gst_mcvt_klv_dec_klv_chain (GstPad *pad, GstObject *parent, GstBuffer *buf)
 {
   GstMcvtKlvDec *self = GST_MCVT_KLV_DEC (parent);
-  GstMcvtKlvDecEntry *e = g_new0 (GstMcvtKlvDecEntry, 1);
+  GstMcvtKlvDecEntry *e = g_new0 (GstMcvtKlvDecEntry, 1), *tail;
   gchar *why = NULL;
   GstMapInfo map;
 
@@ -247,6 +259,15 @@ gst_mcvt_klv_dec_klv_chain (GstPad *pad, GstObject *parent, GstBuffer *buf)
   gst_buffer_unref (buf);
 
   g_mutex_lock (&self->lock);
+  /* A jump back (the board restarted): what waits is the old stream's and
+   * would stand before the new one's frames. (Not on DISCONT: after lost
+   * packets what waits is still the coming frames'.) */
+  tail = g_queue_peek_tail (&self->pending);
+  if (tail && e->pts + MATCH_TOLERANCE < tail->pts) {
+    GST_DEBUG_OBJECT (self, "KLV of %" GST_TIME_FORMAT " goes back: the %u waiting dropped",
+        GST_TIME_ARGS (e->pts), self->pending.length);
+    clear_pending (self);
+  }
   g_queue_push_tail (&self->pending, e);
   if (self->pending.length > MAX_PENDING)
     g_free (g_queue_pop_head (&self->pending));

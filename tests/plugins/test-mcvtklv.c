@@ -281,6 +281,47 @@ GST_START_TEST (test_dec_without_klv)
 }
 GST_END_TEST;
 
+/* The board restarts: its PTS go back to 0 while KLV of the old stream,
+ * whose frames never came, still waits. The new frames get the new
+ * stream's KLV, all of them, whichever of KLV and video comes first. */
+GST_START_TEST (test_dec_pts_back)
+{
+  Ground g = ground_new (60000);
+
+  for (guint i = 0; i < 10; i++) {
+    GstBuffer *buf = klv_of (i);
+
+    GST_BUFFER_PTS (buf) += 20 * GST_SECOND;
+    fail_unless_equals_int (gst_app_src_push_buffer (GST_APP_SRC (g.klv), buf), GST_FLOW_OK);
+  }
+  for (guint i = 0; i < 10; i++)
+    fail_unless_equals_int (gst_app_src_push_buffer (GST_APP_SRC (g.klv), klv_of (i)),
+        GST_FLOW_OK);
+  for (guint i = 0; i < 10; i++)
+    fail_unless_equals_int (gst_app_src_push_buffer (GST_APP_SRC (g.video), video_frame (i)),
+        GST_FLOW_OK);
+  gst_app_src_end_of_stream (GST_APP_SRC (g.klv));
+  gst_app_src_end_of_stream (GST_APP_SRC (g.video));
+  for (guint i = 0; i < 10; i++) {
+    GstSample *s = gst_app_sink_try_pull_sample (g.sink, 30 * GST_SECOND);
+    GstMcvtMeta *m;
+
+    fail_unless (s, "frame %u did not come", i);
+    m = gst_buffer_get_mcvt_meta (gst_sample_get_buffer (s));
+    fail_unless (m, "frame %u has no track after the PTS went back", i);
+    fail_unless_equals_uint64 (m->frame, i);
+    gst_sample_unref (s);
+  }
+  {
+    guint64 matched, unmatched;
+    g_object_get (g.dec, "matched", &matched, "unmatched", &unmatched, NULL);
+    fail_unless_equals_uint64 (matched, 10);
+    fail_unless_equals_uint64 (unmatched, 0);
+  }
+  ground_free (&g);
+}
+GST_END_TEST;
+
 /* A frame waiting for its KLV does not hold a state change. */
 GST_START_TEST (test_dec_stop_while_waiting)
 {
@@ -307,6 +348,7 @@ mcvtklv_suite (void)
   tcase_add_test (tc, test_enc_per_frame);
   tcase_add_test (tc, test_dec_bad_klv);
   tcase_add_test (tc, test_dec_without_klv);
+  tcase_add_test (tc, test_dec_pts_back);
   tcase_add_test (tc, test_dec_stop_while_waiting);
   return s;
 }
