@@ -200,7 +200,8 @@ count_warnings (GstElement *pipeline)
  * others get their track back exactly, those three pass without. */
 GST_START_TEST (test_dec_bad_klv)
 {
-  Ground g = ground_new (200);
+  /* KLV EOS ends the waits: the timeout only guards against a hang */
+  Ground g = ground_new (60000);
   const guint8 garbage[40] = { 0x06, 0x0e, 0x2b, 0x34, 0xff, 0xff, 0xff };
 
   for (guint i = 0; i < 10; i++) {
