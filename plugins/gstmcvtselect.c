@@ -200,7 +200,9 @@ start_listener (GstMcvtSelect *self, const gchar *address, guint port)
   self->socket = g_socket_new (g_inet_address_get_family (inet), G_SOCKET_TYPE_DATAGRAM,
       G_SOCKET_PROTOCOL_UDP, &err);
   g_object_unref (inet);
-  if (!self->socket || !g_socket_bind (self->socket, sa, TRUE, &err)) {
+  /* No reuse: on UDP it would set SO_REUSEPORT, and a second process on
+   * the port would share the commands silently instead of failing here. */
+  if (!self->socket || !g_socket_bind (self->socket, sa, FALSE, &err)) {
     GST_ELEMENT_ERROR (self, RESOURCE, OPEN_READ, ("Cannot listen on UDP %s:%u: %s",
             address, port, err->message), (NULL));
     g_error_free (err);

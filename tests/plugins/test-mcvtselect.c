@@ -248,6 +248,30 @@ GST_START_TEST (test_errors_at_start)
       "fakesink name=f", TRUE, "has no \"init\" and \"cancel\" action signals");
   tp_expect_error ("videotestsrc num-buffers=5 ! mcvtselect tracker=t address=1.2.3 ! "
       "mcvttrack name=t ! fakesink", TRUE, "\"1.2.3\" is not an IP address");
+  {
+    /* a port another socket holds (with reuse, as an older mcvtselect
+     * did): an error naming it, not a shared port */
+    GInetAddress *lo = g_inet_address_new_loopback (G_SOCKET_FAMILY_IPV4);
+    GSocketAddress *any = g_inet_socket_address_new (lo, 0), *bound;
+    GSocket *taken = g_socket_new (G_SOCKET_FAMILY_IPV4, G_SOCKET_TYPE_DATAGRAM,
+        G_SOCKET_PROTOCOL_UDP, NULL);
+    gchar *desc, *expected;
+    guint port;
+
+    fail_unless (taken && g_socket_bind (taken, any, TRUE, NULL));
+    bound = g_socket_get_local_address (taken, NULL);
+    port = g_inet_socket_address_get_port (G_INET_SOCKET_ADDRESS (bound));
+    desc = g_strdup_printf ("videotestsrc num-buffers=5 ! mcvtselect tracker=t "
+        "address=127.0.0.1 port=%u ! mcvttrack name=t ! fakesink", port);
+    expected = g_strdup_printf ("Cannot listen on UDP 127.0.0.1:%u", port);
+    tp_expect_error (desc, TRUE, expected);
+    g_free (desc);
+    g_free (expected);
+    g_object_unref (bound);
+    g_object_unref (any);
+    g_object_unref (lo);
+    g_object_unref (taken);
+  }
 }
 GST_END_TEST;
 
