@@ -60,6 +60,7 @@ enum {
   PROP_POINT_BOX_SIZE,
   PROP_BOUND_PORT,
   PROP_SELECTIONS,
+  PROP_RECEIVED,
 };
 
 #define CAPS "video/x-raw(ANY)"
@@ -175,6 +176,7 @@ listen_thread (gpointer data)
       GST_OBJECT_LOCK (self);
       self->command = command;
       self->has_command = TRUE;
+      self->received++;
       GST_OBJECT_UNLOCK (self);
     } else {
       warn_datagram (self, who, why);
@@ -389,6 +391,9 @@ apply_select (GstMcvtSelect *self, const McvtSelectCommand *c, gdouble pw, gdoub
         (NULL));
     return GST_FLOW_OK;
   }
+  GST_OBJECT_LOCK (self);
+  self->selections++;
+  GST_OBJECT_UNLOCK (self);
   ret = replay (self, from, &replayed);
   GST_INFO_OBJECT (self, "track started on the frame of %" G_GUINT64_FORMAT " us (asked: %"
       G_GUINT64_FORMAT "), %u frames replayed", f->time_us, c->frame_time_us, replayed);
@@ -411,14 +416,15 @@ apply_command (GstMcvtSelect *self)
   pw = self->point_w;
   ph = self->point_h;
   self->has_command = FALSE;
-  if (has)
-    self->selections++;
   GST_OBJECT_UNLOCK (self);
   if (!has)
     return GST_FLOW_OK;
   if (c.action != MCVT_SELECT_CANCEL)
     return apply_select (self, &c, pw, ph);
   g_signal_emit_by_name (self->tracker_element, "cancel");
+  GST_OBJECT_LOCK (self);
+  self->selections++;
+  GST_OBJECT_UNLOCK (self);
   post_selected (self, &c, g_queue_peek_tail (&self->frames), NULL, 0);
   return GST_FLOW_OK;
 }
@@ -491,6 +497,7 @@ start (GstMcvtSelect *self)
   port = self->port;
   self->has_command = FALSE;
   self->selections = 0;
+  self->received = 0;
   self->warnings = 0;
   GST_OBJECT_UNLOCK (self);
   gst_segment_init (&self->segment, GST_FORMAT_TIME);
@@ -608,6 +615,9 @@ gst_mcvt_select_get_property (GObject *object, guint prop_id, GValue *value,
     case PROP_SELECTIONS:
       g_value_set_uint64 (value, self->selections);
       break;
+    case PROP_RECEIVED:
+      g_value_set_uint64 (value, self->received);
+      break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
       break;
@@ -657,8 +667,13 @@ install_properties (GObjectClass *gobject_class)
       g_param_spec_uint ("bound-port", "Bound port", "The UDP port listened on while "
           "running (0 when not)", 0, 65535, 0, ro));
   g_object_class_install_property (gobject_class, PROP_SELECTIONS,
-      g_param_spec_uint64 ("selections", "Selections", "Commands applied since start", 0,
+      g_param_spec_uint64 ("selections", "Selections", "Commands applied since start: "
+          "selections the tracker took and cancels (a box it refused is not counted)", 0,
           G_MAXUINT64, 0, ro));
+  g_object_class_install_property (gobject_class, PROP_RECEIVED,
+      g_param_spec_uint64 ("received", "Received", "Well-formed commands received since "
+          "start; each is applied before the next frame, and one received before the "
+          "last was applied replaces it", 0, G_MAXUINT64, 0, ro));
 }
 
 static void

@@ -31,6 +31,7 @@ struct _GstMcvtSelect {
   gboolean has_command;
   McvtSelectCommand command;
   guint64 selections;
+  guint64 received;
   guint warnings;
   guint bound_port;         /* 0 while not listening */
 

@@ -63,10 +63,9 @@ board_free (Board *b)
   g_ptr_array_unref (b->frames);
 }
 
-/* Sends @text to mcvtselect's port and gives its thread time to take it
- * (loopback: well under the 200 ms). */
+/* Sends @text to mcvtselect's port. */
 static void
-send_command (Board *b, const gchar *text)
+send_datagram (Board *b, const gchar *text)
 {
   guint port;
   GInetAddress *lo = g_inet_address_new_loopback (G_SOCKET_FAMILY_IPV4);
@@ -80,7 +79,23 @@ send_command (Board *b, const gchar *text)
       err ? err->message : "");
   g_object_unref (to);
   g_object_unref (lo);
-  g_usleep (200 * 1000);
+}
+
+/* Sends the well-formed command @text and waits until mcvtselect's thread
+ * took it ("received" counts it), so that the next frame applies it. */
+static void
+send_command (Board *b, const gchar *text)
+{
+  guint64 before, now;
+  gint64 deadline = g_get_monotonic_time () + 30 * G_USEC_PER_SEC;
+
+  g_object_get (b->select, "received", &before, NULL);
+  send_datagram (b, text);
+  do {
+    g_usleep (5 * 1000);
+    g_object_get (b->select, "received", &now, NULL);
+  } while (now == before && g_get_monotonic_time () < deadline);
+  fail_unless (now > before, "mcvtselect did not receive \"%s\" in 30 s", text);
 }
 
 /* Pushes the next frame and pulls what the sink gets for it: that frame,
@@ -226,14 +241,19 @@ GST_START_TEST (test_bad_datagram)
   gchar *text;
 
   fail_if (push_frame (&b, NULL, NULL));
-  send_command (&b, "MCVT1 SELECT 0 1 2 3\n");
+  send_datagram (&b, "MCVT1 SELECT 0 1 2 3\n");
+  msg = gst_bus_timed_pop_filtered (b.bus, 30 * GST_SECOND, GST_MESSAGE_WARNING);
   fail_if (push_frame (&b, NULL, NULL), "a bad command started a track");
-  msg = gst_bus_pop_filtered (b.bus, GST_MESSAGE_WARNING);
   fail_unless (msg, "no warning");
   text = tp_message_text (msg);
   fail_unless (strstr (text, "ignored: SELECT takes a frame time and 4 numbers"), "%s", text);
   g_free (text);
   gst_message_unref (msg);
+  {
+    guint64 n;
+    g_object_get (b.select, "received", &n, NULL);
+    fail_unless_equals_uint64 (n, 0);
+  }
   board_free (&b);
 }
 GST_END_TEST;
