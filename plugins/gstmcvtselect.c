@@ -429,16 +429,31 @@ apply_command (GstMcvtSelect *self)
   return GST_FLOW_OK;
 }
 
-static void
+/* Keeps a copy of @buf, the newest; FALSE when it cannot be copied (out of
+ * memory, memory that cannot be mapped): then it is not kept, warned about
+ * once per run. */
+static gboolean
 keep_frame (GstMcvtSelect *self, GstBuffer *buf, guint64 time_us, guint history)
 {
-  GstMcvtSelectFrame *f = g_new (GstMcvtSelectFrame, 1);
+  GstBuffer *copy = gst_buffer_copy_deep (buf);
+  GstMcvtSelectFrame *f;
 
-  f->copy = gst_buffer_copy_deep (buf);
+  if (!copy) {
+    if (!self->copy_failed)
+      GST_ELEMENT_WARNING (self, RESOURCE, NO_SPACE_LEFT, ("Cannot copy the frame of %"
+              GST_TIME_FORMAT " to keep it: frames that cannot be copied are not kept, and "
+              "a command waits for the next one that is", GST_TIME_ARGS (GST_BUFFER_PTS (buf))),
+          (NULL));
+    self->copy_failed = TRUE;
+    return FALSE;
+  }
+  f = g_new (GstMcvtSelectFrame, 1);
+  f->copy = copy;
   f->time_us = time_us;
   g_queue_push_tail (&self->frames, f);
   while (self->frames.length > history)
     frame_free (g_queue_pop_head (&self->frames));
+  return TRUE;
 }
 
 static GstFlowReturn
@@ -453,7 +468,9 @@ gst_mcvt_select_chain (GstPad *pad, GstObject *parent, GstBuffer *buf)
   history = self->history;
   GST_OBJECT_UNLOCK (self);
   time_us = mcvt_capture_time_ensure (GST_ELEMENT (self), &self->segment, &buf);
-  keep_frame (self, buf, time_us, history);
+  /* a command is applied on a frame kept: the newest kept is the current */
+  if (!keep_frame (self, buf, time_us, history))
+    return gst_pad_push (self->srcpad, buf);
   ret = apply_command (self);
   if (ret != GST_FLOW_OK) {
     gst_buffer_unref (buf);
@@ -499,6 +516,7 @@ start (GstMcvtSelect *self)
   self->selections = 0;
   self->received = 0;
   self->warnings = 0;
+  self->copy_failed = FALSE;
   GST_OBJECT_UNLOCK (self);
   gst_segment_init (&self->segment, GST_FORMAT_TIME);
   ok = attach_tracker (self, tracker) && start_listener (self, address, port);
@@ -507,6 +525,15 @@ start (GstMcvtSelect *self)
   g_free (address);
   g_free (tracker);
   return ok;
+}
+
+/* Undoes start(); harmless when it did not run. */
+static void
+stop (GstMcvtSelect *self)
+{
+  stop_listener (self);
+  detach_tracker (self);
+  g_queue_clear_full (&self->frames, frame_free);
 }
 
 static GstStateChangeReturn
@@ -518,11 +545,10 @@ gst_mcvt_select_change_state (GstElement *element, GstStateChange transition)
   if (transition == GST_STATE_CHANGE_READY_TO_PAUSED && !start (self))
     return GST_STATE_CHANGE_FAILURE;
   ret = GST_ELEMENT_CLASS (gst_mcvt_select_parent_class)->change_state (element, transition);
-  if (transition == GST_STATE_CHANGE_PAUSED_TO_READY) {
-    stop_listener (self);
-    detach_tracker (self);
-    g_queue_clear_full (&self->frames, frame_free);
-  }
+  /* stopped, or the start undone when the parent class refused it */
+  if (transition == GST_STATE_CHANGE_PAUSED_TO_READY
+      || (transition == GST_STATE_CHANGE_READY_TO_PAUSED && ret == GST_STATE_CHANGE_FAILURE))
+    stop (self);
   return ret;
 }
 
@@ -625,6 +651,15 @@ gst_mcvt_select_get_property (GObject *object, guint prop_id, GValue *value,
   GST_OBJECT_UNLOCK (self);
 }
 
+/* A running element unreffed without going to NULL: its thread and socket
+ * would outlive it. */
+static void
+gst_mcvt_select_dispose (GObject *object)
+{
+  stop (GST_MCVT_SELECT (object));
+  G_OBJECT_CLASS (gst_mcvt_select_parent_class)->dispose (object);
+}
+
 static void
 gst_mcvt_select_finalize (GObject *object)
 {
@@ -684,6 +719,7 @@ gst_mcvt_select_class_init (GstMcvtSelectClass *klass)
 
   gobject_class->set_property = gst_mcvt_select_set_property;
   gobject_class->get_property = gst_mcvt_select_get_property;
+  gobject_class->dispose = gst_mcvt_select_dispose;
   gobject_class->finalize = gst_mcvt_select_finalize;
   install_properties (gobject_class);
 

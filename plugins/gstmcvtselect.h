@@ -33,6 +33,7 @@ struct _GstMcvtSelect {
   guint64 selections;
   guint64 received;
   guint warnings;
+  gboolean copy_failed;
   guint bound_port;         /* 0 while not listening */
 
   /* The listener: made at start, stopped at stop. */
