@@ -321,8 +321,9 @@ get_ber_length (Reader *r, gsize *len)
     return TRUE;
   }
   n = r->p[0] & 0x7f;
-  /* 0x80 is BER's indefinite length, which KLV does not allow */
-  if (n == 0 || n > 8 || r->left < 1 + n)
+  /* 0x80 is BER's indefinite length, which KLV does not allow; more bytes
+   * than a gsize holds (4 on a 32-bit board) would overflow it */
+  if (n == 0 || n > sizeof (gsize) || r->left < 1 + n)
     return FALSE;
   *len = 0;
   for (guint i = 0; i < n; i++)
