@@ -196,10 +196,14 @@ gst_mcvt_klv_dec_video_chain (GstPad *pad, GstObject *parent, GstBuffer *buf)
   GstMcvtKlvDecEntry *e = NULL;
   gboolean flushing = FALSE;
 
-  if (GST_BUFFER_PTS_IS_VALID (buf))
+  if (GST_BUFFER_PTS_IS_VALID (buf)) {
     e = wait_for_klv (self, GST_BUFFER_PTS (buf), &flushing);
-  else
+  } else {
     GST_DEBUG_OBJECT (self, "frame without a PTS: no KLV can be its own");
+    g_mutex_lock (&self->lock);
+    self->unmatched++;
+    g_mutex_unlock (&self->lock);
+  }
   if (flushing) {
     gst_buffer_unref (buf);
     return GST_FLOW_FLUSHING;
@@ -455,16 +459,18 @@ gst_mcvt_klv_dec_class_init (GstMcvtKlvDecClass *klass)
 
   g_object_class_install_property (gobject_class, PROP_TIMEOUT,
       g_param_spec_uint ("timeout", "KLV timeout",
-          "How long (ms) a video frame waits for its KLV before it passes without metas "
-          "(it never waits once KLV of a later frame came or the KLV stream ended); "
-          "may change while playing", 0, 60000, DEFAULT_PROP_TIMEOUT,
+          "How long (ms) a video frame waits for its KLV before it passes without metas; "
+          "0: frames never wait. It never waits once KLV of a later frame came or the KLV "
+          "stream ended, and after one frame waited in vain the frames after it do not "
+          "wait until KLV comes again; may change while playing", 0, 60000, DEFAULT_PROP_TIMEOUT,
           G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING));
   g_object_class_install_property (gobject_class, PROP_MATCHED,
       g_param_spec_uint64 ("matched", "Frames matched",
           "Video frames that got their KLV since the element started", 0, G_MAXUINT64, 0, ro));
   g_object_class_install_property (gobject_class, PROP_UNMATCHED,
       g_param_spec_uint64 ("unmatched", "Frames unmatched",
-          "Video frames that passed without KLV since the element started", 0, G_MAXUINT64,
+          "Video frames that passed without KLV since the element started, those "
+          "without a PTS included", 0, G_MAXUINT64,
           0, ro));
 
   gst_element_class_set_static_metadata (element_class, "MCVT track from KLV",

@@ -11,8 +11,10 @@
  * The buffer holds a MISB ST 0601 UAS Datalink local set: the frame's
  * capture time in UTC (tag 2, the precision time stamp: the buffer's
  * timestamp/x-unix reference meta when it has one, else the pipeline
- * clock's time of the frame for a live source, else the time it passes
- * here), the ST 0601 version (tag 65), a MISB ST 0903 VMTI local set (tag
+ * clock's time of the frame (base time + running time) carried over to
+ * the wall clock, or the time it passes here when that lies ahead of the
+ * clock (a file read faster than it plays) or there is no clock; the
+ * source's liveness is not checked), the ST 0601 version (tag 65), a MISB ST 0903 VMTI local set (tag
  * 74: version, the counts of targets, the frame number, the frame size
  * and, on a frame with a #GstMcvtMeta whose box is in the frame, one
  * VTarget with the track id, the centroid and the corners of the box as

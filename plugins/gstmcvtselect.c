@@ -690,8 +690,9 @@ install_properties (GObjectClass *gobject_class)
           "after this element that the commands start and cancel; read at start", NULL,
           at_start));
   g_object_class_install_property (gobject_class, PROP_HISTORY,
-      g_param_spec_uint ("history", "History", "Frames kept (copies) for a selection on a "
-          "frame the ground saw late; 1: none but the current; read at start", 1, 1000,
+      g_param_spec_uint ("history", "History", "Frames kept for a selection on a frame "
+          "the ground saw late; 1: none but the current; each is a deep copy (1280x720 "
+          "I420: 1.4 MB a frame, so the default 30 holds about 41 MB); read at start", 1, 1000,
           DEFAULT_PROP_HISTORY, at_start));
   g_object_class_install_property (gobject_class, PROP_POINT_BOX_SIZE,
       g_param_spec_string ("point-box-size", "Point box size", "\"w,h\" of the box a POINT "
