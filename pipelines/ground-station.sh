@@ -71,11 +71,15 @@ fi
 # board's PTS spacing; timed by the PCR, tsdemux corrects them towards the
 # packets' arrival, so that they jitter with the link and the CPU load
 # (by more than half a frame here) and mcvtresults, which counts frames
-# by PTS, would number them wrong.
+# by PTS, would number them wrong. Both queues hold at most 2 s, by time:
+# the link is live, and a ground that falls further behind drops the
+# oldest (leaky) rather than growing its latency and its memory without
+# bound.
+q=(queue max-size-buffers=0 max-size-bytes=0 max-size-time=2000000000 leaky=downstream)
 pipeline+=(! tsdemux name=d ignore-pcr=true
-  d. ! video/x-h264,alignment=au ! queue max-size-buffers=0 max-size-time=0 max-size-bytes=0 ! h264parse
+  d. ! video/x-h264,alignment=au ! "${q[@]}" ! h264parse
     ! "${decoder[@]}" ! k.video
-  d. ! meta/x-klv ! queue max-size-buffers=0 max-size-time=0 max-size-bytes=0 ! k.klv
+  d. ! meta/x-klv ! "${q[@]}" ! k.klv
   mcvtklvdec name=k)
 if [ -n "$results$json" ]; then
   pipeline+=(! mcvtresults ${results:+"location=$results"} ${json:+"json-location=$json"})
