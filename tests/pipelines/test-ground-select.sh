@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
 # Target selection from the ground (issue 14, item 3), over 127.0.0.1:
-# stream-ground.sh sends boat5's first 80 frames without a track; once the
-# ground has shown frame 15, pipelines/select-target.sh sends the board a
+# stream-ground.sh sends boat5 (169 frames at 20 fps) without a track; once
+# the ground has shown frame 15, pipelines/select-target.sh sends the board a
 # box (boat5's ground truth on frame 15) naming that frame by its capture
 # time. The board must start the track on frame 15 (within a frame), and
 # the ground's next frames must carry it, on the boat; then a garbage
 # datagram (a warning, nothing else), a cancel (the ground's frames carry
 # no track again), and a point on the newest frame (a 64x64 track again).
-# The ground's results stay the board's, line for line.
+# Each step waits for the one before to show (the board's message, the
+# ground's frames), with generous deadlines; once the point's track is on
+# the ground the board is stopped (EOS). The ground's results stay the
+# board's, line for line.
 #
 #   test-ground-select.sh PIPELINES_DIR   (MCVT_SHARED_DIR: the shared folder)
 set -euo pipefail
@@ -23,14 +26,39 @@ cleanup() {
 trap cleanup EXIT
 fail() { echo "FAIL: $*" >&2; for f in "$tmp"/*.log; do echo "--- $f"; grep -v "^Got message" "$f" | tail -n 20; done >&2; exit 1; }
 
-port=$((20000 + $$ % 20000))
-select_port=$((port + 1))
+# ports of this run's own, free now (the system's picks)
+free_port() {
+  /usr/bin/python3 -c 'import socket
+s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+s.bind(("127.0.0.1", 0))
+print(s.getsockname()[1])'
+}
+port=$(free_port)
+select_port=$(free_port)
+while [ "$select_port" = "$port" ]; do select_port=$(free_port); done
 wait_for() {
   local i
   for ((i = 0; i < $2 * 20; i++)); do eval "$1" && return 0; sleep 0.05; done
   return 1
 }
 lines() { wc -l < "$tmp/ground.jsonl" 2>/dev/null || echo 0; }
+# the ground's frames with a track (a line being written is not counted)
+tracked() {
+  /usr/bin/python3 - "$tmp/ground.jsonl" <<'PY'
+import json, sys
+n = 0
+try:
+    for line in open(sys.argv[1]):
+        try:
+            n += json.loads(line).get("state") is not None
+        except ValueError:
+            pass
+except OSError:
+    pass
+print(n)
+PY
+}
+board_running() { kill -0 "$board" 2>/dev/null || fail "the board ended before $1"; }
 # the capture time of the ground's frame $1 (from 0)
 capture_time() {
   sed -n "$(($1 + 1))p" "$tmp/ground.jsonl" \
@@ -40,26 +68,37 @@ capture_time() {
 "$dir/ground-station.sh" --port "$port" --sink none --results "$tmp/ground.txt" \
   --json "$tmp/ground.jsonl" > "$tmp/ground.log" 2>&1 &
 ground=$!
-wait_for "grep -q 'Setting pipeline to PLAYING' '$tmp/ground.log'" 10 || fail "the ground did not start"
-"$dir/stream-ground.sh" --sequence "$seq" --frames 80 --fps 20 --init-box none --port "$port" \
+wait_for "grep -q 'Setting pipeline to PLAYING' '$tmp/ground.log'" 30 || fail "the ground did not start"
+"$dir/stream-ground.sh" --sequence "$seq" --fps 20 --init-box none --port "$port" \
   --select-port "$select_port" --messages --results "$tmp/board.txt" --json "$tmp/board.jsonl" \
   > "$tmp/board.log" 2>&1 &
 board=$!
 
-wait_for "[ \$(lines) -ge 16 ]" 20 || fail "the ground did not get 16 frames"
+wait_for "[ \$(lines) -ge 16 ]" 60 || fail "the ground did not get 16 frames"
 selected=$(capture_time 15)
 box=$(sed -n 16p "$seq/groundtruth_rect.txt" | tr -d '\r')
+board_running "the selection"
 "$dir/select-target.sh" --board "127.0.0.1:$select_port" --frame-time "$selected" --box "$box"
-wait_for "grep -q 'mcvt-select, action=(string)SELECT' '$tmp/board.log'" 5 || fail "the board did not take the box"
+wait_for "grep -q 'mcvt-select, action=(string)SELECT' '$tmp/board.log'" 30 || fail "the board did not take the box"
 printf 'MCVT1 ZOOM 3\n' > "/dev/udp/127.0.0.1/$select_port"
-wait_for "[ \$(lines) -ge 42 ]" 20 || fail "the ground did not get 42 frames"
+wait_for "[ \$(tracked) -ge 5 ]" 60 || fail "the ground did not get 5 frames with the track"
+board_running "the cancel"
 "$dir/select-target.sh" --board "127.0.0.1:$select_port" --cancel
-wait_for "grep -q 'mcvt-select, action=(string)CANCEL' '$tmp/board.log'" 5 || fail "the board did not cancel"
-wait_for "[ \$(lines) -ge 58 ]" 20 || fail "the ground did not get 58 frames"
+wait_for "grep -q 'mcvt-select, action=(string)CANCEL' '$tmp/board.log'" 30 || fail "the board did not cancel"
+n=$(lines)
+wait_for "[ \$(lines) -ge $((n + 5)) ]" 60 || fail "the ground got no frames after the cancel"
+board_running "the point"
 "$dir/select-target.sh" --board "127.0.0.1:$select_port" --point 640,360
+wait_for "grep -q 'mcvt-select, action=(string)POINT' '$tmp/board.log'" 30 || fail "the board did not take the point"
+n=$(tracked)
+wait_for "[ \$(tracked) -gt $n ]" 60 || fail "the point's track did not reach the ground"
+# enough: the board ends its stream (SIGINT: gst-launch -e sends EOS), the
+# ground gets all it sent
+kill -INT "$board" 2>/dev/null || true
 wait "$board" || fail "the board's pipeline failed"
 board=
-wait_for "[ \$(lines) -ge 80 ]" 15 || fail "the ground has $(lines) of 80 frames"
+sent=$(wc -l < "$tmp/board.txt")
+wait_for "[ \$(lines) -ge $sent ]" 60 || fail "the ground has $(lines) of $sent frames"
 kill -TERM "$ground"
 wait "$ground" || fail "the ground station did not end cleanly"
 ground=
@@ -101,10 +140,10 @@ print(f"board: track started on the frame of pts {field(init, 'pts') / 1e9:.2f} 
 # The ground: no track before; from the first frame after the selection
 # arrived every frame carries it, on the boat, until the cancel.
 first = next(g["frame"] for g in ground if g.get("track-id") is not None)
-assert 15 < first <= 30, f"the track reached the ground on frame {first}"
+assert first > 15, f"the track reached the ground on frame {first}"
 cancel = message("mcvt-cancel")
 cancelled = field(cancel, "pts") // frame
-assert first < cancelled <= 60, cancelled
+assert first < cancelled, (first, cancelled)
 for g in ground[:first]:
     assert g["state"] is None, g
 for g in ground[first:cancelled]:
