@@ -56,6 +56,7 @@
 #include <glib-unix.h>
 
 #include "mcvtprops.h"
+#include "mcvttrackerref.h"
 
 GST_DEBUG_CATEGORY_STATIC (gst_mcvt_gpio_debug);
 #define GST_CAT_DEFAULT gst_mcvt_gpio_debug
@@ -291,12 +292,11 @@ apply_trigger (GstMcvtGpio *self, GstMcvtGpioAction action, gboolean have_point,
     const gdouble point[2], const gdouble size[2])
 {
   GstMcvtBox box;
-  gboolean taken = FALSE;
 
   switch (action) {
     case GST_MCVT_GPIO_ACTION_CANCEL:
       GST_INFO_OBJECT (self, "trigger on frame %" G_GUINT64_FORMAT ": cancel", self->frame);
-      g_signal_emit_by_name (self->tracker_element, "cancel");
+      mcvt_tracker_ref_cancel (self->tracker_element);
       return;
     case GST_MCVT_GPIO_ACTION_INIT_POINT:
       if (!have_point && !self->have_info) {
@@ -322,9 +322,7 @@ apply_trigger (GstMcvtGpio *self, GstMcvtGpioAction action, gboolean have_point,
   }
   GST_INFO_OBJECT (self, "trigger on frame %" G_GUINT64_FORMAT ": init %g,%g,%g,%g",
       self->frame, box.x, box.y, box.width, box.height);
-  g_signal_emit_by_name (self->tracker_element, "init", box.x, box.y, box.width, box.height,
-      &taken);
-  if (!taken)
+  if (!mcvt_tracker_ref_init (self->tracker_element, &box))
     GST_ELEMENT_WARNING (self, STREAM, FAILED, ("The tracker %s refused the trigger's box "
             "%g,%g,%g,%g", GST_OBJECT_NAME (self->tracker_element), box.x, box.y, box.width,
             box.height), ("less than half of it is inside the frame, or it has no area"));
@@ -418,39 +416,6 @@ gst_mcvt_gpio_sink_event (GstBaseTransform *trans, GstEvent *event)
   return GST_BASE_TRANSFORM_CLASS (gst_mcvt_gpio_parent_class)->sink_event (trans, event);
 }
 
-/* The element named @name in the pipeline, with mcvttrack's and mcvtbin's
- * "init" and "cancel" action signals; NULL after an element error. */
-static GstElement *
-find_tracker (GstMcvtGpio *self, const gchar *name)
-{
-  GstObject *parent = gst_object_get_parent (GST_OBJECT (self));
-  GstElement *tracker = NULL;
-  GSignalQuery init = { 0 }, cancel = { 0 };
-
-  if (parent && GST_IS_BIN (parent))
-    tracker = gst_bin_get_by_name_recurse_up (GST_BIN (parent), name);
-  if (parent)
-    gst_object_unref (parent);
-  if (!tracker) {
-    GST_ELEMENT_ERROR (self, RESOURCE, NOT_FOUND, ("No element named \"%s\" in the pipeline "
-            "(the tracker property)", name), ("name the mcvttrack or mcvtbin the trigger "
-            "starts and cancels, e.g. mcvttrack name=t ... mcvtgpio tracker=t"));
-    return NULL;
-  }
-  g_signal_query (g_signal_lookup ("init", G_OBJECT_TYPE (tracker)), &init);
-  g_signal_query (g_signal_lookup ("cancel", G_OBJECT_TYPE (tracker)), &cancel);
-  if (!(init.signal_flags & G_SIGNAL_ACTION) || init.return_type != G_TYPE_BOOLEAN
-      || init.n_params != 4 || !(cancel.signal_flags & G_SIGNAL_ACTION)
-      || cancel.n_params != 0) {
-    GST_ELEMENT_ERROR (self, RESOURCE, SETTINGS, ("The tracker \"%s\" (%s) has no \"init\" "
-            "and \"cancel\" action signals", name, G_OBJECT_TYPE_NAME (tracker)),
-        ("name an mcvttrack or an mcvtbin"));
-    gst_object_unref (tracker);
-    return NULL;
-  }
-  return tracker;
-}
-
 /* Settings that contradict each other: an element error naming them. */
 static gboolean
 check_settings (GstMcvtGpio *self, const gchar *chip, const gint lines[MCVT_GPIO_N_OUTPUTS + 1],
@@ -526,7 +491,9 @@ gst_mcvt_gpio_start (GstBaseTransform *trans)
 
   if (!check_settings (self, chip, lines, tracker))
     goto done;
-  if (config.input >= 0 && !(self->tracker_element = find_tracker (self, tracker)))
+  if (config.input >= 0 && !(self->tracker_element = mcvt_tracker_ref_find (GST_ELEMENT (self),
+              tracker, "name the mcvttrack or mcvtbin the trigger starts and cancels, e.g. "
+              "mcvttrack name=t ... mcvtgpio tracker=t")))
     goto done;
 
   GST_INFO_OBJECT (self, "%s, chip %s", mcvt_gpio_lines_backend (), chip);

@@ -39,6 +39,7 @@
 #include "mcvtbox.h"
 #include "mcvtcapturetime.h"
 #include "mcvtprops.h"
+#include "mcvttrackerref.h"
 
 GST_DEBUG_CATEGORY_STATIC (gst_mcvt_select_debug);
 #define GST_CAT_DEFAULT gst_mcvt_select_debug
@@ -251,46 +252,12 @@ drop_replays (GstPad *pad, GstPadProbeInfo *info, gpointer data)
       : GST_PAD_PROBE_OK;
 }
 
-/* The element named @name in the pipeline, with mcvttrack's and mcvtbin's
- * "init" and "cancel" action signals; NULL after an element error. */
-static GstElement *
-find_tracker (GstMcvtSelect *self, const gchar *name)
-{
-  GstObject *parent = gst_object_get_parent (GST_OBJECT (self));
-  GstElement *tracker = NULL;
-  GSignalQuery init = { 0 }, cancel = { 0 };
-
-  if (name && parent && GST_IS_BIN (parent))
-    tracker = gst_bin_get_by_name_recurse_up (GST_BIN (parent), name);
-  g_clear_object (&parent);
-  if (!tracker) {
-    if (name)
-      GST_ELEMENT_ERROR (self, RESOURCE, NOT_FOUND, ("No element named \"%s\" in the "
-              "pipeline (the tracker property)", name), ("name the mcvttrack or mcvtbin "
-              "right after mcvtselect, e.g. mcvtselect tracker=t ! mcvtbin name=t"));
-    else
-      GST_ELEMENT_ERROR (self, RESOURCE, SETTINGS, ("No tracker: set the tracker property"),
-          ("name the mcvttrack or mcvtbin right after mcvtselect, e.g. mcvtselect "
-              "tracker=t ! mcvtbin name=t"));
-    return NULL;
-  }
-  g_signal_query (g_signal_lookup ("init", G_OBJECT_TYPE (tracker)), &init);
-  g_signal_query (g_signal_lookup ("cancel", G_OBJECT_TYPE (tracker)), &cancel);
-  if (init.return_type != G_TYPE_BOOLEAN || init.n_params != 4 || cancel.n_params != 0
-      || !(init.signal_flags & G_SIGNAL_ACTION) || !(cancel.signal_flags & G_SIGNAL_ACTION)) {
-    GST_ELEMENT_ERROR (self, RESOURCE, SETTINGS, ("The tracker \"%s\" (%s) has no \"init\" "
-            "and \"cancel\" action signals", name, G_OBJECT_TYPE_NAME (tracker)),
-        ("name an mcvttrack or an mcvtbin"));
-    gst_object_unref (tracker);
-    return NULL;
-  }
-  return tracker;
-}
-
 static gboolean
 attach_tracker (GstMcvtSelect *self, const gchar *name)
 {
-  if (!(self->tracker_element = find_tracker (self, name)))
+  if (!(self->tracker_element = mcvt_tracker_ref_find (GST_ELEMENT (self), name,
+              "name the mcvttrack or mcvtbin right after mcvtselect, e.g. mcvtselect "
+              "tracker=t ! mcvtbin name=t")))
     return FALSE;
   self->tracker_src = gst_element_get_static_pad (self->tracker_element, "src");
   if (!self->tracker_src) {
@@ -377,15 +344,12 @@ apply_select (GstMcvtSelect *self, const McvtSelectCommand *c, gdouble pw, gdoub
   GList *from = nearest_frame (self, c->frame_time_us);
   GstMcvtSelectFrame *f = from->data;
   GstMcvtBox box = { c->x, c->y, c->w, c->h };
-  gboolean taken = FALSE;
   guint replayed = 0;
   GstFlowReturn ret;
 
   if (c->action == MCVT_SELECT_POINT)
     box = (GstMcvtBox) { c->x - pw / 2, c->y - ph / 2, pw, ph };
-  g_signal_emit_by_name (self->tracker_element, "init", box.x, box.y, box.width, box.height,
-      &taken);
-  if (!taken) {
+  if (!mcvt_tracker_ref_init (self->tracker_element, &box)) {
     GST_ELEMENT_WARNING (self, STREAM, FAILED, ("The tracker refused the box %g,%g,%g,%g "
             "(less than half of it in the frame?)", box.x, box.y, box.width, box.height),
         (NULL));
@@ -421,7 +385,7 @@ apply_command (GstMcvtSelect *self)
     return GST_FLOW_OK;
   if (c.action != MCVT_SELECT_CANCEL)
     return apply_select (self, &c, pw, ph);
-  g_signal_emit_by_name (self->tracker_element, "cancel");
+  mcvt_tracker_ref_cancel (self->tracker_element);
   GST_OBJECT_LOCK (self);
   self->selections++;
   GST_OBJECT_UNLOCK (self);

@@ -97,6 +97,7 @@ gstmcvt_sources = files(
   'mcvtresultsline.c',
   'mcvtselectproto.c',
   'mcvtstate.c',
+  'mcvttrackerref.c',
 )
 gstmcvt_c_args = ['-DPACKAGE="mcvt"', '-DVERSION="' + meson.project_version() + '"']
 if gst_analytics_dep.found()
@@ -118,7 +119,8 @@ mcvt_gpio_sources = []
 # Also compiled into the tests: the logic into its own, the element with
 # what it takes from the plugin into the one over a fake chip.
 mcvt_gpio_logic_sources = files('mcvtgpiologic.c')
-mcvt_gpio_element_sources = files('gstmcvtgpio.c', 'mcvtprops.c', 'mcvtinit.c', 'mcvtbox.c')
+mcvt_gpio_element_sources = files('gstmcvtgpio.c', 'mcvtprops.c', 'mcvtinit.c', 'mcvtbox.c',
+  'mcvttrackerref.c')
 if gpiod_dep.found()
   if gpiod_dep.version().version_compare('>= 2.0')
     mcvt_gpio_backend = files('mcvtgpio-v2.c')
