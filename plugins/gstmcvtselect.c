@@ -39,6 +39,7 @@
 #include "mcvtbox.h"
 #include "mcvtcapturetime.h"
 #include "mcvtprops.h"
+#include "mcvttrackerref.h"
 
 GST_DEBUG_CATEGORY_STATIC (gst_mcvt_select_debug);
 #define GST_CAT_DEFAULT gst_mcvt_select_debug
@@ -60,6 +61,7 @@ enum {
   PROP_POINT_BOX_SIZE,
   PROP_BOUND_PORT,
   PROP_SELECTIONS,
+  PROP_RECEIVED,
 };
 
 #define CAPS "video/x-raw(ANY)"
@@ -175,6 +177,7 @@ listen_thread (gpointer data)
       GST_OBJECT_LOCK (self);
       self->command = command;
       self->has_command = TRUE;
+      self->received++;
       GST_OBJECT_UNLOCK (self);
     } else {
       warn_datagram (self, who, why);
@@ -200,7 +203,9 @@ start_listener (GstMcvtSelect *self, const gchar *address, guint port)
   self->socket = g_socket_new (g_inet_address_get_family (inet), G_SOCKET_TYPE_DATAGRAM,
       G_SOCKET_PROTOCOL_UDP, &err);
   g_object_unref (inet);
-  if (!self->socket || !g_socket_bind (self->socket, sa, TRUE, &err)) {
+  /* No reuse: on UDP it would set SO_REUSEPORT, and a second process on
+   * the port would share the commands silently instead of failing here. */
+  if (!self->socket || !g_socket_bind (self->socket, sa, FALSE, &err)) {
     GST_ELEMENT_ERROR (self, RESOURCE, OPEN_READ, ("Cannot listen on UDP %s:%u: %s",
             address, port, err->message), (NULL));
     g_error_free (err);
@@ -247,46 +252,12 @@ drop_replays (GstPad *pad, GstPadProbeInfo *info, gpointer data)
       : GST_PAD_PROBE_OK;
 }
 
-/* The element named @name in the pipeline, with mcvttrack's and mcvtbin's
- * "init" and "cancel" action signals; NULL after an element error. */
-static GstElement *
-find_tracker (GstMcvtSelect *self, const gchar *name)
-{
-  GstObject *parent = gst_object_get_parent (GST_OBJECT (self));
-  GstElement *tracker = NULL;
-  GSignalQuery init = { 0 }, cancel = { 0 };
-
-  if (name && parent && GST_IS_BIN (parent))
-    tracker = gst_bin_get_by_name_recurse_up (GST_BIN (parent), name);
-  g_clear_object (&parent);
-  if (!tracker) {
-    if (name)
-      GST_ELEMENT_ERROR (self, RESOURCE, NOT_FOUND, ("No element named \"%s\" in the "
-              "pipeline (the tracker property)", name), ("name the mcvttrack or mcvtbin "
-              "right after mcvtselect, e.g. mcvtselect tracker=t ! mcvtbin name=t"));
-    else
-      GST_ELEMENT_ERROR (self, RESOURCE, SETTINGS, ("No tracker: set the tracker property"),
-          ("name the mcvttrack or mcvtbin right after mcvtselect, e.g. mcvtselect "
-              "tracker=t ! mcvtbin name=t"));
-    return NULL;
-  }
-  g_signal_query (g_signal_lookup ("init", G_OBJECT_TYPE (tracker)), &init);
-  g_signal_query (g_signal_lookup ("cancel", G_OBJECT_TYPE (tracker)), &cancel);
-  if (init.return_type != G_TYPE_BOOLEAN || init.n_params != 4 || cancel.n_params != 0
-      || !(init.signal_flags & G_SIGNAL_ACTION) || !(cancel.signal_flags & G_SIGNAL_ACTION)) {
-    GST_ELEMENT_ERROR (self, RESOURCE, SETTINGS, ("The tracker \"%s\" (%s) has no \"init\" "
-            "and \"cancel\" action signals", name, G_OBJECT_TYPE_NAME (tracker)),
-        ("name an mcvttrack or an mcvtbin"));
-    gst_object_unref (tracker);
-    return NULL;
-  }
-  return tracker;
-}
-
 static gboolean
 attach_tracker (GstMcvtSelect *self, const gchar *name)
 {
-  if (!(self->tracker_element = find_tracker (self, name)))
+  if (!(self->tracker_element = mcvt_tracker_ref_find (GST_ELEMENT (self), name,
+              "name the mcvttrack or mcvtbin right after mcvtselect, e.g. mcvtselect "
+              "tracker=t ! mcvtbin name=t")))
     return FALSE;
   self->tracker_src = gst_element_get_static_pad (self->tracker_element, "src");
   if (!self->tracker_src) {
@@ -373,20 +344,20 @@ apply_select (GstMcvtSelect *self, const McvtSelectCommand *c, gdouble pw, gdoub
   GList *from = nearest_frame (self, c->frame_time_us);
   GstMcvtSelectFrame *f = from->data;
   GstMcvtBox box = { c->x, c->y, c->w, c->h };
-  gboolean taken = FALSE;
   guint replayed = 0;
   GstFlowReturn ret;
 
   if (c->action == MCVT_SELECT_POINT)
     box = (GstMcvtBox) { c->x - pw / 2, c->y - ph / 2, pw, ph };
-  g_signal_emit_by_name (self->tracker_element, "init", box.x, box.y, box.width, box.height,
-      &taken);
-  if (!taken) {
+  if (!mcvt_tracker_ref_init (self->tracker_element, &box)) {
     GST_ELEMENT_WARNING (self, STREAM, FAILED, ("The tracker refused the box %g,%g,%g,%g "
             "(less than half of it in the frame?)", box.x, box.y, box.width, box.height),
         (NULL));
     return GST_FLOW_OK;
   }
+  GST_OBJECT_LOCK (self);
+  self->selections++;
+  GST_OBJECT_UNLOCK (self);
   ret = replay (self, from, &replayed);
   GST_INFO_OBJECT (self, "track started on the frame of %" G_GUINT64_FORMAT " us (asked: %"
       G_GUINT64_FORMAT "), %u frames replayed", f->time_us, c->frame_time_us, replayed);
@@ -409,28 +380,44 @@ apply_command (GstMcvtSelect *self)
   pw = self->point_w;
   ph = self->point_h;
   self->has_command = FALSE;
-  if (has)
-    self->selections++;
   GST_OBJECT_UNLOCK (self);
   if (!has)
     return GST_FLOW_OK;
   if (c.action != MCVT_SELECT_CANCEL)
     return apply_select (self, &c, pw, ph);
-  g_signal_emit_by_name (self->tracker_element, "cancel");
+  mcvt_tracker_ref_cancel (self->tracker_element);
+  GST_OBJECT_LOCK (self);
+  self->selections++;
+  GST_OBJECT_UNLOCK (self);
   post_selected (self, &c, g_queue_peek_tail (&self->frames), NULL, 0);
   return GST_FLOW_OK;
 }
 
-static void
+/* Keeps a copy of @buf, the newest; FALSE when it cannot be copied (out of
+ * memory, memory that cannot be mapped): then it is not kept, warned about
+ * once per run. */
+static gboolean
 keep_frame (GstMcvtSelect *self, GstBuffer *buf, guint64 time_us, guint history)
 {
-  GstMcvtSelectFrame *f = g_new (GstMcvtSelectFrame, 1);
+  GstBuffer *copy = gst_buffer_copy_deep (buf);
+  GstMcvtSelectFrame *f;
 
-  f->copy = gst_buffer_copy_deep (buf);
+  if (!copy) {
+    if (!self->copy_failed)
+      GST_ELEMENT_WARNING (self, RESOURCE, NO_SPACE_LEFT, ("Cannot copy the frame of %"
+              GST_TIME_FORMAT " to keep it: frames that cannot be copied are not kept, and "
+              "a command waits for the next one that is", GST_TIME_ARGS (GST_BUFFER_PTS (buf))),
+          (NULL));
+    self->copy_failed = TRUE;
+    return FALSE;
+  }
+  f = g_new (GstMcvtSelectFrame, 1);
+  f->copy = copy;
   f->time_us = time_us;
   g_queue_push_tail (&self->frames, f);
   while (self->frames.length > history)
     frame_free (g_queue_pop_head (&self->frames));
+  return TRUE;
 }
 
 static GstFlowReturn
@@ -445,7 +432,9 @@ gst_mcvt_select_chain (GstPad *pad, GstObject *parent, GstBuffer *buf)
   history = self->history;
   GST_OBJECT_UNLOCK (self);
   time_us = mcvt_capture_time_ensure (GST_ELEMENT (self), &self->segment, &buf);
-  keep_frame (self, buf, time_us, history);
+  /* a command is applied on a frame kept: the newest kept is the current */
+  if (!keep_frame (self, buf, time_us, history))
+    return gst_pad_push (self->srcpad, buf);
   ret = apply_command (self);
   if (ret != GST_FLOW_OK) {
     gst_buffer_unref (buf);
@@ -489,7 +478,9 @@ start (GstMcvtSelect *self)
   port = self->port;
   self->has_command = FALSE;
   self->selections = 0;
+  self->received = 0;
   self->warnings = 0;
+  self->copy_failed = FALSE;
   GST_OBJECT_UNLOCK (self);
   gst_segment_init (&self->segment, GST_FORMAT_TIME);
   ok = attach_tracker (self, tracker) && start_listener (self, address, port);
@@ -498,6 +489,15 @@ start (GstMcvtSelect *self)
   g_free (address);
   g_free (tracker);
   return ok;
+}
+
+/* Undoes start(); harmless when it did not run. */
+static void
+stop (GstMcvtSelect *self)
+{
+  stop_listener (self);
+  detach_tracker (self);
+  g_queue_clear_full (&self->frames, frame_free);
 }
 
 static GstStateChangeReturn
@@ -509,11 +509,10 @@ gst_mcvt_select_change_state (GstElement *element, GstStateChange transition)
   if (transition == GST_STATE_CHANGE_READY_TO_PAUSED && !start (self))
     return GST_STATE_CHANGE_FAILURE;
   ret = GST_ELEMENT_CLASS (gst_mcvt_select_parent_class)->change_state (element, transition);
-  if (transition == GST_STATE_CHANGE_PAUSED_TO_READY) {
-    stop_listener (self);
-    detach_tracker (self);
-    g_queue_clear_full (&self->frames, frame_free);
-  }
+  /* stopped, or the start undone when the parent class refused it */
+  if (transition == GST_STATE_CHANGE_PAUSED_TO_READY
+      || (transition == GST_STATE_CHANGE_READY_TO_PAUSED && ret == GST_STATE_CHANGE_FAILURE))
+    stop (self);
   return ret;
 }
 
@@ -606,11 +605,23 @@ gst_mcvt_select_get_property (GObject *object, guint prop_id, GValue *value,
     case PROP_SELECTIONS:
       g_value_set_uint64 (value, self->selections);
       break;
+    case PROP_RECEIVED:
+      g_value_set_uint64 (value, self->received);
+      break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
       break;
   }
   GST_OBJECT_UNLOCK (self);
+}
+
+/* A running element unreffed without going to NULL: its thread and socket
+ * would outlive it. */
+static void
+gst_mcvt_select_dispose (GObject *object)
+{
+  stop (GST_MCVT_SELECT (object));
+  G_OBJECT_CLASS (gst_mcvt_select_parent_class)->dispose (object);
 }
 
 static void
@@ -643,8 +654,9 @@ install_properties (GObjectClass *gobject_class)
           "after this element that the commands start and cancel; read at start", NULL,
           at_start));
   g_object_class_install_property (gobject_class, PROP_HISTORY,
-      g_param_spec_uint ("history", "History", "Frames kept (copies) for a selection on a "
-          "frame the ground saw late; 1: none but the current; read at start", 1, 1000,
+      g_param_spec_uint ("history", "History", "Frames kept for a selection on a frame "
+          "the ground saw late; 1: none but the current; each is a deep copy (1280x720 "
+          "I420: 1.4 MB a frame, so the default 30 holds about 41 MB); read at start", 1, 1000,
           DEFAULT_PROP_HISTORY, at_start));
   g_object_class_install_property (gobject_class, PROP_POINT_BOX_SIZE,
       g_param_spec_string ("point-box-size", "Point box size", "\"w,h\" of the box a POINT "
@@ -655,8 +667,13 @@ install_properties (GObjectClass *gobject_class)
       g_param_spec_uint ("bound-port", "Bound port", "The UDP port listened on while "
           "running (0 when not)", 0, 65535, 0, ro));
   g_object_class_install_property (gobject_class, PROP_SELECTIONS,
-      g_param_spec_uint64 ("selections", "Selections", "Commands applied since start", 0,
+      g_param_spec_uint64 ("selections", "Selections", "Commands applied since start: "
+          "selections the tracker took and cancels (a box it refused is not counted)", 0,
           G_MAXUINT64, 0, ro));
+  g_object_class_install_property (gobject_class, PROP_RECEIVED,
+      g_param_spec_uint64 ("received", "Received", "Well-formed commands received since "
+          "start; each is applied before the next frame, and one received before the "
+          "last was applied replaces it", 0, G_MAXUINT64, 0, ro));
 }
 
 static void
@@ -667,6 +684,7 @@ gst_mcvt_select_class_init (GstMcvtSelectClass *klass)
 
   gobject_class->set_property = gst_mcvt_select_set_property;
   gobject_class->get_property = gst_mcvt_select_get_property;
+  gobject_class->dispose = gst_mcvt_select_dispose;
   gobject_class->finalize = gst_mcvt_select_finalize;
   install_properties (gobject_class);
 

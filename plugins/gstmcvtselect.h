@@ -31,7 +31,9 @@ struct _GstMcvtSelect {
   gboolean has_command;
   McvtSelectCommand command;
   guint64 selections;
+  guint64 received;
   guint warnings;
+  gboolean copy_failed;
   guint bound_port;         /* 0 while not listening */
 
   /* The listener: made at start, stopped at stop. */
