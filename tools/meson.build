@@ -35,3 +35,6 @@ subdir('synth')
 
 # Sanitizer runs: meson test setups 'asan' and 'tsan' (tools/sanitize/run.sh).
 subdir('sanitize')
+
+# The arm64 cross build's test setup 'qemu' (tools/cross/arm64.sh).
+subdir('cross')
