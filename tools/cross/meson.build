@@ -9,7 +9,9 @@
 # - GST_REGISTRY_FORK=no: GStreamer scans the plugins in the process itself,
 #   since the gst-plugin-scanner it would start is an arm64 program that the
 #   kernel cannot run without binfmt_misc;
-# - longer timeouts: qemu runs the code 5 to 10 times slower.
+# - longer timeouts, meson's and check's (CK_TIMEOUT_MULTIPLIER: the plugin
+#   tests' cases have 120 s each): qemu runs the code 10 to 30 times
+#   slower.
 if meson.is_cross_build() and host_machine.cpu_family() == 'aarch64'
   cross_sysroot = meson.get_external_property('sys_root', '')
   if cross_sysroot == ''
@@ -18,6 +20,7 @@ if meson.is_cross_build() and host_machine.cpu_family() == 'aarch64'
   qemu_env = environment({
     'QEMU_LD_PREFIX' : cross_sysroot,
     'GST_REGISTRY_FORK' : 'no',
+    'CK_TIMEOUT_MULTIPLIER' : '10',
   })
   qemu_env.prepend('PATH', meson.current_source_dir() / 'bin')
   add_test_setup('qemu', env : qemu_env, timeout_multiplier : 10)
