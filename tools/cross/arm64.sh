@@ -20,12 +20,15 @@
 #                and gst-inspect-1.0 are the sysroot's, through qemu too
 #                (tools/cross/bin/, put first in PATH by the setup).
 #
-# Left out, with why: read-meta-python and sync-seek (the build machine's
-# python3 and PyGObject load its own, x86-64 GStreamer, which cannot load
-# an arm64 plugin), the suites 'pipelines' and 'bench' (their scripts run
-# the built mcvt-bench directly, which needs binfmt_misc on the build
-# machine; and the whole of ../shared/data at qemu's speed), 'install' (it
-# runs the build machine's gst-inspect-1.0 and python3 on the staged copy).
+# Left out, with why: tools-synth-annotate and the suites 'pipelines' and
+# 'bench' (their scripts start the built tools, mcvt-synth-sequence,
+# mcvt-annotate, mcvt-bench, themselves, and the kernel runs an arm64
+# program only with qemu registered in binfmt_misc, a change to the whole
+# machine that this script does not make; 'pipelines' is also the whole of
+# ../shared/data at qemu's speed); read-meta-python and sync-seek (the
+# build machine's python3 and PyGObject load its own, x86-64 GStreamer,
+# which cannot load an arm64 plugin); 'install' (it runs the build
+# machine's gst-inspect-1.0 and python3 on the staged copy).
 #
 # Environment: MCVT_SHARED_DIR as for setup.sh; MCVT_CROSS_CACHE, where the
 # sysroot goes (default out/cross/aarch64, git-ignored); MCVT_CROSS_MIRROR,
@@ -139,10 +142,18 @@ run_tests() {
   local tests=("$@")
   if [ ${#tests[@]} -eq 0 ]; then
     mapfile -t tests < <(meson test -C "$dir" --list --suite unit --suite plugins 2>/dev/null \
-      | sed 's/^mcvt:[a-z]* \/ //' | grep -vx -e read-meta-python -e sync-seek)
+      | sed -n 's/^mcvt:[a-z]* \/ //p' | grep -vx -e tools-synth-annotate -e read-meta-python -e sync-seek)
   fi
   say "under qemu-aarch64: ${tests[*]}"
-  meson test -C "$dir" --setup qemu --print-errorlogs --num-processes "$(nproc)" "${tests[@]}"
+  # Some tests write fixed names into the temporary folder: a folder of this
+  # run's own keeps a run of the same tests on the build machine, at the
+  # same time, out of their way.
+  local tmp rc=0
+  tmp=$(mktemp -d "${TMPDIR:-/tmp}/mcvt-arm64.XXXXXX")
+  TMPDIR=$tmp meson test -C "$dir" --setup qemu --print-errorlogs --num-processes "$(nproc)" \
+    "${tests[@]}" || rc=$?
+  rm -rf "$tmp"
+  return $rc
 }
 
 [ -f assets/colornames/w2crs.f32 ] || die "assets/ is not filled: run ./setup.sh first"
