@@ -10,8 +10,8 @@
 #   since the gst-plugin-scanner it would start is an arm64 program that the
 #   kernel cannot run without binfmt_misc;
 # - longer timeouts, meson's and check's (CK_TIMEOUT_MULTIPLIER: the plugin
-#   tests' cases have 120 s each): qemu runs the code 10 to 30 times
-#   slower.
+#   tests' cases have 120 s each): qemu runs the code 5 to 40 times
+#   slower (docs/design.md, "Building for arm64").
 if meson.is_cross_build() and host_machine.cpu_family() == 'aarch64'
   cross_sysroot = meson.get_external_property('sys_root', '')
   if cross_sysroot == ''
