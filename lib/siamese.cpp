@@ -15,6 +15,7 @@ extern "C" {
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/core/version.hpp>
 #include <opencv2/dnn.hpp>
+#include <opencv2/dnn/shape_utils.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -269,6 +270,42 @@ probe_backbone (McvtSiamese *s, cv::Mat &blob, cv::Mat &features, int *channels,
   return MCVT_OK;
 }
 
+/* Whether the head was made for this backbone's features. OpenCV DNN infers a
+ * convolution's group count from the channels it is given (input channels /
+ * the weights' channels), so a head whose first convolutions take 48-channel
+ * features also runs on 96 channels, as two groups, giving meaningless scores
+ * (NanoTrack v3's backbone with v2's head). NanoTrack heads have dense and
+ * depthwise convolutions only: a convolution with weights over more than one
+ * channel that sees a different number of channels is such an inferred group,
+ * which only a backbone of another release gives. Shapes come from OpenCV's
+ * shape inference on the features' shapes; @zf and @xf are those features. */
+McvtStatus
+check_pairing (McvtSiamese *s, const cv::Mat &zf, const cv::Mat &xf, McvtError *error)
+{
+  cv::Ptr<cv::dnn::Layer> inputs = s->head.getLayer (0);
+  std::vector<cv::dnn::MatShape> shapes (2);
+  shapes.at (inputs->outputNameToIndex (TEMPLATE_INPUT)) = cv::dnn::shape (zf);
+  shapes.at (inputs->outputNameToIndex (SEARCH_INPUT)) = cv::dnn::shape (xf);
+
+  std::vector<int> ids;
+  std::vector<std::vector<cv::dnn::MatShape>> in, out;
+  s->head.getLayersShapes (shapes, ids, in, out);
+  for (size_t i = 0; i < ids.size (); i++) {
+    cv::Ptr<cv::dnn::Layer> layer = s->head.getLayer (ids[i]);
+    if (layer->type != "Convolution" || layer->blobs.empty () || in[i].empty ()
+        || in[i][0].size () != 4 || layer->blobs[0].dims != 4)
+      continue;
+    int takes = layer->blobs[0].size[1], given = in[i][0][1];
+    if (takes > 1 && takes != given)
+      return mcvt_set_error (error, MCVT_ERROR_BAD_FILE,
+          "Siamese backbone %s and head %s are not a pair: the backbone gives %d-channel "
+          "features (%s), the head's convolution %s takes %d channels; use the backbone and "
+          "head of one NanoTrack release", s->backbone_path.c_str (), s->head_path.c_str (),
+          zf.size[1], shape_string (zf).c_str (), layer->name.c_str (), takes);
+  }
+  return MCVT_OK;
+}
+
 McvtStatus
 check_networks (McvtSiamese *s, McvtError *error)
 {
@@ -285,6 +322,13 @@ check_networks (McvtSiamese *s, McvtError *error)
         "[1,C,a,a] and [1,C,b,b] with b > a", s->backbone_path.c_str (),
         shape_string (zf).c_str (), shape_string (xf).c_str ());
 
+  /* A network without the head's two inputs is no head at all (a backbone,
+   * say): say so rather than blame the pairing below. */
+  cv::Ptr<cv::dnn::Layer> inputs = s->head.getLayer (0);
+  if (inputs->outputNameToIndex (TEMPLATE_INPUT) < 0 || inputs->outputNameToIndex (SEARCH_INPUT) < 0)
+    return mcvt_set_error (error, MCVT_ERROR_BAD_FILE,
+        "Siamese head %s has no inputs %s and %s: not a NanoTrack head", s->head_path.c_str (),
+        TEMPLATE_INPUT, SEARCH_INPUT);
   try {
     QuietOpenCV quiet;
     s->head_outputs_names = s->head.getUnconnectedOutLayersNames ();
@@ -293,7 +337,8 @@ check_networks (McvtSiamese *s, McvtError *error)
     s->head.forward (s->head_outputs, s->head_outputs_names);
   } catch (const cv::Exception &e) {
     return mcvt_set_error (error, MCVT_ERROR_BAD_FILE,
-        "Siamese head %s does not run on inputs %s %s and %s %s: OpenCV: %s",
+        "Siamese backbone %s and head %s are not a pair: the head does not run on the "
+        "backbone's features (%s %s, %s %s): OpenCV: %s", s->backbone_path.c_str (),
         s->head_path.c_str (), TEMPLATE_INPUT, shape_string (zf).c_str (), SEARCH_INPUT,
         shape_string (xf).c_str (), short_message (e).c_str ());
   }
@@ -308,7 +353,7 @@ check_networks (McvtSiamese *s, McvtError *error)
     s->score_output = c0 == 2 ? 0 : 1;
     s->box_output = 1 - s->score_output;
     s->map_size = n0;
-    return MCVT_OK;
+    return check_pairing (s, zf, xf, error);
   }
   return mcvt_set_error (error, MCVT_ERROR_BAD_FILE,
       "Siamese head %s gives %s, expected [1,2,n,n] scores and [1,4,n,n] boxes",

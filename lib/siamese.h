@@ -43,10 +43,15 @@ typedef struct _McvtSiamese McvtSiamese;
  * C x b x b features with b > a, the head must take them as inputs "input1"
  * and "input2" and give a 2-channel score map and a 4-channel box map of one
  * square size. A missing file is MCVT_ERROR_IO, a file OpenCV cannot parse or
- * of the wrong shapes MCVT_ERROR_BAD_FILE, the message naming the path. The
- * pairing itself cannot be checked: NanoTrack heads correlate the two inputs
- * first, so a v2 head also runs on the 96-channel v3 backbone, giving
- * meaningless scores; pass the backbone and head of one release.
+ * of the wrong shapes MCVT_ERROR_BAD_FILE, the message naming the path. A
+ * backbone and a head of different NanoTrack releases are refused too
+ * (MCVT_ERROR_BAD_FILE, "not a pair", naming both paths) when their channels
+ * differ: the head fails on the backbone's features, or one of its
+ * convolutions takes another channel count than the features have (which
+ * OpenCV would otherwise run as grouped, giving meaningless scores: v3's
+ * 96-channel backbone with v2's head). The v1 and v2 backbones both give
+ * 48-channel features and pass with either head: that pairing cannot be seen
+ * in the shapes.
  * @threads > 0 calls cv::setNumThreads(@threads), which sets the thread count
  * of all of OpenCV in the process; 0 leaves it as it is. Results are
  * reproducible bit for bit with one thread. OpenCV's log level is silenced

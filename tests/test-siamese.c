@@ -238,6 +238,42 @@ expect_load_error (const char *backbone, const char *head, McvtStatus code, cons
   mcvt_siamese_free (s);
 }
 
+/* A backbone and a head of different NanoTrack releases: refused, the
+ * message naming both files. v2's backbone with v3's head fails in OpenCV
+ * (its convolutions take 96 channels, the features have 48); v3's backbone
+ * with v2's head would run, as a grouped convolution, unless the pairing is
+ * checked. v3's own pair still loads. */
+static void
+test_mismatched_pair (const char *v2_backbone, const char *v2_head)
+{
+  const char *suffix = strstr (v2_head, "_ocv46") ? "_ocv46" : "";
+  char v3_backbone[4096], v3_head[4096], name[256];
+  McvtError error = { 0 };
+
+  snprintf (name, sizeof name, "models/nanotrackv3/nanotrack_head%s.onnx", suffix);
+  snprintf (v3_head, sizeof v3_head, "%s", test_assets_path (name));
+  snprintf (v3_backbone, sizeof v3_backbone, "%s",
+      test_assets_path ("models/nanotrackv3/nanotrack_backbone.onnx"));
+
+  printf ("mismatched NanoTrack releases:\n");
+  const char *pairs[2][2] = { { v2_backbone, v3_head }, { v3_backbone, v2_head } };
+  for (int i = 0; i < 2; i++) {
+    McvtSiamese *s = mcvt_siamese_new (pairs[i][0], pairs[i][1], 1, &error);
+    CHECK (s == NULL);
+    CHECK (error.code == MCVT_ERROR_BAD_FILE);
+    CHECK (strstr (error.message, pairs[i][0]) != NULL);
+    CHECK (strstr (error.message, pairs[i][1]) != NULL);
+    CHECK (strstr (error.message, "not a pair") != NULL);
+    printf ("  refused: %s\n", error.message);
+    mcvt_siamese_free (s);
+  }
+  McvtSiamese *v3 = mcvt_siamese_new (v3_backbone, v3_head, 1, &error);
+  if (!v3)
+    fprintf (stderr, "v3 pair: %s\n", error.message);
+  CHECK (v3 != NULL);
+  mcvt_siamese_free (v3);
+}
+
 /* 3. Missing and wrong model files. */
 static void
 test_bad_models (void)
@@ -268,6 +304,7 @@ test_bad_models (void)
         test_assets_path ("models/nanotrackv2/nanotrack_head_sim.onnx"));
     expect_load_error (backbone, original, MCVT_ERROR_BAD_FILE, original);
   }
+  test_mismatched_pair (backbone, head);
 }
 
 /* Refusals of bad calls. */

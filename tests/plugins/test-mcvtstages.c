@@ -1021,6 +1021,21 @@ GST_START_TEST (test_missing_head)
 }
 GST_END_TEST;
 
+/* NanoTrack v3's backbone with the default (v2) head: OpenCV would run the
+ * pair, the verifier refuses it at start, naming the backbone. */
+GST_START_TEST (test_mismatched_models)
+{
+  gchar *backbone = g_build_filename (g_getenv ("MCVT_ASSETS_DIR"), "models", "nanotrackv3",
+      "nanotrack_backbone.onnx", NULL);
+  gchar *props = g_strdup_printf ("backbone-location=%s", backbone);
+
+  check_start_fails (props, backbone);
+  check_start_fails (props, "are not a pair");
+  g_free (props);
+  g_free (backbone);
+}
+GST_END_TEST;
+
 GST_START_TEST (test_missing_colornames)
 {
   check_start_fails ("colornames-location=/nonexistent/w2crs.f32", "/nonexistent/w2crs.f32");
@@ -1138,6 +1153,7 @@ mcvtstages_suite (void)
   tcase_add_test (tc, test_bin_roi_policy);
   tcase_add_test (tc, test_resolution_change_through_bin);
   tcase_add_test (tc, test_missing_backbone);
+  tcase_add_test (tc, test_mismatched_models);
   tcase_add_test (tc, test_missing_head);
   tcase_add_test (tc, test_missing_colornames);
   tcase_add_test (tc, test_response_map_through_bin);
