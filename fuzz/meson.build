@@ -40,11 +40,47 @@ fuzz_targets = {
     'inc' : [lib_inc],
     'deps' : [m_dep],
   },
+  # the mcvt-init event and region-of-interest metas (plugins/mcvtinit.c)
+  'fuzz-init-routes' : {
+    'sources' : files('fuzz-init-routes.c', '../plugins/mcvtinit.c', '../plugins/mcvtbox.c',
+      '../lib/box.c', '../lib/error.c'),
+    'inc' : [lib_inc, plugins_inc],
+    'deps' : [gst_dep, gst_video_dep, gstmcvtmeta_dep, m_dep],
+  },
+  # mcvtgpio's "a,b" properties (plugins/mcvtgpiologic.c)
+  'fuzz-gpio-pair' : {
+    'sources' : files('fuzz-gpio-pair.c', '../plugins/mcvtgpiologic.c'),
+    'inc' : [plugins_inc],
+    'deps' : [gst_dep, gstmcvtmeta_dep, m_dep],
+  },
+  # mcvt-bench's sequence folders: frame names, ground truth, attributes.txt
+  'fuzz-sequence' : {
+    'sources' : files('fuzz-sequence.c', '../tools/bench/sequence.c',
+      '../tools/bench/boxfile.c', '../tools/bench/score.c', '../tools/bench/frames.c',
+      '../tools/bench/error.c'),
+    'inc' : [bench_dir_inc],
+    'deps' : [glib_dep, jpeg_dep, m_dep],
+  },
+  # mcvt-bench's JPEG frame decoder (tools/bench/frames.c)
+  'fuzz-jpeg' : {
+    'sources' : files('fuzz-jpeg.c', '../tools/bench/frames.c', '../tools/bench/error.c'),
+    'inc' : [bench_dir_inc],
+    'deps' : [glib_dep, jpeg_dep, m_dep],
+  },
+  # loading the Siamese ONNX files (lib/siamese.cpp; OpenCV's parser itself
+  # is not instrumented)
+  'fuzz-siamese-load' : {
+    'sources' : files('fuzz-siamese-load.c', '../lib/siamese.cpp', '../lib/patch.c',
+      '../lib/image.c', '../lib/error.c'),
+    'inc' : [lib_inc],
+    'deps' : [opencv['core'], opencv['dnn'], m_dep],
+  },
 }
 
 foreach name, t : fuzz_targets
   executable(name, t['sources'],
     c_args : fuzz_args,
+    cpp_args : fuzz_args,
     link_args : fuzz_link_args,
     include_directories : t['inc'],
     dependencies : t['deps'],

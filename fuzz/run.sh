@@ -22,7 +22,8 @@ shift || true
 SHARED_DIR=${SHARED_DIR:-$SRC_DIR/../shared}
 BUILD_DIR=${BUILD_DIR:-$SRC_DIR/build-fuzz}
 JOBS=${JOBS:-1}
-ALL_TARGETS=(fuzz-init-box fuzz-boxfile fuzz-colornames fuzz-patch)
+ALL_TARGETS=(fuzz-init-box fuzz-boxfile fuzz-colornames fuzz-patch fuzz-init-routes
+  fuzz-gpio-pair fuzz-sequence fuzz-jpeg fuzz-siamese-load)
 if [ $# -gt 0 ]; then TARGETS=("$@"); else TARGETS=("${ALL_TARGETS[@]}"); fi
 
 WORK_DIR=${WORK_DIR:-$(mktemp -d "${TMPDIR:-/tmp}/mcvt-fuzz.XXXXXX")}
@@ -51,6 +52,21 @@ while IFS= read -r gt; do
   head -n 50 "$gt" > "$WORK_DIR/corpus/fuzz-boxfile/$name"
   # init box: the first line, without its line end
   head -n 1 "$gt" | tr -d '\r\n' > "$WORK_DIR/corpus/fuzz-init-box/$name"
+  # a sequence folder (fuzz-sequence.c): five frame names, five boxes,
+  # attributes.txt when there is one (bit 7 of the first byte)
+  seq=$(dirname "$gt")
+  attributes=$([ -f "$seq/attributes.txt" ] && echo 1 || echo 0)
+  { printf "\\x$(printf %02x $((5 + 128 * attributes - 1)))"
+    ls "$seq/img" | head -n 5
+    head -n 5 "$gt"; printf '\000'
+    [ "$attributes" = 1 ] && cat "$seq/attributes.txt"; } > "$WORK_DIR/corpus/fuzz-sequence/$name"
+  # a frame under 64 KB, whole and cut after 2 KB, as BGR and as I420
+  frame=$(ls "$seq/img"/* | head -n 1)
+  if [ "$(stat -c %s "$frame")" -lt 65536 ]; then
+    { printf '\000'; cat "$frame"; } > "$WORK_DIR/corpus/fuzz-jpeg/$name-bgr"
+    { printf '\001'; cat "$frame"; } > "$WORK_DIR/corpus/fuzz-jpeg/$name-i420"
+    { printf '\000'; head -c 2048 "$frame"; } > "$WORK_DIR/corpus/fuzz-jpeg/$name-cut"
+  fi
 done < <(for d in "$SHARED_DIR"/data/*/; do
            find "$d" -name groundtruth_rect.txt 2>/dev/null | sort | head -n 3
          done)
@@ -59,6 +75,27 @@ if [ -f "$table" ]; then
   head -c 4096 "$table" > "$WORK_DIR/corpus/fuzz-colornames/w2crs-head"      # the file as it is
   { printf '\001\000'; head -c 4096 "$table"; } > "$WORK_DIR/corpus/fuzz-colornames/w2crs-tiled"
 fi
+# The v2 networks as they are, as backbone (first byte 0) and head (1).
+models="$SHARED_DIR/assets/models/nanotrackv2"
+if [ -f "$models/nanotrack_backbone_sim.onnx" ]; then
+  { printf '\000'; cat "$models/nanotrack_backbone_sim.onnx"; } > "$WORK_DIR/corpus/fuzz-siamese-load/backbone"
+  { printf '\001'; cat "$models/nanotrack_head_sim_ocv46.onnx"; } > "$WORK_DIR/corpus/fuzz-siamese-load/head"
+fi
+# The init routes (fuzz-init-routes.c): policy, IoU, state, ROI count,
+# track id, track box, frame size, then the ROI metas and the event text.
+# One seed per policy, with two ROI metas (one of the init type) and an
+# mcvt-init event for track 0; one with no event.
+event='mcvt-init, x=(double)10, y=(double)20, w=(double)30, h=(double)40, track-id=(uint)0'
+rois='\x00\x0a\x00\x00\x00\x14\x00\x00\x00\x1e\x00\x00\x00\x28\x00\x00\x00\x01\x00\x00\x00'
+rois="$rois\\x01\\x05\\x00\\x00\\x00\\x05\\x00\\x00\\x00\\x0a\\x00\\x00\\x00\\x0a\\x00\\x00\\x00\\x02\\x00\\x00\\x00"
+for p in 0 1 2; do
+  head="\\x0$p\\x80\\x01\\x02\\x00\\x0a\\x00\\x14\\x00\\x1e\\x00\\x28\\x00\\x40\\x01\\xf0\\x00"
+  printf "$head$rois" > "$WORK_DIR/corpus/fuzz-init-routes/roi-policy-$p"
+  { printf "$head$rois"; printf '%s' "$event"; } > "$WORK_DIR/corpus/fuzz-init-routes/event-policy-$p"
+done
+# mcvtgpio's trigger-box-size and trigger-box-centre, as documented.
+printf '64,64' > "$WORK_DIR/corpus/fuzz-gpio-pair/size"
+printf ' 0.5 , 0.5 ' > "$WORK_DIR/corpus/fuzz-gpio-pair/centre"
 # mcvt_sample_patch takes no file: a handful of hand-made inputs, one per
 # format, sampling a 16x16 patch of a 64x48 frame around its centre.
 for f in 0 1 2 3 4 5 6 7 8; do
@@ -73,7 +110,14 @@ status=0
 printf '%-18s %12s %8s %8s  %s\n' target executions cov corpus result
 for t in "${TARGETS[@]}"; do
   mkdir -p "$WORK_DIR/artifacts/$t"
-  ( cd "$WORK_DIR" && TMPDIR="${FUZZ_TMPDIR:-$WORK_DIR}" "$BUILD_DIR/fuzz/$t" -max_total_time="$SECONDS_PER_TARGET" \
+  # LeakSanitizer: GLib's by-design leaks (fuzz/lsan.supp) are matched on
+  # their whole stack, which only the slow unwinder gives through the
+  # uninstrumented libglib; only the GStreamer target needs it.
+  asan=detect_leaks=1
+  [ "$t" = fuzz-init-routes ] && asan=$asan:fast_unwind_on_malloc=0
+  ( cd "$WORK_DIR" && TMPDIR="${FUZZ_TMPDIR:-$WORK_DIR}" ASAN_OPTIONS=$asan \
+      LSAN_OPTIONS=suppressions="$SRC_DIR/fuzz/lsan.supp" MCVT_ASSETS_DIR="$SHARED_DIR/assets" \
+      "$BUILD_DIR/fuzz/$t" -max_total_time="$SECONDS_PER_TARGET" \
       -print_final_stats=1 -artifact_prefix="$WORK_DIR/artifacts/$t/" \
       "$WORK_DIR/corpus/$t" > "$WORK_DIR/$t.log" 2>&1 )
   rc=$?
