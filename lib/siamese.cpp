@@ -15,7 +15,6 @@ extern "C" {
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/core/version.hpp>
 #include <opencv2/dnn.hpp>
-#include <opencv2/dnn/shape_utils.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -284,8 +283,8 @@ check_pairing (McvtSiamese *s, const cv::Mat &zf, const cv::Mat &xf, McvtError *
 {
   cv::Ptr<cv::dnn::Layer> inputs = s->head.getLayer (0);
   std::vector<cv::dnn::MatShape> shapes (2);
-  shapes.at (inputs->outputNameToIndex (TEMPLATE_INPUT)) = cv::dnn::shape (zf);
-  shapes.at (inputs->outputNameToIndex (SEARCH_INPUT)) = cv::dnn::shape (xf);
+  shapes.at (inputs->outputNameToIndex (TEMPLATE_INPUT)).assign (zf.size.p, zf.size.p + zf.dims);
+  shapes.at (inputs->outputNameToIndex (SEARCH_INPUT)).assign (xf.size.p, xf.size.p + xf.dims);
 
   std::vector<int> ids;
   std::vector<std::vector<cv::dnn::MatShape>> in, out;
