@@ -8,6 +8,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <glib/gstdio.h>
 #include <gst/app/gstappsink.h>
@@ -34,10 +35,17 @@ child (GstHarness *h, const gchar *name)
   return e;
 }
 
+/* A file of this process's own under $TMPDIR: two runs of the suite at once
+ * (two build folders, a sanitizer run beside the normal one) must not write
+ * and remove each other's files. */
 static gchar *
 temp_path (const gchar *name)
 {
-  return g_build_filename (g_get_tmp_dir (), name, NULL);
+  gchar *file = g_strdup_printf ("%d-%s", (int) getpid (), name);
+  gchar *path = g_build_filename (g_get_tmp_dir (), file, NULL);
+
+  g_free (file);
+  return path;
 }
 
 static guint

@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <glib/gstdio.h>
 
@@ -1011,7 +1012,11 @@ GST_END_TEST;
 
 GST_START_TEST (test_truncated_colornames)
 {
-  gchar *path = g_build_filename (g_get_tmp_dir (), "mcvt-test-short-w2crs.f32", NULL);
+  /* the process's own name: another run of the suite may be running */
+  gchar *file = g_strdup_printf ("mcvt-test-short-w2crs-%d.f32", (int) getpid ());
+  gchar *path = g_build_filename (g_get_tmp_dir (), file, NULL);
+
+  g_free (file);
 
   fail_unless (g_file_set_contents (path, "0123456789abcdef", 16, NULL));
   check_start_fails (path);
