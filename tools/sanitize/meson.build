@@ -40,9 +40,9 @@ add_test_setup('asan', env : asan_env, timeout_multiplier : 5)
 # TSan's exitcode (66), which fails the test.
 tsan_glib_path = meson.current_build_dir() / 'tsan-glib.so'
 if get_option('b_sanitize').contains('thread')
-  shared_module('tsan-glib', 'tsan-glib.c',
+  shared_module('tsan-glib', 'tsan-glib.c', 'tsan-gst.c',
     name_prefix : '',
-    dependencies : [glib_dep, dl_dep],
+    dependencies : [glib_dep, gst_dep, dl_dep],
     build_by_default : true)
 endif
 tsan_env = environment({

@@ -27,43 +27,13 @@
  * makes to itself are bound inside libglib and are not seen; they only
  * protect GLib's own (uninstrumented) data.
  */
-#define _GNU_SOURCE
-#include <dlfcn.h>
+#include "tsan-real.h"
+
 #include <glib.h>
-#include <stdio.h>
 #include <stdlib.h>
 
-void __tsan_acquire (void *addr);
-void __tsan_release (void *addr);
-
-/* The real GLib functions, looked up on first use: libraries' constructors
- * may take a GMutex before this library's own would have run. The lookup
- * gives the same pointer on every thread; the relaxed atomics only keep
- * TSan from reporting the store of it. */
-static void *
-real (void **slot, const char *name)
-{
-  void *f = __atomic_load_n (slot, __ATOMIC_RELAXED);
-  if (f == NULL) {
-    f = dlsym (RTLD_NEXT, name);
-    /* A libglib that python3 dlopen()ed for gi is not in the global scope
-     * RTLD_NEXT searches: ask it directly (it is loaded: its caller is). */
-    if (f == NULL) {
-      void *glib = dlopen ("libglib-2.0.so.0", RTLD_NOW);
-      f = glib ? dlsym (glib, name) : NULL;
-    }
-    if (f == NULL) {
-      fprintf (stderr, "tsan-glib: %s not found after this library: %s\n", name, dlerror ());
-      abort ();
-    }
-    __atomic_store_n (slot, f, __ATOMIC_RELAXED);
-  }
-  return f;
-}
-
 /* REAL (g_mutex_lock, void, (GMutex *)) is the real g_mutex_lock. */
-#define REAL(name, ret, args) \
-  ({ static void *slot_; (ret (*) args) real (&slot_, #name); })
+#define REAL(name, ret, args) TSAN_REAL ("libglib-2.0.so.0", name, ret, args)
 
 void
 g_mutex_lock (GMutex *mutex)
@@ -199,4 +169,27 @@ g_thread_pool_push (GThreadPool *pool, gpointer data, GError **error)
   __tsan_release (data);
   return REAL (g_thread_pool_push, gboolean, (GThreadPool *, gpointer, GError **))
       (pool, data, error);
+}
+
+/* The free of a block that reference counting decided to free: the
+ * wrappers of tsan-gst.c release each unref on the object's address, and
+ * GStreamer frees its mini objects (buffers, events, messages), their
+ * structures and meta items with g_slice_free1 (a malloc'd block under the
+ * test setup's G_SLICE=always-malloc) on the same address. Acquiring there
+ * orders the free after every visible unref, which unrefs made inside
+ * libgstreamer (bound there, not wrapped) would otherwise not do. */
+void
+g_slice_free1 (gsize block_size, gpointer mem_block)
+{
+  if (mem_block)
+    __tsan_acquire (mem_block);
+  REAL (g_slice_free1, void, (gsize, gpointer)) (block_size, mem_block);
+}
+
+void
+g_free (gpointer mem)
+{
+  if (mem)
+    __tsan_acquire (mem);
+  REAL (g_free, void, (gpointer)) (mem);
 }
