@@ -255,28 +255,34 @@ tp_expect_error (const gchar *desc, gboolean at_start, const gchar *expected)
   GstBus *bus;
   GstMessage *msg;
   GstStateChangeReturn ret;
-  gchar *text;
+  gchar *text = NULL;
 
   fail_unless (pipeline != NULL, "cannot build %s", desc);
   bus = gst_element_get_bus (pipeline);
   ret = gst_element_set_state (pipeline, GST_STATE_PLAYING);
-  if (at_start) {
-    fail_unless_equals_int (ret, GST_STATE_CHANGE_FAILURE);
+  if (at_start)
     msg = gst_bus_pop_filtered (bus, GST_MESSAGE_ERROR);
-  } else {
-    fail_unless (ret != GST_STATE_CHANGE_FAILURE, "%s did not start", desc);
+  else
     msg = gst_bus_timed_pop_filtered (bus, 60 * GST_SECOND, GST_MESSAGE_EOS | GST_MESSAGE_ERROR);
-  }
-  fail_unless (msg != NULL && GST_MESSAGE_TYPE (msg) == GST_MESSAGE_ERROR, "no error from %s",
-      desc);
-  text = tp_message_text (msg);
-  fail_unless (strstr (text, expected) != NULL, "the error does not say \"%s\": %s", expected,
-      text);
-  g_free (text);
-  gst_message_unref (msg);
+  if (msg && GST_MESSAGE_TYPE (msg) == GST_MESSAGE_ERROR)
+    text = tp_message_text (msg);
+  /* Stopped before any check: under CK_FORK=no (the TSan setup) a failed
+   * check leaves the test function at once, and a pipeline left playing
+   * would hang the next test's teardown instead of failing this one. */
   gst_element_set_state (pipeline, GST_STATE_NULL);
   gst_object_unref (bus);
   gst_object_unref (pipeline);
+  if (msg)
+    gst_message_unref (msg);
+  if (at_start) {
+    fail_unless_equals_int (ret, GST_STATE_CHANGE_FAILURE);
+  } else {
+    fail_unless (ret != GST_STATE_CHANGE_FAILURE, "%s did not start", desc);
+  }
+  fail_unless (text != NULL, "no error from %s", desc);
+  fail_unless (strstr (text, expected) != NULL, "the error does not say \"%s\": %s", expected,
+      text);
+  g_free (text);
 }
 
 void
