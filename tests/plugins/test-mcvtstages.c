@@ -8,6 +8,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <glib/gstdio.h>
 #include <gst/app/gstappsink.h>
@@ -34,10 +35,17 @@ child (GstHarness *h, const gchar *name)
   return e;
 }
 
+/* A file of this process's own under $TMPDIR: two runs of the suite at once
+ * (two build folders, a sanitizer run beside the normal one) must not write
+ * and remove each other's files. */
 static gchar *
 temp_path (const gchar *name)
 {
-  return g_build_filename (g_get_tmp_dir (), name, NULL);
+  gchar *file = g_strdup_printf ("%d-%s", (int) getpid (), name);
+  gchar *path = g_build_filename (g_get_tmp_dir (), file, NULL);
+
+  g_free (file);
+  return path;
 }
 
 static guint
@@ -1021,6 +1029,21 @@ GST_START_TEST (test_missing_head)
 }
 GST_END_TEST;
 
+/* NanoTrack v3's backbone with the default (v2) head: OpenCV would run the
+ * pair, the verifier refuses it at start, naming the backbone. */
+GST_START_TEST (test_mismatched_models)
+{
+  gchar *backbone = g_build_filename (g_getenv ("MCVT_ASSETS_DIR"), "models", "nanotrackv3",
+      "nanotrack_backbone.onnx", NULL);
+  gchar *props = g_strdup_printf ("backbone-location=%s", backbone);
+
+  check_start_fails (props, backbone);
+  check_start_fails (props, "are not a pair");
+  g_free (props);
+  g_free (backbone);
+}
+GST_END_TEST;
+
 GST_START_TEST (test_missing_colornames)
 {
   check_start_fails ("colornames-location=/nonexistent/w2crs.f32", "/nonexistent/w2crs.f32");
@@ -1138,6 +1161,7 @@ mcvtstages_suite (void)
   tcase_add_test (tc, test_bin_roi_policy);
   tcase_add_test (tc, test_resolution_change_through_bin);
   tcase_add_test (tc, test_missing_backbone);
+  tcase_add_test (tc, test_mismatched_models);
   tcase_add_test (tc, test_missing_head);
   tcase_add_test (tc, test_missing_colornames);
   tcase_add_test (tc, test_response_map_through_bin);
