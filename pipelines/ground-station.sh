@@ -5,7 +5,7 @@
 # (mcvtoverlay: the box from the metadata, not from the pixels), shows or
 # records it, and writes the results file (docs/ground-station.md).
 #
-#   pipelines/ground-station.sh [--transport udp|srt] [--port PORT] [--sink display|none|FILE.mp4] [--record FILE.ts] [--results FILE] [--json FILE] [--print]
+#   pipelines/ground-station.sh [--transport udp|srt] [--port PORT] [--sink display|none|FILE.mp4] [--record FILE.ts] [--results FILE] [--json FILE] [--max-behind SECONDS] [--print]
 #
 # --transport udp (default): udpsrc on --port (5600); srt: srtsrc as an
 #   SRT listener on --port, which the board calls.
@@ -14,6 +14,9 @@
 # --record FILE.ts: also the stream as received, untouched.
 # --results FILE / --json FILE: mcvtresults' OTB and JSON-lines files of
 #   the boxes the KLV carries.
+# --max-behind SECONDS (default 2): how far the ground may fall behind the
+#   stream before it drops the oldest frames; 0: it drops none (every frame
+#   decoded and written, however late, as the tests need).
 # --print: prints the pipeline (gst-launch-1.0's syntax) instead of running
 #   it, for a tool that runs it itself (pipelines/bench-latency.py).
 #
@@ -25,12 +28,15 @@ die() { echo "ground-station.sh: $*" >&2; exit 1; }
 usage() { sed -n '8p' "$0" | sed 's/^#   /usage: /'; }
 here=$(dirname "${BASH_SOURCE[0]}")
 
-transport=udp port=5600 sink=display record= results= json= print=
+transport=udp port=5600 sink=display record= results= json= max_behind=2 print=
 while [ $# -gt 0 ]; do
   case "$1" in
     --transport|--port|--sink|--record|--results|--json)
       [ $# -ge 2 ] || die "$1 needs a value"
       printf -v "${1#--}" '%s' "$2"; shift 2 ;;
+    --max-behind)
+      [ $# -ge 2 ] || die "$1 needs a value"
+      max_behind=$2; shift 2 ;;
     --print) print=1; shift ;;
     -h|--help) usage; exit 0 ;;
     *) usage >&2; die "unknown argument $1" ;;
@@ -38,6 +44,7 @@ while [ $# -gt 0 ]; do
 done
 case "$transport" in udp|srt) ;; *) die "unknown transport '$transport' (udp or srt)" ;; esac
 [[ $port =~ ^[1-9][0-9]*$ ]] || die "--port '$port' is not a port number"
+[[ $max_behind =~ ^[0-9]+$ ]] || die "--max-behind '$max_behind' is not a number of seconds"
 
 . "$here/find-plugin.sh"
 mcvt_find_plugin
@@ -71,11 +78,15 @@ fi
 # board's PTS spacing; timed by the PCR, tsdemux corrects them towards the
 # packets' arrival, so that they jitter with the link and the CPU load
 # (by more than half a frame here) and mcvtresults, which counts frames
-# by PTS, would number them wrong. Both queues hold at most 2 s, by time:
-# the link is live, and a ground that falls further behind drops the
-# oldest (leaky) rather than growing its latency and its memory without
-# bound.
-q=(queue max-size-buffers=0 max-size-bytes=0 max-size-time=2000000000 leaky=downstream)
+# by PTS, would number them wrong. Both queues hold at most --max-behind
+# seconds, by time: the link is live, and a ground that falls further
+# behind drops the oldest (leaky) rather than growing its latency and its
+# memory without bound; with 0 they hold everything.
+if [ "$max_behind" -gt 0 ]; then
+  q=(queue max-size-buffers=0 max-size-bytes=0 "max-size-time=$((max_behind * 1000000000))" leaky=downstream)
+else
+  q=(queue max-size-buffers=0 max-size-bytes=0 max-size-time=0)
+fi
 pipeline+=(! tsdemux name=d ignore-pcr=true
   d. ! video/x-h264,alignment=au ! "${q[@]}" ! h264parse
     ! "${decoder[@]}" ! k.video

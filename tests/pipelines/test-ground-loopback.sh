@@ -54,7 +54,7 @@ run() {
   local name=$1 transport=$2 sent=$3 compared=$4 board_lines need port
   shift 4
   port=$(free_port)
-  "$dir/ground-station.sh" --transport "$transport" --port "$port" --sink none \
+  "$dir/ground-station.sh" --transport "$transport" --port "$port" --sink none --max-behind 0 \
     --results "$tmp/$name-ground.txt" --json "$tmp/$name-ground.jsonl" > "$tmp/$name-ground.log" 2>&1 &
   ground=$!
   wait_for "grep -q 'Setting pipeline to PLAYING' '$tmp/$name-ground.log'" 30 \

@@ -65,7 +65,7 @@ capture_time() {
     | /usr/bin/python3 -c 'import json, sys; print(json.load(sys.stdin)["capture-time"])'
 }
 
-"$dir/ground-station.sh" --port "$port" --sink none --results "$tmp/ground.txt" \
+"$dir/ground-station.sh" --port "$port" --sink none --max-behind 0 --results "$tmp/ground.txt" \
   --json "$tmp/ground.jsonl" > "$tmp/ground.log" 2>&1 &
 ground=$!
 wait_for "grep -q 'Setting pipeline to PLAYING' '$tmp/ground.log'" 30 || fail "the ground did not start"
