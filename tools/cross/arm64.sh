@@ -59,26 +59,7 @@ die() { echo "arm64.sh: error: $*" >&2; exit 1; }
 
 # ------------------------------------------------------------------ packages
 
-# As setup.sh's: installs those of the named Debian packages that are
-# missing (apt-get update first).
-ensure_packages() {
-  local p missing=() sudo=()
-  for p in "$@"; do
-    [ "$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)" = installed ] \
-      || missing+=("$p")
-  done
-  [ ${#missing[@]} -eq 0 ] && return 0
-  if [ "$(id -u)" -ne 0 ]; then
-    command -v sudo >/dev/null \
-      || die "packages missing: ${missing[*]}; run as root, or install sudo"
-    sudo=(sudo)
-  fi
-  say "installing ${missing[*]}"
-  "${sudo[@]}" apt-get update -q </dev/null || die "apt-get update failed"
-  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive \
-    apt-get install -y -q --no-install-recommends "${missing[@]}" </dev/null \
-    || die "apt-get install ${missing[*]} failed"
-}
+. tools/ensure-packages.sh
 
 # ------------------------------------------------------------------- sysroot
 
