@@ -119,14 +119,53 @@ private:
       float *d = dst + (size_t) y * ow;
       int x = 0;
       if (sw_ == 1)
-        for (; x + 8 <= ow; x += 8)
-          eight_outputs<1> (rows + x, pw, kv, bias, d + x);
+        x = row_outputs<1> (rows, pw, ow, kv, bias, d);
       else if (sw_ == 2)
-        for (; x + 8 <= ow; x += 8)
-          eight_outputs<2> (rows + (size_t) x * 2, pw, kv, bias, d + x);
+        x = row_outputs<2> (rows, pw, ow, kv, bias, d);
       for (; x < ow; x++)
         d[x] = one_output (rows + (size_t) x * sw_, pw, k, bias);
     }
+  }
+
+  /* The outputs of one row eight at a time; returns how many were written.
+   * NanoTrack's 3 x 3 and 5 x 5 kernels get their tap loops unrolled at
+   * compile time: the loop's own counting and branching cost as much as its
+   * multiply-adds. */
+  template <int STRIDE>
+  int
+  row_outputs (const float *rows, int pw, int ow, const cv::v_float32x4 *kv, float bias,
+      float *d) const
+  {
+    int x = 0;
+    bool dense = dh_ == 1 && dw_ == 1;
+    if (dense && kh_ == 3 && kw_ == 3)
+      for (; x + 8 <= ow; x += 8)
+        eight_outputs_fixed<STRIDE, 3> (rows + (size_t) x * STRIDE, pw, kv, bias, d + x);
+    else if (dense && kh_ == 5 && kw_ == 5)
+      for (; x + 8 <= ow; x += 8)
+        eight_outputs_fixed<STRIDE, 5> (rows + (size_t) x * STRIDE, pw, kv, bias, d + x);
+    else
+      for (; x + 8 <= ow; x += 8)
+        eight_outputs<STRIDE> (rows + (size_t) x * STRIDE, pw, kv, bias, d + x);
+    return x;
+  }
+
+  /* eight_outputs for a K x K kernel without dilation. */
+  template <int STRIDE, int K>
+  static void
+  eight_outputs_fixed (const float *s, int pw, const cv::v_float32x4 *kv, float bias, float *d)
+  {
+    cv::v_float32x4 lo = cv::v_setall_f32 (bias), hi = lo;
+    for (int ky = 0; ky < K; ky++) {
+      const float *row = s + (size_t) ky * pw;
+      for (int kx = 0; kx < K; kx++) {
+        const cv::v_float32x4 weight = kv[ky * K + kx];
+        lo = cv::v_fma (load4<STRIDE> (row + kx), weight, lo);
+        hi = cv::v_fma (load4<STRIDE> (row + kx + 4 * STRIDE), weight, hi);
+      }
+    }
+    cv::v_store (d, lo);
+    cv::v_store (d + 4, hi);
   }
 
   /* d[0..7]: the outputs whose kernel windows start at s, s + STRIDE, ...,
