@@ -10,12 +10,10 @@
 #include <opencv2/dnn/all_layers.hpp>
 
 #include <algorithm>
-#include <mutex>
 #include <vector>
 
 namespace {
 
-const char *const CONVOLUTION = "Convolution";
 constexpr size_t STRIDED_SLACK = 8;
 
 /* A 2-D parameter given as one value or two (h, w); @fallback when absent. */
@@ -242,35 +240,14 @@ is_depthwise (const cv::dnn::LayerParams &p)
       && (p.blobs.size () == 1 || (int) p.blobs[1].total () == group);
 }
 
+} // namespace
+
 cv::Ptr<cv::dnn::Layer>
-create_convolution (cv::dnn::LayerParams &p)
+mcvt_create_convolution (cv::dnn::LayerParams &p)
 {
   if (is_depthwise (p))
     return cv::makePtr<DepthwiseConvLayer> (p);
   return cv::dnn::ConvolutionLayer::create (p);
-}
-
-/* OpenCV refuses to register a constructor twice in a row, so the scopes of
- * all threads share one registration. */
-std::mutex scope_lock;
-int scopes_alive = 0;
-
-} // namespace
-
-McvtDepthwiseConvScope::McvtDepthwiseConvScope ()
-{
-  std::lock_guard<std::mutex> hold (scope_lock);
-  if (scopes_alive++ == 0)
-    cv::dnn::LayerFactory::registerLayer (CONVOLUTION, create_convolution);
-}
-
-/* The factory keeps a stack of constructors per type: this pops ours and
- * OpenCV's own is the one used again. */
-McvtDepthwiseConvScope::~McvtDepthwiseConvScope ()
-{
-  std::lock_guard<std::mutex> hold (scope_lock);
-  if (--scopes_alive == 0)
-    cv::dnn::LayerFactory::unregisterLayer (CONVOLUTION);
 }
 
 bool

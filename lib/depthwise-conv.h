@@ -13,19 +13,10 @@
 
 #include <opencv2/dnn.hpp>
 
-/* While an instance lives, OpenCV's layer factory builds every depthwise
- * convolution with this layer and every other convolution with OpenCV's own.
- * OpenCV creates a network's layers on its first forward, so the scope must
- * cover cv::dnn::readNet...() and that first forward. Scopes nest and may
- * live in several threads at once; the factory is global to the process, so another user of OpenCV DNN in
- * another thread meanwhile may get the layer too (it computes the same). */
-class McvtDepthwiseConvScope {
-public:
-  McvtDepthwiseConvScope ();
-  ~McvtDepthwiseConvScope ();
-  McvtDepthwiseConvScope (const McvtDepthwiseConvScope &) = delete;
-  McvtDepthwiseConvScope &operator= (const McvtDepthwiseConvScope &) = delete;
-};
+/* The layer OpenCV's "Convolution" type is built with inside a
+ * McvtNetworkLayersScope (network-layers.h): this file's for a depthwise
+ * convolution, OpenCV's own for every other. */
+cv::Ptr<cv::dnn::Layer> mcvt_create_convolution (cv::dnn::LayerParams &params);
 
 /* Whether @layer is this file's depthwise convolution (for tests). */
 bool mcvt_is_depthwise_conv_layer (const cv::Ptr<cv::dnn::Layer> &layer);

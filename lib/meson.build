@@ -14,6 +14,8 @@ lib_sources = files(
   'image.c',
   'islr.c',
   'linalg.c',
+  'matmul.cpp',
+  'network-layers.cpp',
   'params.c',
   'patch.c',
   'response.c',

@@ -4,7 +4,7 @@
  * exception leaves this file: each extern "C" function catches them and
  * returns an McvtError. */
 #include "siamese.h"
-#include "depthwise-conv.h"
+#include "network-layers.h"
 
 extern "C" {
 #include "error.h"
@@ -379,7 +379,7 @@ siamese_new (const char *backbone_path, const char *head_path, int threads, Mcvt
   if (threads > 0)
     cv::setNumThreads (threads);
   /* the layers are built on the first forward, in check_networks() */
-  McvtDepthwiseConvScope depthwise;
+  McvtNetworkLayersScope own_layers;
   if (open_net (backbone_path, "backbone", s->backbone, error) != MCVT_OK
       || open_net (head_path, "head", s->head, error) != MCVT_OK)
     return nullptr;

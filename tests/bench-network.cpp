@@ -1,9 +1,10 @@
 /* Benchmark (meson test --benchmark network-speed): NanoTrack v2's backbone
  * on the 255 x 255 search crop and its head, each built twice in one process,
- * with OpenCV 4.6's own depthwise convolutions and with lib/depthwise-conv's,
+ * with OpenCV 4.6's own layers and with lib/network-layers' (depthwise
+ * convolutions, matrix products),
  * run alternately on one thread so that the machine's load falls on both
  * alike. Prints the mean times and their ratio. */
-#include "depthwise-conv.h"
+#include "network-layers.h"
 
 extern "C" {
 #include "test-common.h"
@@ -45,7 +46,7 @@ compare (const char *what, const char *file, const Inputs &in)
   cv::dnn::Net theirs = cv::dnn::readNetFromONNX (path), ours;
   std::vector<cv::String> outputs = theirs.getUnconnectedOutLayersNames ();
   {
-    McvtDepthwiseConvScope scope;
+    McvtNetworkLayersScope scope;
     ours = cv::dnn::readNetFromONNX (path);
     run_once (ours, in, outputs);
   }
@@ -55,7 +56,7 @@ compare (const char *what, const char *file, const Inputs &in)
     t_theirs += run_once (theirs, in, outputs);
     t_ours += run_once (ours, in, outputs);
   }
-  std::printf ("%-28s OpenCV's depthwise %6.2f ms, ours %6.2f ms: %.2f times as fast\n", what,
+  std::printf ("%-28s OpenCV's layers %6.2f ms, ours %6.2f ms: %.2f times as fast\n", what,
       t_theirs / RUNS, t_ours / RUNS, t_theirs / t_ours);
   CHECK (t_ours > 0);
 }

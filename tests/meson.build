@@ -11,6 +11,7 @@ unit_tests = {
   'features' : ['test-features.c'],
   'fhog' : ['test-fhog.c'],
   'filter' : ['test-filter.c'],
+  'matmul' : ['test-matmul.cpp'],
   'siamese' : ['test-siamese.c'],
   'tracker' : ['test-tracker.c'],
 }
@@ -38,8 +39,9 @@ test('install', find_program('bash'),
     python_gi.full_path(), gst_dep.get_variable(pkgconfig : 'pluginsdir')],
   suite : 'install', env : test_env, timeout : 600)
 
-# meson test --benchmark: NanoTrack's networks with OpenCV's depthwise
-# convolutions against lib/depthwise-conv's, alternately in one process.
+# meson test --benchmark: NanoTrack's networks with OpenCV's layers against
+# lib/network-layers' (depthwise convolutions, matrix products), alternately
+# in one process.
 bench_network = executable('bench-network', ['bench-network.cpp', 'test-common.c'],
   dependencies : [mcvt_internal_dep, opencv['core'], opencv['dnn']])
 benchmark('network-speed', bench_network, env : test_env, timeout : 300)

@@ -6,6 +6,7 @@
  * NanoTrack backbone it takes over the depthwise layers and keeps the
  * network's output. */
 #include "depthwise-conv.h"
+#include "network-layers.h"
 
 extern "C" {
 #include "test-common.h"
@@ -80,8 +81,8 @@ test_against_opencv (const Case &c)
   cv::Mat expected = run_conv (p, input, &ours_outside);
   cv::Mat got;
   {
-    McvtDepthwiseConvScope scope;
-    McvtDepthwiseConvScope nested;
+    McvtNetworkLayersScope scope;
+    McvtNetworkLayersScope nested;
     got = run_conv (p, input, &ours_inside);
   }
   bool ours_after;
@@ -115,7 +116,7 @@ test_backbone (void)
 
   cv::dnn::Net theirs = cv::dnn::readNetFromONNX (path), ours;
   {
-    McvtDepthwiseConvScope scope;
+    McvtNetworkLayersScope scope;
     ours = cv::dnn::readNetFromONNX (path);
     ours.setInput (small);
     ours.forward ();
