@@ -226,10 +226,12 @@ symmetric_padding (const cv::dnn::LayerParams &p)
   return v.get<int> (0) == v.get<int> (2) && v.get<int> (1) == v.get<int> (3);
 }
 
+} // namespace
+
 /* A one-filter-per-channel convolution of float weights [C, 1, kh, kw] with
  * explicit, symmetric padding: what DepthwiseConvLayer computes. */
 bool
-is_depthwise (const cv::dnn::LayerParams &p)
+mcvt_is_depthwise_conv (const cv::dnn::LayerParams &p)
 {
   if (p.blobs.empty () || p.blobs[0].dims != 4 || p.blobs[0].type () != CV_32F)
     return false;
@@ -240,14 +242,10 @@ is_depthwise (const cv::dnn::LayerParams &p)
       && (p.blobs.size () == 1 || (int) p.blobs[1].total () == group);
 }
 
-} // namespace
-
 cv::Ptr<cv::dnn::Layer>
-mcvt_create_convolution (cv::dnn::LayerParams &p)
+mcvt_depthwise_conv_create (const cv::dnn::LayerParams &p)
 {
-  if (is_depthwise (p))
-    return cv::makePtr<DepthwiseConvLayer> (p);
-  return cv::dnn::ConvolutionLayer::create (p);
+  return cv::makePtr<DepthwiseConvLayer> (p);
 }
 
 bool

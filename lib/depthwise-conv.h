@@ -13,10 +13,12 @@
 
 #include <opencv2/dnn.hpp>
 
-/* The layer OpenCV's "Convolution" type is built with inside a
- * McvtNetworkLayersScope (network-layers.h): this file's for a depthwise
- * convolution, OpenCV's own for every other. */
-cv::Ptr<cv::dnn::Layer> mcvt_create_convolution (cv::dnn::LayerParams &params);
+/* Whether this file's layer computes the convolution of @params: one filter
+ * per channel, float weights [C, 1, kh, kw], padding equal at both ends. */
+bool mcvt_is_depthwise_conv (const cv::dnn::LayerParams &params);
+
+/* The layer for @params, which mcvt_is_depthwise_conv() accepts. */
+cv::Ptr<cv::dnn::Layer> mcvt_depthwise_conv_create (const cv::dnn::LayerParams &params);
 
 /* Whether @layer is this file's depthwise convolution (for tests). */
 bool mcvt_is_depthwise_conv_layer (const cv::Ptr<cv::dnn::Layer> &layer);

@@ -102,13 +102,17 @@ private:
 
 } // namespace
 
-cv::Ptr<cv::dnn::Layer>
-mcvt_create_inner_product (cv::dnn::LayerParams &p)
+bool
+mcvt_is_matmul (const cv::dnn::LayerParams &p)
 {
-  if (p.blobs.empty () && !p.get<bool> ("bias_term", false) && !p.get<bool> ("transA", false)
-      && !p.get<bool> ("transB", false))
-    return cv::makePtr<MatMulLayer> (p);
-  return cv::dnn::InnerProductLayer::create (p);
+  return p.blobs.empty () && !p.get<bool> ("bias_term", false) && !p.get<bool> ("transA", false)
+      && !p.get<bool> ("transB", false);
+}
+
+cv::Ptr<cv::dnn::Layer>
+mcvt_matmul_create (const cv::dnn::LayerParams &p)
+{
+  return cv::makePtr<MatMulLayer> (p);
 }
 
 bool

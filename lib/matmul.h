@@ -10,10 +10,13 @@
 
 #include <opencv2/dnn.hpp>
 
-/* The layer OpenCV's "InnerProduct" type is built with inside a
- * McvtNetworkLayersScope: this file's for the product of two inputs,
- * OpenCV's own for the rest (a fully connected layer with its weights). */
-cv::Ptr<cv::dnn::Layer> mcvt_create_inner_product (cv::dnn::LayerParams &params);
+/* Whether this file's layer computes the InnerProduct of @params: one of two
+ * inputs, no weights, no bias, neither input transposed (a fully connected
+ * layer with weights is not). */
+bool mcvt_is_matmul (const cv::dnn::LayerParams &params);
+
+/* The layer for @params, which mcvt_is_matmul() accepts. */
+cv::Ptr<cv::dnn::Layer> mcvt_matmul_create (const cv::dnn::LayerParams &params);
 
 /* Whether @layer is this file's matrix product (for tests). */
 bool mcvt_is_matmul_layer (const cv::Ptr<cv::dnn::Layer> &layer);

@@ -5,6 +5,7 @@
 #include "depthwise-conv.h"
 #include "matmul.h"
 
+#include <opencv2/dnn/all_layers.hpp>
 #include <opencv2/dnn/layer.details.hpp>
 
 #include <mutex>
@@ -13,6 +14,26 @@ namespace {
 
 const char *const CONVOLUTION = "Convolution";
 const char *const INNER_PRODUCT = "InnerProduct";
+
+/* The layer OpenCV's "Convolution" type is built with: one of ours where it
+ * computes the convolution, OpenCV's own for every other. */
+cv::Ptr<cv::dnn::Layer>
+create_convolution (cv::dnn::LayerParams &p)
+{
+  if (mcvt_is_depthwise_conv (p))
+    return mcvt_depthwise_conv_create (p);
+  return cv::dnn::ConvolutionLayer::create (p);
+}
+
+/* Likewise for "InnerProduct": ours for a product of two inputs, OpenCV's
+ * for a fully connected layer. */
+cv::Ptr<cv::dnn::Layer>
+create_inner_product (cv::dnn::LayerParams &p)
+{
+  if (mcvt_is_matmul (p))
+    return mcvt_matmul_create (p);
+  return cv::dnn::InnerProductLayer::create (p);
+}
 
 /* OpenCV refuses to register a constructor twice in a row, so the scopes of
  * all threads share one registration. */
@@ -25,8 +46,8 @@ McvtNetworkLayersScope::McvtNetworkLayersScope ()
 {
   std::lock_guard<std::mutex> hold (scope_lock);
   if (scopes_alive++ == 0) {
-    cv::dnn::LayerFactory::registerLayer (CONVOLUTION, mcvt_create_convolution);
-    cv::dnn::LayerFactory::registerLayer (INNER_PRODUCT, mcvt_create_inner_product);
+    cv::dnn::LayerFactory::registerLayer (CONVOLUTION, create_convolution);
+    cv::dnn::LayerFactory::registerLayer (INNER_PRODUCT, create_inner_product);
   }
 }
 
