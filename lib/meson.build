@@ -11,6 +11,7 @@ lib_sources = files(
   'fusion.c',
   'gate.c',
   'gray.c',
+  'hardswish.cpp',
   'image.c',
   'islr.c',
   'linalg.c',

@@ -3,6 +3,7 @@
 #include "network-layers.h"
 
 #include "depthwise-conv.h"
+#include "hardswish.h"
 #include "matmul.h"
 
 #include <opencv2/dnn/all_layers.hpp>
@@ -14,6 +15,7 @@ namespace {
 
 const char *const CONVOLUTION = "Convolution";
 const char *const INNER_PRODUCT = "InnerProduct";
+const char *const HARDSWISH = "HardSwish";
 
 /* The layer OpenCV's "Convolution" type is built with: one of ours where it
  * computes the convolution, OpenCV's own for every other. */
@@ -48,6 +50,7 @@ McvtNetworkLayersScope::McvtNetworkLayersScope ()
   if (scopes_alive++ == 0) {
     cv::dnn::LayerFactory::registerLayer (CONVOLUTION, create_convolution);
     cv::dnn::LayerFactory::registerLayer (INNER_PRODUCT, create_inner_product);
+    cv::dnn::LayerFactory::registerLayer (HARDSWISH, mcvt_hardswish_create);
   }
 }
 
@@ -59,5 +62,6 @@ McvtNetworkLayersScope::~McvtNetworkLayersScope ()
   if (--scopes_alive == 0) {
     cv::dnn::LayerFactory::unregisterLayer (CONVOLUTION);
     cv::dnn::LayerFactory::unregisterLayer (INNER_PRODUCT);
+    cv::dnn::LayerFactory::unregisterLayer (HARDSWISH);
   }
 }

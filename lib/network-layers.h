@@ -1,8 +1,8 @@
 /* OpenCV DNN layers of our own for NanoTrack (internal, C++).
  *
- * OpenCV 4.6 runs two of NanoTrack's kinds of layer slowly: its depthwise
- * convolutions (depthwise-conv.h) and the head's matrix products
- * (matmul.h). While a McvtNetworkLayersScope lives, OpenCV's layer factory
+ * OpenCV 4.6 runs three of NanoTrack's kinds of layer slowly: its depthwise
+ * convolutions (depthwise-conv.h), the head's matrix products (matmul.h)
+ * and the backbone's HardSwish activations (hardswish.h). While a McvtNetworkLayersScope lives, OpenCV's layer factory
  * builds those with this project's layers and every other layer with
  * OpenCV's own. OpenCV creates a network's layers on its first forward, so
  * the scope must cover cv::dnn::readNet...() and that first forward. Scopes

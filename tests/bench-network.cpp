@@ -1,7 +1,7 @@
 /* Benchmark (meson test --benchmark network-speed): NanoTrack v2's backbone
  * on the 255 x 255 search crop and its head, each built twice in one process,
  * with OpenCV 4.6's own layers and with lib/network-layers' (depthwise
- * convolutions, matrix products),
+ * convolutions, matrix products, HardSwish),
  * run alternately on one thread so that the machine's load falls on both
  * alike. Prints the mean times and their ratio. */
 #include "network-layers.h"

@@ -11,6 +11,7 @@ unit_tests = {
   'features' : ['test-features.c'],
   'fhog' : ['test-fhog.c'],
   'filter' : ['test-filter.c'],
+  'hardswish' : ['test-hardswish.cpp'],
   'matmul' : ['test-matmul.cpp'],
   'siamese' : ['test-siamese.c'],
   'tracker' : ['test-tracker.c'],
@@ -40,7 +41,7 @@ test('install', find_program('bash'),
   suite : 'install', env : test_env, timeout : 600)
 
 # meson test --benchmark: NanoTrack's networks with OpenCV's layers against
-# lib/network-layers' (depthwise convolutions, matrix products), alternately
+# lib/network-layers' (depthwise convolutions, matrix products, HardSwish), alternately
 # in one process.
 bench_network = executable('bench-network', ['bench-network.cpp', 'test-common.c'],
   dependencies : [mcvt_internal_dep, opencv['core'], opencv['dnn']])

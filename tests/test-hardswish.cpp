@@ -1,0 +1,99 @@
+/* The HardSwish layer against OpenCV's on the same inputs (both sides of
+ * the -3 and 3 bends, zero, large values; lengths that leave the four-value
+ * loop a remainder); the layer is used only inside its scope; and in the
+ * NanoTrack backbone it takes over every HardSwish, fused into OpenCV's
+ * convolutions or not, and keeps the network's output. */
+#include "hardswish.h"
+#include "network-layers.h"
+
+extern "C" {
+#include "test-common.h"
+}
+
+#include <opencv2/core.hpp>
+#include <opencv2/dnn.hpp>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace {
+
+cv::Mat
+run_hardswish (const cv::Mat &input, bool *ours)
+{
+  cv::dnn::Net net;
+  cv::dnn::LayerParams p;
+  p.name = "hs";
+  p.type = "HardSwish";
+  net.addLayerToPrev (p.name, p.type, p);
+  net.setPreferableBackend (cv::dnn::DNN_BACKEND_OPENCV);
+  net.setInput (input);
+  cv::Mat out = net.forward ().clone ();
+  *ours = mcvt_is_hardswish_layer (net.getLayer (p.name));
+  return out;
+}
+
+void
+test_against_opencv (int channels, int height, int width)
+{
+  cv::Mat input ({ 1, channels, height, width }, CV_32F);
+  cv::RNG rng (channels * 100 + width);
+  rng.fill (input, cv::RNG::UNIFORM, -8.0, 8.0);
+  float *v = input.ptr<float> ();
+  const float special[] = { -3.f, 3.f, 0.f, -0.f, 1e6f, -1e6f, 2.999f, -2.999f };
+  for (size_t i = 0; i < sizeof special / sizeof special[0] && i < input.total (); i++)
+    v[i] = special[i];
+
+  bool ours_outside, ours_inside;
+  cv::Mat expected = run_hardswish (input, &ours_outside), got;
+  {
+    McvtNetworkLayersScope scope;
+    got = run_hardswish (input, &ours_inside);
+  }
+  std::printf ("  %d x %d x %d\n", channels, height, width);
+  CHECK (!ours_outside && ours_inside);
+  CHECK (got.total () == expected.total ());
+  if (got.total () == expected.total ())
+    CHECK_NEAR (cv::norm (got, expected, cv::NORM_INF), 0.0, 1e-6);
+}
+
+void
+test_backbone (void)
+{
+  const char *path = test_assets_path ("models/nanotrackv2/nanotrack_backbone_sim.onnx");
+  cv::Mat crop ({ 1, 3, 255, 255 }, CV_32F);
+  cv::RNG rng (5);
+  rng.fill (crop, cv::RNG::UNIFORM, 0.0, 255.0);
+  cv::dnn::Net theirs = cv::dnn::readNetFromONNX (path), ours;
+  {
+    McvtNetworkLayersScope scope;
+    ours = cv::dnn::readNetFromONNX (path);
+    ours.setInput (crop);
+    ours.forward ();
+  }
+  theirs.setInput (crop);
+  cv::Mat expected = theirs.forward ().clone ();
+  ours.setInput (crop);
+  cv::Mat got = ours.forward ().clone ();
+  int hardswish = 0;
+  for (const std::string &name : ours.getLayerNames ())
+    hardswish += mcvt_is_hardswish_layer (ours.getLayer (name));
+  std::printf ("  backbone: %d HardSwish layers of ours\n", hardswish);
+  CHECK (hardswish == 11);
+  CHECK (got.total () == expected.total ());
+  if (got.total () == expected.total ())
+    CHECK_NEAR (cv::norm (got, expected, cv::NORM_INF) / cv::norm (expected, cv::NORM_INF), 0.0, 1e-4);
+}
+
+} // namespace
+
+int
+main (void)
+{
+  test_against_opencv (16, 128, 128);  /* the backbone's first */
+  test_against_opencv (3, 5, 7);       /* 105 values: a remainder of one */
+  test_against_opencv (1, 1, 3);
+  test_backbone ();
+  return test_finish ();
+}
