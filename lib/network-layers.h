@@ -8,8 +8,8 @@
  * creates a network's layers on its first forward, so the scope must cover
  * cv::dnn::readNet...() and that first forward. Scopes nest and may live in
  * several threads at once; the factory is global to the process, so another
- * user of OpenCV DNN in another thread meanwhile
- * may get the layers too (they compute the same). */
+ * user of OpenCV DNN in another thread meanwhile may get the layers too
+ * (they compute the same). */
 #pragma once
 
 class McvtNetworkLayersScope {
