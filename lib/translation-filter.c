@@ -112,24 +112,86 @@ update_projection (McvtTranslationFilter *f)
       f->projection[i * f->compressed + c] = (float) f->basis[i * d + c];
 }
 
-/* spectrum_c = FFT(window .* sum_d projection[d][c] * x_d) for every c. */
+/* Four floats in one vector register (GCC's and Clang's vector extension:
+ * SSE on x86-64, NEON on arm64). */
+typedef float V4 __attribute__ ((vector_size (16)));
+
+static V4
+load4 (const float *p)
+{
+  V4 v;
+  memcpy (&v, p, sizeof v);
+  return v;
+}
+
+/* Compressed dimensions projected together: their sums stay in vector
+ * registers over all the feature dimensions, two registers each. */
+#define PROJECTION_GROUP 6
+
+/* out_c = sum_d projection[d][c] * x_d for c in c0 .. c0 + 5, eight cells at
+ * a time; each sum taken over d in order, as the one-at-a-time loop does. */
+static void
+project_group (const McvtTranslationFilter *f, const float *x, int c0, size_t n)
+{
+  const float *w = f->projection;
+  float *out = f->projected;
+  size_t k = 0;
+
+  for (; k + 8 <= n; k += 8) {
+    V4 lo[PROJECTION_GROUP] = { 0 }, hi[PROJECTION_GROUP] = { 0 };
+    for (int d = 0; d < f->dims; d++) {
+      V4 a = load4 (x + d * n + k), b = load4 (x + d * n + k + 4);
+      const float *wd = w + d * f->compressed + c0;
+      for (int g = 0; g < PROJECTION_GROUP; g++) {
+        V4 s = { wd[g], wd[g], wd[g], wd[g] };
+        lo[g] += s * a;
+        hi[g] += s * b;
+      }
+    }
+    for (int g = 0; g < PROJECTION_GROUP; g++) {
+      memcpy (out + (c0 + g) * n + k, &lo[g], sizeof lo[g]);
+      memcpy (out + (c0 + g) * n + k + 4, &hi[g], sizeof hi[g]);
+    }
+  }
+  for (; k < n; k++)
+    for (int g = 0; g < PROJECTION_GROUP; g++) {
+      float sum = 0.f;
+      for (int d = 0; d < f->dims; d++)
+        sum += w[d * f->compressed + c0 + g] * x[d * n + k];
+      out[(c0 + g) * n + k] = sum;
+    }
+}
+
+/* out_c = sum_d projection[d][c] * x_d, one compressed dimension c. */
+static void
+project_one (const McvtTranslationFilter *f, const float *x, int c, size_t n)
+{
+  float *out = f->projected + c * n;
+
+  memset (out, 0, sizeof (float) * n);
+  for (int d = 0; d < f->dims; d++) {
+    float w = f->projection[d * f->compressed + c];
+    const float *xd = x + d * n;
+    for (size_t k = 0; k < n; k++)
+      out[k] += w * xd[k];
+  }
+}
+
+/* spectrum_c = FFT(window .* sum_d projection[d][c] * x_d) for every c. The
+ * features are finite, so a zero weight adds exactly nothing. */
 static void
 project_and_transform (McvtTranslationFilter *f, const float *x,
     const float *window)
 {
   size_t n = (size_t) f->rows * f->cols;
+  int c = 0;
 
-  for (int c = 0; c < f->compressed; c++) {
+  for (; c + PROJECTION_GROUP <= f->compressed; c += PROJECTION_GROUP)
+    project_group (f, x, c, n);
+  for (; c < f->compressed; c++)
+    project_one (f, x, c, n);
+  for (c = 0; c < f->compressed; c++) {
     float *out = f->projected + c * n;
-    memset (out, 0, sizeof (float) * n);
-    for (int d = 0; d < f->dims; d++) {
-      float w = f->projection[d * f->compressed + c];
-      const float *xd = x + d * n;
-      if (w == 0.f)
-        continue;
-      for (size_t k = 0; k < n; k++)
-        out[k] += w * xd[k];
-    }
     for (size_t k = 0; k < n; k++)
       out[k] *= window[k];
     mcvt_fft2_forward (out, f->rows, f->cols, (float *) (f->spectrum + c * n));
