@@ -10,6 +10,7 @@ lib_sources = files(
   'fft.c',
   'fusion.c',
   'gate.c',
+  'global-pool.cpp',
   'gray.c',
   'hardswish.cpp',
   'image.c',

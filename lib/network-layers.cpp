@@ -3,6 +3,7 @@
 #include "network-layers.h"
 
 #include "depthwise-conv.h"
+#include "global-pool.h"
 #include "hardswish.h"
 #include "matmul.h"
 
@@ -16,6 +17,7 @@ namespace {
 const char *const CONVOLUTION = "Convolution";
 const char *const INNER_PRODUCT = "InnerProduct";
 const char *const HARDSWISH = "HardSwish";
+const char *const POOLING = "Pooling";
 
 /* The layer OpenCV's "Convolution" type is built with: one of ours where it
  * computes the convolution, OpenCV's own for every other. */
@@ -37,6 +39,15 @@ create_inner_product (cv::dnn::LayerParams &p)
   return cv::dnn::InnerProductLayer::create (p);
 }
 
+/* And for "Pooling": ours for a global average, OpenCV's for the rest. */
+cv::Ptr<cv::dnn::Layer>
+create_pooling (cv::dnn::LayerParams &p)
+{
+  if (mcvt_is_global_average_pool (p))
+    return mcvt_global_average_pool_create (p);
+  return cv::dnn::PoolingLayer::create (p);
+}
+
 /* OpenCV refuses to register a constructor twice in a row, so the scopes of
  * all threads share one registration. */
 std::mutex scope_lock;
@@ -51,6 +62,7 @@ McvtNetworkLayersScope::McvtNetworkLayersScope ()
     cv::dnn::LayerFactory::registerLayer (CONVOLUTION, create_convolution);
     cv::dnn::LayerFactory::registerLayer (INNER_PRODUCT, create_inner_product);
     cv::dnn::LayerFactory::registerLayer (HARDSWISH, mcvt_hardswish_create);
+    cv::dnn::LayerFactory::registerLayer (POOLING, create_pooling);
   }
 }
 
@@ -63,5 +75,6 @@ McvtNetworkLayersScope::~McvtNetworkLayersScope ()
     cv::dnn::LayerFactory::unregisterLayer (CONVOLUTION);
     cv::dnn::LayerFactory::unregisterLayer (INNER_PRODUCT);
     cv::dnn::LayerFactory::unregisterLayer (HARDSWISH);
+    cv::dnn::LayerFactory::unregisterLayer (POOLING);
   }
 }

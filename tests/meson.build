@@ -11,6 +11,7 @@ unit_tests = {
   'features' : ['test-features.c'],
   'fhog' : ['test-fhog.c'],
   'filter' : ['test-filter.c'],
+  'global-pool' : ['test-global-pool.cpp'],
   'hardswish' : ['test-hardswish.cpp'],
   'matmul' : ['test-matmul.cpp'],
   'siamese' : ['test-siamese.c'],
