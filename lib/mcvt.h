@@ -220,7 +220,8 @@ typedef struct {
    * agreed, at least every network_interval-th frame, and on every frame of
    * a loss. Its own box (McvtVerdict.tracked) replaces the prediction, the
    * filters learning there, when its logit reaches hidden_score; otherwise
-   * the target is taken as hidden. 0: the network only verifies the frames
+   * the target is taken as hidden. The filters learn only on the frames sent
+   * to the network, not on those between. 0: the network only verifies the frames
    * the gate doubts, with tau1, tau2 and hidden_score deciding. Default 2
    * (docs/protocol.md). */
   int network_interval;

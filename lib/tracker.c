@@ -739,6 +739,22 @@ take_network_box (McvtTracker *t, const McvtImage *im, const McvtBox *b)
   t->aspect = (b->width / b->height) / (t->base_width / t->base_height);
 }
 
+/* Whether the filters learn this frame. With the network on its schedule
+ * they learn only on the frames it was asked to check, where its box (or
+ * its late verdict) vouches for where the target is, and not on the frames
+ * between, which only they saw: ECO's sparse updates, which learn less
+ * often and so fit less of a drift. Held out it scores as learning on every
+ * frame, within noise, and saves the model update on about 45 % of the
+ * frames (docs/protocol.md). Without the schedule the filters learn on
+ * every frame, as the spec has it. */
+static int
+learns_frame (const McvtTracker *t, const McvtResult *result)
+{
+  const McvtParams *p = &t->params;
+
+  return p->verify == MCVT_VERIFY_OFF || p->network_interval == 0 || result->needs_verification;
+}
+
 static double
 logistic (double x)
 {
@@ -809,7 +825,8 @@ mcvt_tracker_finish (McvtTracker *t, const McvtImage *im, const McvtVerdict *ver
             t->cx, t->cy, t->base_width * t->scale, t->base_height * t->scale),
         t->min_scale, t->max_scale);
   }
-  train (t, im, p->learning_rate);
+  if (learns_frame (t, result))
+    train (t, im, p->learning_rate);
   fill_box (t, result);
   return MCVT_OK;
 }
