@@ -916,45 +916,30 @@ test_out_of_view_found_again (void)
 /* The network tracking on a schedule (McvtParams.network_interval): on
  * boat5, which the filters alone lose (their box drifts off the boat), the
  * network on a fraction of the frames keeps the box on it. It runs on frame
- * 2, again on the next frame after each frame where its box and the
- * filters' disagreed (the frames it corrected), and never waits more than
- * network_interval frames. The checks after a correction are made on a
- * second tracker too, at network_interval 8: at 4 the filters drift by more
- * than a cell once in these frames on x86-64 and never on arm64 (OpenCV's
- * and FFTW's SIMD code rounds otherwise there), at 8 two or three times on
- * both. */
+ * 2 and never waits more than network_interval frames. */
 static void
 test_network_tracks (void)
 {
   char sequence[4096];
   McvtParams params;
   McvtError error = { 0 };
-  McvtTracker *t, *cf, *t8;
+  McvtTracker *t, *cf;
   const int last = 120;
   int on_target = 0, cf_on_target = 0, verified = 0, gap = 0, longest_gap = 0;
-  /* [0]: t, [1]: t8 */
-  int after_correction[2] = { 0 }, corrections[2] = { 0 }, checked_after[2] = { 0 };
 
   snprintf (sequence, sizeof sequence, "%s", test_shared_path ("data/UAV123_10fps/boat5"));
   mcvt_params_init (&params);
   CHECK (params.network_interval > 1);
-  /* At most every 4th frame, so that the filters run alone long enough to
-   * drift by more than a cell and the checks after a correction are seen (at
-   * the default 2 they never drift that far on boat5). */
   params.network_interval = 4;
   params.verify = MCVT_VERIFY_GATED;
   t = mcvt_tracker_new (&params, &error);
-  params.network_interval = 8;
-  t8 = mcvt_tracker_new (&params, &error);
-  params.network_interval = 4;
   params.verify = MCVT_VERIFY_OFF;
   cf = mcvt_tracker_new (&params, &error);
-  CHECK (t != NULL && cf != NULL && t8 != NULL);
-  for (int i = 1; t && cf && t8 && i <= last; i++) {
-    McvtResult r, rc, r8;
+  CHECK (t != NULL && cf != NULL);
+  for (int i = 1; t && cf && i <= last; i++) {
+    McvtResult r, rc;
     double gt[4];
-    if (step (t, sequence, i, 0, &r) != 0 || step (cf, sequence, i, 0, &rc) != 0
-        || step (t8, sequence, i, 0, &r8) != 0)
+    if (step (t, sequence, i, 0, &r) != 0 || step (cf, sequence, i, 0, &rc) != 0)
       break;
     if (i == 1)
       continue;
@@ -965,33 +950,64 @@ test_network_tracks (void)
         rc.box.y + rc.box.height / 2 - gt[1] - gt[3] / 2) <= 20;
     if (i == 2)
       CHECK (r.verified);
-    /* a correction on the last frame has no next frame to be checked on */
-    for (int k = 0; k < 2; k++) {
-      const McvtResult *rk = k == 0 ? &r : &r8;
-      if (after_correction[k])
-        checked_after[k] += rk->verified;
-      after_correction[k] = rk->corrected;
-      corrections[k] += rk->corrected && i < last;
-    }
     verified += r.verified;
     gap = r.verified ? 0 : gap + 1;
     longest_gap = gap > longest_gap ? gap : longest_gap;
     CHECK (r.confidence >= 0 && r.confidence <= 1);
   }
   printf ("boat5 frames 2-%d: within 20 px on %d (filters alone %d); the network on %d "
-      "frames, at most %d frames apart; %d corrections before frame %d, each followed by a "
-      "check: %d; at network-interval 8: %d corrections, %d checks after them\n",
-      last, on_target, cf_on_target, verified, longest_gap + 1, corrections[0], last,
-      checked_after[0], corrections[1], checked_after[1]);
+      "frames, at most %d frames apart\n", last, on_target, cf_on_target, verified,
+      longest_gap + 1);
   CHECK (on_target >= 0.95 * (last - 1));
   CHECK (cf_on_target < 0.5 * (last - 1));
   CHECK (verified < 0.6 * (last - 1));
   CHECK (longest_gap + 1 <= params.network_interval);
-  CHECK (checked_after[0] == corrections[0]);
-  CHECK (corrections[1] > 0 && checked_after[1] == corrections[1]);
   mcvt_tracker_free (t);
   mcvt_tracker_free (cf);
-  mcvt_tracker_free (t8);
+}
+
+/* After each frame where the network's box and the filters' prediction
+ * disagreed (the frames it corrected), the network checks the next frame.
+ * On wakeboard7 the filters drift by more than a cell many times between
+ * the network's runs (12 to 20 corrections at intervals 4 and 8 on x86-64;
+ * on boat5, the filters learning only on the network's frames, never), so
+ * the rule is seen at work whatever the machine's rounding. */
+static void
+test_checks_after_corrections (void)
+{
+  char sequence[4096];
+  McvtParams params;
+  McvtError error = { 0 };
+  const int intervals[2] = { 4, 8 };
+
+  snprintf (sequence, sizeof sequence, "%s", test_shared_path ("data/UAV123_10fps/wakeboard7"));
+  mcvt_params_init (&params);
+  params.verify = MCVT_VERIFY_GATED;
+  for (int k = 0; k < 2; k++) {
+    params.network_interval = intervals[k];
+    McvtTracker *t = mcvt_tracker_new (&params, &error);
+    const int frames = 67;  /* wakeboard7's */
+    int corrections = 0, checked_after = 0;
+    int after_correction = 0;
+    CHECK (t != NULL);
+    for (int i = 1; t && i <= frames; i++) {
+      McvtResult r;
+      if (step (t, sequence, i, 0, &r) != 0)
+        break;
+      if (i == 1)
+        continue;
+      if (after_correction)
+        checked_after += r.verified;
+      /* a correction on the last frame has no next frame to be checked on */
+      after_correction = r.corrected;
+      corrections += r.corrected && i < frames;
+    }
+    printf ("wakeboard7 at network-interval %d: %d corrections, each followed by a check: %d\n",
+        intervals[k], corrections, checked_after);
+    CHECK (corrections > 0);
+    CHECK (checked_after == corrections);
+    mcvt_tracker_free (t);
+  }
 }
 
 /* The largest distance between the centres of @a's and @b's first @n
@@ -1063,5 +1079,6 @@ main (void)
   test_small_target_scale ();
   test_out_of_view_found_again ();
   test_network_tracks ();
+  test_checks_after_corrections ();
   return test_finish ();
 }
