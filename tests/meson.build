@@ -6,14 +6,14 @@ test_env.set('MCVT_SHARED_DIR', shared_dir)
 unit_tests = {
   # name : [sources]
   'camera-motion' : ['test-camera-motion.c'],
-  'depthwise-conv' : ['test-depthwise-conv.cpp'],
+  'depthwise-conv' : ['test-depthwise-conv.cpp', 'test-network-layers.cpp'],
   'evaluation' : ['test-evaluation.c'],
   'features' : ['test-features.c'],
   'fhog' : ['test-fhog.c'],
   'filter' : ['test-filter.c'],
-  'global-pool' : ['test-global-pool.cpp'],
-  'hardswish' : ['test-hardswish.cpp'],
-  'matmul' : ['test-matmul.cpp'],
+  'global-pool' : ['test-global-pool.cpp', 'test-network-layers.cpp'],
+  'hardswish' : ['test-hardswish.cpp', 'test-network-layers.cpp'],
+  'matmul' : ['test-matmul.cpp', 'test-network-layers.cpp'],
   'siamese' : ['test-siamese.c'],
   'tracker' : ['test-tracker.c'],
 }

@@ -7,6 +7,7 @@
  * network's output. */
 #include "depthwise-conv.h"
 #include "network-layers.h"
+#include "test-network-layers.h"
 
 extern "C" {
 #include "test-common.h"
@@ -56,17 +57,10 @@ conv_params (const Case &c, cv::RNG &rng)
   return p;
 }
 
-/* A one-layer network of @p on @input; whether its layer was ours. */
 cv::Mat
-run_conv (cv::dnn::LayerParams p, const cv::Mat &input, bool *ours)
+run_conv (const cv::dnn::LayerParams &p, const cv::Mat &input, bool *ours)
 {
-  cv::dnn::Net net;
-  net.addLayerToPrev (p.name, p.type, p);
-  net.setPreferableBackend (cv::dnn::DNN_BACKEND_OPENCV);
-  net.setInput (input);
-  cv::Mat out = net.forward ().clone ();
-  *ours = mcvt_is_depthwise_conv_layer (net.getLayer (p.name));
-  return out;
+  return test_run_layer (p, { input }, mcvt_is_depthwise_conv_layer, ours);
 }
 
 void
@@ -103,42 +97,25 @@ test_against_opencv (const Case &c)
 }
 
 /* The backbone loaded inside a scope runs its depthwise layers with ours,
- * also after the scope and on the other crop size, and gives OpenCV's
- * output. */
+ * also after the scope and on the other crop size, keeps OpenCV's other
+ * convolutions and gives OpenCV's output. */
 void
 test_backbone (void)
 {
-  const char *path = test_assets_path ("models/nanotrackv2/nanotrack_backbone_sim.onnx");
   cv::Mat crop ({ 1, 3, 255, 255 }, CV_32F), small ({ 1, 3, 127, 127 }, CV_32F);
   cv::RNG rng (7);
   rng.fill (crop, cv::RNG::UNIFORM, 0.0, 255.0);
   rng.fill (small, cv::RNG::UNIFORM, 0.0, 255.0);
-
-  cv::dnn::Net theirs = cv::dnn::readNetFromONNX (path), ours;
-  {
-    McvtNetworkLayersScope scope;
-    ours = cv::dnn::readNetFromONNX (path);
-    ours.setInput (small);
-    ours.forward ();
-  }
-  theirs.setInput (crop);
-  cv::Mat expected = theirs.forward ().clone ();
-  ours.setInput (crop);
-  cv::Mat got = ours.forward ().clone ();
-
-  int depthwise = 0, convolutions = 0;
-  for (const std::string &name : ours.getLayerNames ()) {
-    cv::Ptr<cv::dnn::Layer> l = ours.getLayer (name);
-    depthwise += mcvt_is_depthwise_conv_layer (l);
-    convolutions += !l.dynamicCast<cv::dnn::ConvolutionLayer> ().empty ();
-  }
+  cv::dnn::Net ours;
+  int depthwise = test_network_against_opencv ("models/nanotrackv2/nanotrack_backbone_sim.onnx",
+      { "" }, { crop }, { small }, mcvt_is_depthwise_conv_layer, &ours);
+  int convolutions = 0;
+  for (const std::string &name : ours.getLayerNames ())
+    convolutions += !ours.getLayer (name).dynamicCast<cv::dnn::ConvolutionLayer> ().empty ();
   std::printf ("  backbone: %d depthwise layers of ours, %d of OpenCV's convolutions\n",
       depthwise, convolutions);
   CHECK (depthwise == 8);
   CHECK (convolutions > 0);
-  CHECK (got.total () == expected.total ());
-  if (got.total () == expected.total ())
-    CHECK_NEAR (cv::norm (got, expected, cv::NORM_INF) / cv::norm (expected, cv::NORM_INF), 0.0, 1e-4);
 }
 
 } // namespace

@@ -5,6 +5,7 @@
  * scope, take it for every squeeze-and-excitation block. */
 #include "global-pool.h"
 #include "network-layers.h"
+#include "test-network-layers.h"
 
 extern "C" {
 #include "test-common.h"
@@ -22,15 +23,9 @@ namespace {
 cv::Mat
 run_pool (cv::dnn::LayerParams p, const cv::Mat &input, bool *ours)
 {
-  cv::dnn::Net net;
   p.name = "pool";
   p.type = "Pooling";
-  net.addLayerToPrev (p.name, p.type, p);
-  net.setPreferableBackend (cv::dnn::DNN_BACKEND_OPENCV);
-  net.setInput (input);
-  cv::Mat out = net.forward ().clone ();
-  *ours = mcvt_is_global_average_pool_layer (net.getLayer (p.name));
-  return out;
+  return test_run_layer (p, { input }, mcvt_is_global_average_pool_layer, ours);
 }
 
 void
@@ -53,24 +48,6 @@ compare (const char *what, const cv::dnn::LayerParams &p, int n, int c, int h, i
       CHECK (got.size[i] == expected.size[i]);
     CHECK_NEAR (cv::norm (got, expected, cv::NORM_INF), 0.0, 1e-5);
   }
-}
-
-int
-count_ours (const char *file, const std::vector<std::string> &names, const std::vector<cv::Mat> &blobs)
-{
-  cv::dnn::Net net;
-  {
-    McvtNetworkLayersScope scope;
-    net = cv::dnn::readNetFromONNX (test_assets_path (file));
-    for (size_t i = 0; i < blobs.size (); i++)
-      net.setInput (blobs[i], names[i]);
-    std::vector<cv::Mat> out;
-    net.forward (out, net.getUnconnectedOutLayersNames ());
-  }
-  int ours = 0;
-  for (const std::string &name : net.getLayerNames ())
-    ours += mcvt_is_global_average_pool_layer (net.getLayer (name));
-  return ours;
 }
 
 } // namespace
@@ -100,8 +77,10 @@ main (void)
   cv::randu (crop, 0, 255);
   cv::randu (z, -1, 3);
   cv::randu (x, -1, 3);
-  int backbone = count_ours ("models/nanotrackv2/nanotrack_backbone_sim.onnx", { "" }, { crop });
-  int head = count_ours ("models/nanotrackv2/nanotrack_head_sim_ocv46.onnx", { "input1", "input2" }, { z, x });
+  int backbone = test_network_against_opencv ("models/nanotrackv2/nanotrack_backbone_sim.onnx",
+      { "" }, { crop }, { crop }, mcvt_is_global_average_pool_layer);
+  int head = test_network_against_opencv ("models/nanotrackv2/nanotrack_head_sim_ocv46.onnx",
+      { "input1", "input2" }, { z, x }, { z, x }, mcvt_is_global_average_pool_layer);
   std::printf ("  global average poolings of ours: backbone %d, head %d\n", backbone, head);
   CHECK (backbone == 6);
   CHECK (head == 2);

@@ -5,6 +5,7 @@
  * convolutions or not, and keeps the network's output. */
 #include "hardswish.h"
 #include "network-layers.h"
+#include "test-network-layers.h"
 
 extern "C" {
 #include "test-common.h"
@@ -22,16 +23,10 @@ namespace {
 cv::Mat
 run_hardswish (const cv::Mat &input, bool *ours)
 {
-  cv::dnn::Net net;
   cv::dnn::LayerParams p;
   p.name = "hs";
   p.type = "HardSwish";
-  net.addLayerToPrev (p.name, p.type, p);
-  net.setPreferableBackend (cv::dnn::DNN_BACKEND_OPENCV);
-  net.setInput (input);
-  cv::Mat out = net.forward ().clone ();
-  *ours = mcvt_is_hardswish_layer (net.getLayer (p.name));
-  return out;
+  return test_run_layer (p, { input }, mcvt_is_hardswish_layer, ours);
 }
 
 void
@@ -61,29 +56,13 @@ test_against_opencv (int channels, int height, int width)
 void
 test_backbone (void)
 {
-  const char *path = test_assets_path ("models/nanotrackv2/nanotrack_backbone_sim.onnx");
   cv::Mat crop ({ 1, 3, 255, 255 }, CV_32F);
   cv::RNG rng (5);
   rng.fill (crop, cv::RNG::UNIFORM, 0.0, 255.0);
-  cv::dnn::Net theirs = cv::dnn::readNetFromONNX (path), ours;
-  {
-    McvtNetworkLayersScope scope;
-    ours = cv::dnn::readNetFromONNX (path);
-    ours.setInput (crop);
-    ours.forward ();
-  }
-  theirs.setInput (crop);
-  cv::Mat expected = theirs.forward ().clone ();
-  ours.setInput (crop);
-  cv::Mat got = ours.forward ().clone ();
-  int hardswish = 0;
-  for (const std::string &name : ours.getLayerNames ())
-    hardswish += mcvt_is_hardswish_layer (ours.getLayer (name));
+  int hardswish = test_network_against_opencv ("models/nanotrackv2/nanotrack_backbone_sim.onnx",
+      { "" }, { crop }, { crop }, mcvt_is_hardswish_layer);
   std::printf ("  backbone: %d HardSwish layers of ours\n", hardswish);
   CHECK (hardswish == 11);
-  CHECK (got.total () == expected.total ());
-  if (got.total () == expected.total ())
-    CHECK_NEAR (cv::norm (got, expected, cv::NORM_INF) / cv::norm (expected, cv::NORM_INF), 0.0, 1e-4);
 }
 
 } // namespace

@@ -7,6 +7,7 @@
  * outputs. */
 #include "matmul.h"
 #include "network-layers.h"
+#include "test-network-layers.h"
 
 extern "C" {
 #include "test-common.h"
@@ -22,27 +23,16 @@ extern "C" {
 namespace {
 
 /* A network whose one layer is OpenCV's "InnerProduct" of its two inputs,
- * as OpenCV 4.6's ONNX importer makes of a MatMul; its output, and whether
- * the layer was ours. */
+ * as OpenCV 4.6's ONNX importer makes of a MatMul. */
 cv::Mat
 run_product (const cv::Mat &a, const cv::Mat &b, bool *ours)
 {
-  cv::dnn::Net net;
   cv::dnn::LayerParams p;
   p.name = "product";
   p.type = "InnerProduct";
   p.set ("bias_term", false);
   p.set ("axis", 1);
-  int id = net.addLayer (p.name, p.type, p);
-  net.setInputsNames ({ "a", "b" });
-  net.connect (0, 0, id, 0);
-  net.connect (0, 1, id, 1);
-  net.setPreferableBackend (cv::dnn::DNN_BACKEND_OPENCV);
-  net.setInput (a, "a");
-  net.setInput (b, "b");
-  cv::Mat out = net.forward ().clone ();
-  *ours = mcvt_is_matmul_layer (net.getLayer (p.name));
-  return out;
+  return test_run_layer (p, { a, b }, mcvt_is_matmul_layer, ours);
 }
 
 void
@@ -103,38 +93,14 @@ test_fully_connected_stays_opencv (void)
 void
 test_head (void)
 {
-  const char *path = test_assets_path ("models/nanotrackv2/nanotrack_head_sim_ocv46.onnx");
   cv::Mat z ({ 1, 48, 8, 8 }, CV_32F), x ({ 1, 48, 16, 16 }, CV_32F);
   cv::RNG rng (11);
   rng.fill (z, cv::RNG::UNIFORM, -1.0, 3.0);
   rng.fill (x, cv::RNG::UNIFORM, -1.0, 3.0);
-
-  cv::dnn::Net theirs = cv::dnn::readNetFromONNX (path), ours;
-  std::vector<cv::String> names = theirs.getUnconnectedOutLayersNames ();
-  std::vector<cv::Mat> expected, got;
-  {
-    McvtNetworkLayersScope scope;
-    ours = cv::dnn::readNetFromONNX (path);
-    ours.setInput (z, "input1");
-    ours.setInput (x, "input2");
-    ours.forward (got, names);
-  }
-  theirs.setInput (z, "input1");
-  theirs.setInput (x, "input2");
-  theirs.forward (expected, names);
-
-  int products = 0;
-  for (const std::string &name : ours.getLayerNames ())
-    products += mcvt_is_matmul_layer (ours.getLayer (name));
+  int products = test_network_against_opencv ("models/nanotrackv2/nanotrack_head_sim_ocv46.onnx",
+      { "input1", "input2" }, { z, x }, { z, x }, mcvt_is_matmul_layer);
   std::printf ("  head: %d matrix products of ours\n", products);
   CHECK (products == 2);
-  CHECK (got.size () == expected.size () && !got.empty ());
-  for (size_t i = 0; i < got.size () && i < expected.size (); i++) {
-    CHECK (got[i].total () == expected[i].total ());
-    if (got[i].total () == expected[i].total ())
-      CHECK_NEAR (cv::norm (got[i], expected[i], cv::NORM_INF)
-          / cv::norm (expected[i], cv::NORM_INF), 0.0, 1e-4);
-  }
 }
 
 } // namespace
