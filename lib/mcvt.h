@@ -220,10 +220,10 @@ typedef struct {
    * agreed, at least every network_interval-th frame, and on every frame of
    * a loss. Its own box (McvtVerdict.tracked) replaces the prediction, the
    * filters learning there, when its logit reaches hidden_score; otherwise
-   * the target is taken as hidden. The filters learn only on the frames sent
-   * to the network, not on those between. 0: the network only verifies the frames
-   * the gate doubts, with tau1, tau2 and hidden_score deciding. Default 2
-   * (docs/protocol.md). */
+   * the target is taken as hidden. The filters learn only on the frames
+   * sent to the network, not on those between. 0: the network only verifies
+   * the frames the gate doubts, with tau1, tau2 and hidden_score deciding,
+   * and the filters learn on every frame. Default 2 (docs/protocol.md). */
   int network_interval;
   int sticky_doubt;            /* once the gate fails, verify every frame until a verification passes (the reference's rule) */
   int dnn_threads;             /* OpenCV threads (process-wide: the network's and the camera motion's); 0 leaves them as they are */
