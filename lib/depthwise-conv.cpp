@@ -73,8 +73,14 @@ public:
     cv::Mat &out = outputs[0];
     CV_Assert (in.type () == CV_32F && out.type () == CV_32F && in.isContinuous () && out.isContinuous ());
     int planes = in.size[0] * channels_;
+    /* The zero-padded copy of a channel, its border zeroed once for all the
+     * channels a thread convolves (only the inside is copied over), and
+     * STRIDED_SLACK zeros after it: the last stride-2 load of a row reads
+     * one value past its window. */
+    size_t padded_size = (size_t) (in.size[2] + 2 * pad_h_) * (in.size[3] + 2 * pad_w_)
+        + STRIDED_SLACK;
     cv::parallel_for_ (cv::Range (0, planes), [&] (const cv::Range &r) {
-      std::vector<float> padded;
+      std::vector<float> padded (padded_size, 0.0f);
       for (int plane = r.start; plane < r.end; plane++)
         convolve_plane (in, out, plane, padded);
     });
@@ -87,10 +93,10 @@ private:
     return (side + pad - dilation * (k - 1) - 1) / stride + 1;
   }
 
-  /* One channel of one image: the zero-padded copy, then each output row
-   * eight values at a time at strides 1 and 2, their sums over the kernel's
-   * taps kept in two vector registers (OpenCV's universal intrinsics: SSE on
-   * x86-64, NEON on arm64), the others one at a time. */
+  /* One channel of one image: its copy inside @padded's zero border, then
+   * each output row eight values at a time at strides 1 and 2, their sums
+   * over the kernel's taps kept in two vector registers (OpenCV's universal
+   * intrinsics: SSE on x86-64, NEON on arm64), the others one at a time. */
   void
   convolve_plane (const cv::Mat &in, cv::Mat &out, int plane, std::vector<float> &padded) const
   {
@@ -103,9 +109,7 @@ private:
     float *dst = out.ptr<float> () + (size_t) plane * oh * ow;
     const float *k = weights_.ptr<float> () + (size_t) c * kh_ * kw_;
 
-    /* STRIDED_SLACK zeros after the plane: the last stride-2 load of a row
-     * reads one value past its window */
-    padded.assign ((size_t) ph * pw + STRIDED_SLACK, 0.0f);
+    CV_Assert (padded.size () == (size_t) ph * pw + STRIDED_SLACK);
     for (int y = 0; y < h; y++)
       std::copy (src + (size_t) y * w, src + (size_t) (y + 1) * w,
           padded.begin () + (size_t) (y + pad_h_) * pw + pad_w_);
