@@ -12,11 +12,6 @@
 #include <algorithm>
 #include <vector>
 
-#if defined(__x86_64__) && defined(__GNUC__)
-#include <immintrin.h>
-#define MCVT_DEPTHWISE_AVX2 1
-#endif
-
 namespace {
 
 constexpr size_t STRIDED_SLACK = 8;
@@ -33,40 +28,6 @@ pair_param (const cv::dnn::LayerParams &p, const char *name, int fallback, int *
   *w = v.size () > 1 ? v.get<int> (1) : *h;
 }
 
-#ifdef MCVT_DEPTHWISE_AVX2
-/* On x86-64 processors with AVX2 and FMA (OpenCV's dispatch says which),
- * stride 1 is computed sixteen outputs at a time in two 8-lane registers,
- * each tap one fused multiply-add: twice the SSE baseline's width. The
- * rounding is a fused multiply-add's, as with NEON on arm64. */
-template <int K>
-__attribute__ ((target ("avx2,fma"))) static inline void
-sixteen_outputs_avx2 (const float *s, int pw, const float *k, float bias, float *d)
-{
-  __m256 lo = _mm256_set1_ps (bias), hi = lo;
-  for (int ky = 0; ky < K; ky++) {
-    const float *row = s + (size_t) ky * pw;
-    for (int kx = 0; kx < K; kx++) {
-      __m256 weight = _mm256_set1_ps (k[ky * K + kx]);
-      lo = _mm256_fmadd_ps (_mm256_loadu_ps (row + kx), weight, lo);
-      hi = _mm256_fmadd_ps (_mm256_loadu_ps (row + kx + 8), weight, hi);
-    }
-  }
-  _mm256_storeu_ps (d, lo);
-  _mm256_storeu_ps (d + 8, hi);
-}
-
-/* The outputs of one row sixteen at a time; returns how many were written. */
-template <int K>
-__attribute__ ((target ("avx2,fma"))) static int
-row_outputs_avx2 (const float *rows, int pw, int ow, const float *k, float bias, float *d)
-{
-  int x = 0;
-  for (; x + 16 <= ow; x += 16)
-    sixteen_outputs_avx2<K> (rows + x, pw, k, bias, d + x);
-  return x;
-}
-#endif
-
 class DepthwiseConvLayer : public cv::dnn::Layer {
 public:
   explicit DepthwiseConvLayer (const cv::dnn::LayerParams &p) : cv::dnn::Layer (p)
@@ -77,7 +38,6 @@ public:
     kw_ = weights_.size[3];
     for (size_t i = 0; i < weights_.total (); i++)
       taps_.push_back (cv::v_setall_f32 (weights_.ptr<float> ()[i]));
-    avx2_ = cv::checkHardwareSupport (CV_CPU_AVX2) && cv::checkHardwareSupport (CV_CPU_FMA3);
     if (p.blobs.size () > 1)
       bias_ = p.blobs[1].reshape (1, 1);
     pair_param (p, "stride", 1, &sh_, &sw_);
@@ -160,13 +120,8 @@ private:
       const float *rows = padded.data () + (size_t) y * sh_ * pw;
       float *d = dst + (size_t) y * ow;
       int x = 0;
-#ifdef MCVT_DEPTHWISE_AVX2
-      if (avx2_ && sw_ == 1 && dh_ == 1 && dw_ == 1 && kh_ == kw_ && (kh_ == 3 || kh_ == 5))
-        x = kh_ == 3 ? row_outputs_avx2<3> (rows, pw, ow, k, bias, d)
-            : row_outputs_avx2<5> (rows, pw, ow, k, bias, d);
-#endif
       if (sw_ == 1)
-        x += row_outputs<1> (rows + x, pw, ow - x, kv, bias, d + x);
+        x = row_outputs<1> (rows, pw, ow, kv, bias, d);
       else if (sw_ == 2)
         x = row_outputs<2> (rows, pw, ow, kv, bias, d);
       for (; x < ow; x++)
@@ -260,7 +215,6 @@ private:
   cv::Mat weights_, bias_;
   std::vector<cv::v_float32x4> taps_; /* each weight in all four lanes */
   int channels_, kh_, kw_, sh_, sw_, dh_, dw_;
-  bool avx2_ = false;  /* the AVX2 path for stride 1 (x86-64 only) */
   int pad_h_, pad_w_;
 };
 
