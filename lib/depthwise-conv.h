@@ -6,7 +6,7 @@
  * they took 7.6 of the backbone's 12.5 ms on a 255 x 255 crop, 1.5 M
  * multiply-adds in 2 ms for one 5 x 5 layer; OpenCV 4.7 rewrote that path).
  * This layer computes them directly (NanoTrack's 3 x 3 and 5 x 5 kernels
- * unrolled; on x86-64 with AVX2, stride 1 in 8-lane registers). It is a
+ * unrolled). It is a
  * numerical twin of OpenCV's: the same output, up to float rounding, for any
  * kernel, stride, padding (equal at both ends, as OpenCV's) and dilation.
  * With the project's other layers (network-layers.h) the backbone runs about
