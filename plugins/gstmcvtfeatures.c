@@ -497,8 +497,10 @@ gst_mcvt_features_class_init (GstMcvtFeaturesClass *klass)
           "and the filters' disagreed by more than a quarter of the target, half as "
           "often after each one where they agreed, and at least every this-many-th "
           "frame; its box replaces the filters' unless its logit is below hidden-score "
-          "(the target hidden). 0: it only verifies the frames the gate doubts, with "
-          "tau1, tau2 and hidden-score deciding (read when the element starts)",
+          "(the target hidden), and the filters learn only on the frames sent to it. "
+          "0: it only verifies the frames the gate doubts, with tau1, tau2 and "
+          "hidden-score deciding, and the filters learn on every frame (read when the "
+          "element starts)",
           0, G_MAXINT, defaults.network_interval, rw));
 
   /**
