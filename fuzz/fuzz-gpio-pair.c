@@ -1,5 +1,6 @@
-/* mcvtgpio's "a,b" property parser (plugins/mcvtgpiologic.c:
- * trigger-box-size and trigger-box-centre) and the trigger box it makes.
+/* The "a,b" property parser of mcvtgpio (trigger-box-size,
+ * trigger-box-centre) and mcvtselect (point-box-size), and the box centred
+ * on a point (plugins/mcvtbox.c).
  * The input is the text, up to a NUL.
  *
  * Checks: a pair that parses is two finite numbers, written back with
@@ -8,7 +9,7 @@
  * text that does not parse leaves both outputs untouched. */
 #include "fuzz-common.h"
 
-#include "mcvtgpiologic.h"
+#include "mcvtbox.h"
 
 #include <math.h>
 
@@ -20,7 +21,7 @@ LLVMFuzzerTestOneInput (const uint8_t *data, size_t size)
   gchar *text = g_strndup ((const gchar *) data, size);
   gdouble a = UNTOUCHED, b = UNTOUCHED;
 
-  if (!mcvt_gpio_parse_pair (text, &a, &b)) {
+  if (!mcvt_box_parse_pair (text, &a, &b)) {
     FUZZ_CHECK (a == UNTOUCHED && b == UNTOUCHED);
     g_free (text);
     return 0;
@@ -32,9 +33,9 @@ LLVMFuzzerTestOneInput (const uint8_t *data, size_t size)
   again[n++] = ',';
   g_ascii_formatd (again + n, 40, "%.17g", b);
   gdouble a2, b2;
-  FUZZ_CHECK (mcvt_gpio_parse_pair (again, &a2, &b2) && a2 == a && b2 == b);
+  FUZZ_CHECK (mcvt_box_parse_pair (again, &a2, &b2) && a2 == a && b2 == b);
 
-  GstMcvtBox box = mcvt_gpio_box_at (a, b, fabs (a), fabs (b));
+  GstMcvtBox box = mcvt_box_centred_at (a, b, fabs (a), fabs (b));
   if (isfinite (a - fabs (a) / 2) && isfinite (b - fabs (b) / 2))
     FUZZ_CHECK (isfinite (box.x) && isfinite (box.y) && box.width == fabs (a)
         && box.height == fabs (b));

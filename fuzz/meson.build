@@ -47,9 +47,9 @@ fuzz_targets = {
     'inc' : [lib_inc, plugins_inc],
     'deps' : [gst_dep, gst_video_dep, gstmcvtmeta_dep, m_dep],
   },
-  # mcvtgpio's "a,b" properties (plugins/mcvtgpiologic.c)
+  # mcvtgpio's and mcvtselect's "a,b" properties (plugins/mcvtbox.c)
   'fuzz-gpio-pair' : {
-    'sources' : files('fuzz-gpio-pair.c', '../plugins/mcvtgpiologic.c'),
+    'sources' : files('fuzz-gpio-pair.c', '../plugins/mcvtbox.c'),
     'inc' : [plugins_inc],
     'deps' : [gst_dep, gstmcvtmeta_dep, m_dep],
   },

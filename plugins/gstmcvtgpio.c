@@ -55,6 +55,7 @@
 
 #include <glib-unix.h>
 
+#include "mcvtbox.h"
 #include "mcvtprops.h"
 #include "mcvttrackerref.h"
 
@@ -304,7 +305,7 @@ apply_trigger (GstMcvtGpio *self, GstMcvtGpioAction action, gboolean have_point,
                 "yet for the frame's centre"), ("set trigger-point, or trigger after caps"));
         return;
       }
-      box = mcvt_gpio_box_at (have_point ? point[0] : GST_VIDEO_INFO_WIDTH (&self->info) / 2.0,
+      box = mcvt_box_centred_at (have_point ? point[0] : GST_VIDEO_INFO_WIDTH (&self->info) / 2.0,
           have_point ? point[1] : GST_VIDEO_INFO_HEIGHT (&self->info) / 2.0, size[0], size[1]);
       break;
     case GST_MCVT_GPIO_ACTION_INIT_LAST_BOX:
@@ -595,7 +596,7 @@ set_pair (GstMcvtGpio *self, const GValue *value, const gchar *name, gboolean nu
     g_clear_pointer (text, g_free);
     return;
   }
-  if (!mcvt_gpio_parse_pair (s, &a, &b) || (positive && (a <= 0 || b <= 0))) {
+  if (!mcvt_box_parse_pair (s, &a, &b) || (positive && (a <= 0 || b <= 0))) {
     g_warning ("%s: %s \"%s\" is not %s: kept \"%s\"", GST_OBJECT_NAME (self), name,
         s ? s : "(null)", positive ? "two numbers above 0, \"w,h\"" : "two numbers, \"x,y\"",
         *text ? *text : "(null)");
@@ -858,7 +859,7 @@ gst_mcvt_gpio_init (GstMcvtGpio *self)
   self->debounce_ms = DEFAULT_PROP_DEBOUNCE_MS;
   self->trigger_action = DEFAULT_PROP_TRIGGER_ACTION;
   self->trigger_box_size = g_strdup (DEFAULT_PROP_TRIGGER_BOX_SIZE);
-  mcvt_gpio_parse_pair (DEFAULT_PROP_TRIGGER_BOX_SIZE, &self->box_size[0], &self->box_size[1]);
+  mcvt_box_parse_pair (DEFAULT_PROP_TRIGGER_BOX_SIZE, &self->box_size[0], &self->box_size[1]);
   self->on_missing = DEFAULT_PROP_ON_MISSING;
   self->stop_pipe[0] = self->stop_pipe[1] = -1;
 }

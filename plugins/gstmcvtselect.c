@@ -348,7 +348,7 @@ apply_select (GstMcvtSelect *self, const McvtSelectCommand *c, gdouble pw, gdoub
   GstFlowReturn ret;
 
   if (c->action == MCVT_SELECT_POINT)
-    box = (GstMcvtBox) { c->x - pw / 2, c->y - ph / 2, pw, ph };
+    box = mcvt_box_centred_at (c->x, c->y, pw, ph);
   if (!mcvt_tracker_ref_init (self->tracker_element, &box)) {
     GST_ELEMENT_WARNING (self, STREAM, FAILED, ("The tracker refused the box %g,%g,%g,%g "
             "(less than half of it in the frame?)", box.x, box.y, box.width, box.height),
@@ -518,21 +518,17 @@ gst_mcvt_select_change_state (GstElement *element, GstStateChange transition)
 
 /* ----------------------------------------------------------- properties */
 
+/* "w,h", both positive. */
 static gboolean
 parse_size (const gchar *text, gdouble *w, gdouble *h)
 {
-  gchar **parts = g_strsplit (text ? text : "", ",", 0);
-  gchar *end1 = NULL, *end2 = NULL;
-  gboolean ok = g_strv_length (parts) == 2;
+  gdouble a, b;
 
-  if (ok) {
-    *w = g_ascii_strtod (parts[0], &end1);
-    *h = g_ascii_strtod (parts[1], &end2);
-    ok = *end1 == '\0' && *end2 == '\0' && end1 != parts[0] && end2 != parts[1]
-        && *w > 0 && *h > 0 && isfinite (*w) && isfinite (*h);
-  }
-  g_strfreev (parts);
-  return ok;
+  if (!mcvt_box_parse_pair (text, &a, &b) || a <= 0 || b <= 0)
+    return FALSE;
+  *w = a;
+  *h = b;
+  return TRUE;
 }
 
 static void

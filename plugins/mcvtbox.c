@@ -32,6 +32,42 @@ mcvt_box_parse (const gchar *text, GstMcvtBox *box)
   return TRUE;
 }
 
+/* One finite number at *p, then spaces; p moves past them. */
+static gboolean
+parse_number (const gchar **p, gdouble *value)
+{
+  gchar *end;
+
+  while (g_ascii_isspace (**p))
+    (*p)++;
+  *value = g_ascii_strtod (*p, &end);
+  if (end == *p || !isfinite (*value))
+    return FALSE;
+  *p = end;
+  while (g_ascii_isspace (**p))
+    (*p)++;
+  return TRUE;
+}
+
+gboolean
+mcvt_box_parse_pair (const gchar *text, gdouble *a, gdouble *b)
+{
+  const gchar *p = text;
+  gdouble x, y;
+
+  if (!text || !parse_number (&p, &x) || *p++ != ',' || !parse_number (&p, &y) || *p)
+    return FALSE;
+  *a = x;
+  *b = y;
+  return TRUE;
+}
+
+GstMcvtBox
+mcvt_box_centred_at (gdouble x, gdouble y, gdouble w, gdouble h)
+{
+  return (GstMcvtBox) { x - w / 2, y - h / 2, w, h };
+}
+
 void
 mcvt_box_append_number (GString *s, gdouble v)
 {

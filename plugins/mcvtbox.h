@@ -12,6 +12,14 @@ G_BEGIN_DECLS
  * finite numbers and the width and height are positive. */
 gboolean mcvt_box_parse (const gchar *text, GstMcvtBox *box);
 
+/* Parses "a,b" (two finite numbers, the C locale's, spaces allowed around
+ * them) into @a and @b; FALSE, @a and @b untouched, otherwise. The sizes
+ * and points of mcvtgpio's and mcvtselect's properties. */
+gboolean mcvt_box_parse_pair (const gchar *text, gdouble *a, gdouble *b);
+
+/* The box of @w x @h centred on (@x, @y). */
+GstMcvtBox mcvt_box_centred_at (gdouble x, gdouble y, gdouble w, gdouble h);
+
 /* Appends @v the way mcvt-bench writes result files: "%.10g" in the C
  * locale, "NaN" when not finite. */
 void mcvt_box_append_number (GString *s, gdouble v);

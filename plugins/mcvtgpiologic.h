@@ -91,12 +91,6 @@ typedef enum {
 /* Whether @edge is one @which triggers on. */
 gboolean mcvt_gpio_edge_triggers (McvtGpioTriggerEdge which, McvtGpioEdge edge);
 
-/* Parses "a,b" (two finite numbers, the C locale's, spaces allowed around
- * them) into @a and @b; FALSE, @a and @b untouched, otherwise. */
-gboolean mcvt_gpio_parse_pair (const gchar *text, gdouble *a, gdouble *b);
-
-/* The box of @w x @h centred on (@x, @y). */
-GstMcvtBox mcvt_gpio_box_at (gdouble x, gdouble y, gdouble w, gdouble h);
 
 G_END_DECLS
 

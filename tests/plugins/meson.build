@@ -59,7 +59,7 @@ test('mcvtklv', exe, suite : 'plugins', env : plugins_test_env, depends : gstmcv
 # machine has none.
 if gpiod_dep.found()
   exe = executable('test-mcvtgpiologic', ['test-mcvtgpiologic.c', 'test-plugins-common.c',
-      mcvt_gpio_logic_sources],
+      mcvt_gpio_logic_sources, files('../../plugins/mcvtbox.c')],
     dependencies : [mcvt_dep, gstmcvtmeta_dep, gst_check_dep, gst_app_dep, gst_video_dep, m_dep])
   test('mcvtgpiologic', exe, suite : 'plugins', env : plugins_test_env, depends : gstmcvt,
     timeout : 300)

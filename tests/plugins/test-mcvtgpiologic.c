@@ -6,6 +6,7 @@
 #include "test-plugins-common.h"
 
 #include "gstmcvtmeta.h"
+#include "mcvtbox.h"
 #include "mcvtgpiologic.h"
 
 #define MS (G_GUINT64_CONSTANT (1000000))
@@ -232,18 +233,18 @@ GST_START_TEST (test_pairs_and_box)
   gdouble a = -1, b = -1;
   GstMcvtBox box;
 
-  fail_unless (mcvt_gpio_parse_pair ("320,240", &a, &b));
+  fail_unless (mcvt_box_parse_pair ("320,240", &a, &b));
   fail_unless (a == 320 && b == 240);
-  fail_unless (mcvt_gpio_parse_pair (" 12.5 , -3 ", &a, &b));
+  fail_unless (mcvt_box_parse_pair (" 12.5 , -3 ", &a, &b));
   fail_unless (a == 12.5 && b == -3);
   for (guint i = 0; i < 6; i++) {
     static const gchar *const bad[] = {"", "1", "1,", "1,2,3", "a,b", "nan,1"};
-    fail_if (mcvt_gpio_parse_pair (bad[i], &a, &b), "\"%s\" parsed", bad[i]);
+    fail_if (mcvt_box_parse_pair (bad[i], &a, &b), "\"%s\" parsed", bad[i]);
     fail_unless (a == 12.5 && b == -3, "\"%s\" changed the values", bad[i]);
   }
-  fail_if (mcvt_gpio_parse_pair (NULL, &a, &b));
+  fail_if (mcvt_box_parse_pair (NULL, &a, &b));
 
-  box = mcvt_gpio_box_at (160, 120, 64, 48);
+  box = mcvt_box_centred_at (160, 120, 64, 48);
   fail_unless (box.x == 128 && box.y == 96 && box.width == 64 && box.height == 48);
 }
 GST_END_TEST;
