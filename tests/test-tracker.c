@@ -966,6 +966,17 @@ test_network_tracks (void)
   mcvt_tracker_free (cf);
 }
 
+/* How many frames @sequence has (numbered from 1). */
+static int
+sequence_frames (const char *sequence)
+{
+  int n = 0;
+
+  for (FILE *f; (f = fopen (test_frame_path (sequence, n + 1), "rb")) != NULL; n++)
+    fclose (f);
+  return n;
+}
+
 /* After each frame where the network's box and the filters' prediction
  * disagreed (the frames it corrected), the network checks the next frame.
  * On wakeboard7 the filters drift by more than a cell many times between
@@ -986,7 +997,7 @@ test_checks_after_corrections (void)
   for (int k = 0; k < 2; k++) {
     params.network_interval = intervals[k];
     McvtTracker *t = mcvt_tracker_new (&params, &error);
-    const int frames = 67;  /* wakeboard7's */
+    const int frames = sequence_frames (sequence);
     int corrections = 0, checked_after = 0;
     int after_correction = 0;
     CHECK (t != NULL);
@@ -1002,8 +1013,9 @@ test_checks_after_corrections (void)
       after_correction = r.corrected;
       corrections += r.corrected && i < frames;
     }
-    printf ("wakeboard7 at network-interval %d: %d corrections, each followed by a check: %d\n",
-        intervals[k], corrections, checked_after);
+    printf ("wakeboard7 (%d frames) at network-interval %d: %d corrections, each followed by "
+        "a check: %d\n", frames, intervals[k], corrections, checked_after);
+    CHECK (frames == 67);
     CHECK (corrections > 0);
     CHECK (checked_after == corrections);
     mcvt_tracker_free (t);
