@@ -141,6 +141,15 @@ ground_free (Ground *g)
   gst_object_unref (g->pipeline);
 }
 
+/* Video frames 0 .. @n - 1 into the ground's video source. */
+static void
+push_video_frames (const Ground *g, guint n)
+{
+  for (guint i = 0; i < n; i++)
+    fail_unless_equals_int (gst_app_src_push_buffer (GST_APP_SRC (g->video), video_frame (i)),
+        GST_FLOW_OK);
+}
+
 /* Frame @i's KLV as mcvtklvenc writes it. */
 static GstBuffer *
 klv_of (guint i)
@@ -217,9 +226,7 @@ GST_START_TEST (test_dec_bad_klv)
     }
     fail_unless_equals_int (gst_app_src_push_buffer (GST_APP_SRC (g.klv), buf), GST_FLOW_OK);
   }
-  for (guint i = 0; i < 10; i++)
-    fail_unless_equals_int (gst_app_src_push_buffer (GST_APP_SRC (g.video), video_frame (i)),
-        GST_FLOW_OK);
+  push_video_frames (&g, 10);
   gst_app_src_end_of_stream (GST_APP_SRC (g.klv));
   gst_app_src_end_of_stream (GST_APP_SRC (g.video));
   for (guint i = 0; i < 10; i++) {
@@ -266,9 +273,7 @@ GST_START_TEST (test_dec_without_klv)
   Ground g = ground_new (300);
   gint64 start = g_get_monotonic_time ();
 
-  for (guint i = 0; i < 30; i++)
-    fail_unless_equals_int (gst_app_src_push_buffer (GST_APP_SRC (g.video), video_frame (i)),
-        GST_FLOW_OK);
+  push_video_frames (&g, 30);
   gst_app_src_end_of_stream (GST_APP_SRC (g.video));
   for (guint i = 0; i < 30; i++) {
     GstSample *s = gst_app_sink_try_pull_sample (g.sink, 10 * GST_SECOND);
@@ -298,9 +303,7 @@ GST_START_TEST (test_dec_pts_back)
   for (guint i = 0; i < 10; i++)
     fail_unless_equals_int (gst_app_src_push_buffer (GST_APP_SRC (g.klv), klv_of (i)),
         GST_FLOW_OK);
-  for (guint i = 0; i < 10; i++)
-    fail_unless_equals_int (gst_app_src_push_buffer (GST_APP_SRC (g.video), video_frame (i)),
-        GST_FLOW_OK);
+  push_video_frames (&g, 10);
   gst_app_src_end_of_stream (GST_APP_SRC (g.klv));
   gst_app_src_end_of_stream (GST_APP_SRC (g.video));
   for (guint i = 0; i < 10; i++) {
