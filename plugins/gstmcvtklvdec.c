@@ -43,6 +43,7 @@
 
 #include "gstmcvtmeta.h"
 #include "mcvtcapturetime.h"
+#include "mcvtwarnings.h"
 
 GST_DEBUG_CATEGORY_STATIC (gst_mcvt_klv_dec_debug);
 #define GST_CAT_DEFAULT gst_mcvt_klv_dec_debug
@@ -58,7 +59,6 @@ GST_DEBUG_CATEGORY_STATIC (gst_mcvt_klv_dec_debug);
 #define STALE_AHEAD GST_SECOND
 /* KLV waiting for frames: more means frames are lost; the oldest go. */
 #define MAX_PENDING 256
-#define MAX_WARNINGS 10
 /* The roi_type of a VTarget from a board that is not ours. */
 #define VMTI_ROI_TYPE "vmti"
 
@@ -221,18 +221,16 @@ gst_mcvt_klv_dec_video_chain (GstPad *pad, GstObject *parent, GstBuffer *buf)
 static void
 warn_bad_klv (GstMcvtKlvDec *self, GstBuffer *buf, const gchar *why)
 {
-  guint n;
+  McvtWarningFate fate = mcvt_warning_count (&self->warnings, &self->lock);
 
-  g_mutex_lock (&self->lock);
-  n = ++self->warnings;
-  g_mutex_unlock (&self->lock);
-  if (n > MAX_WARNINGS) {
+  if (fate == MCVT_WARNING_LOG) {
     GST_DEBUG_OBJECT (self, "KLV dropped: %s", why);
     return;
   }
   GST_ELEMENT_WARNING (self, STREAM, DECODE, ("KLV buffer of %" GST_TIME_FORMAT
           " dropped: %s%s", GST_TIME_ARGS (GST_BUFFER_PTS (buf)), why,
-          n == MAX_WARNINGS ? " (further bad KLV buffers are only logged)" : ""), (NULL));
+          fate == MCVT_WARNING_POST_LAST ? " (further bad KLV buffers are only logged)" : ""),
+      (NULL));
 }
 
 static GstFlowReturn

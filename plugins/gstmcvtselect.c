@@ -40,6 +40,7 @@
 #include "mcvtcapturetime.h"
 #include "mcvtprops.h"
 #include "mcvttrackerref.h"
+#include "mcvtwarnings.h"
 
 GST_DEBUG_CATEGORY_STATIC (gst_mcvt_select_debug);
 #define GST_CAT_DEFAULT gst_mcvt_select_debug
@@ -48,7 +49,6 @@ GST_DEBUG_CATEGORY_STATIC (gst_mcvt_select_debug);
 #define DEFAULT_PROP_ADDRESS "0.0.0.0"
 #define DEFAULT_PROP_HISTORY 30
 #define DEFAULT_PROP_POINT_BOX_SIZE "64,64"
-#define MAX_WARNINGS 10
 /* The custom meta that marks a frame pushed a second time. */
 #define REPLAY_META "McvtReplayMeta"
 
@@ -107,17 +107,15 @@ replay_meta_info (void)
 static void
 warn_datagram (GstMcvtSelect *self, const gchar *from, const gchar *why)
 {
-  guint n;
+  McvtWarningFate fate = mcvt_warning_count (&self->warnings, GST_OBJECT_GET_LOCK (self));
 
-  GST_OBJECT_LOCK (self);
-  n = ++self->warnings;
-  GST_OBJECT_UNLOCK (self);
-  if (n > MAX_WARNINGS) {
+  if (fate == MCVT_WARNING_LOG) {
     GST_DEBUG_OBJECT (self, "datagram from %s ignored: %s", from, why);
     return;
   }
   GST_ELEMENT_WARNING (self, STREAM, FORMAT, ("Datagram from %s ignored: %s%s", from, why,
-          n == MAX_WARNINGS ? " (further bad datagrams are only logged)" : ""), (NULL));
+          fate == MCVT_WARNING_POST_LAST ? " (further bad datagrams are only logged)" : ""),
+      (NULL));
 }
 
 static gchar *

@@ -98,6 +98,7 @@ gstmcvt_sources = files(
   'mcvtselectproto.c',
   'mcvtstate.c',
   'mcvttrackerref.c',
+  'mcvtwarnings.c',
 )
 gstmcvt_c_args = ['-DPACKAGE="mcvt"', '-DVERSION="' + meson.project_version() + '"']
 if gst_analytics_dep.found()

@@ -258,6 +258,33 @@ GST_START_TEST (test_bad_datagram)
 }
 GST_END_TEST;
 
+/* A sender that keeps sending bad datagrams: the first ten are warnings on
+ * the bus, the tenth saying that the next are only logged, and the rest do
+ * not reach the bus. */
+GST_START_TEST (test_bad_datagrams_limited)
+{
+  Board b = board_new ();
+  GstMessage *msg;
+  gchar *text;
+  int warnings = 0;
+
+  for (int i = 0; i < 14; i++)
+    send_datagram (&b, "MCVT1 NOPE\n");
+  /* datagrams are read in order: once this one is taken, so were those */
+  send_command (&b, "MCVT1 CANCEL");
+  while ((msg = gst_bus_pop_filtered (b.bus, GST_MESSAGE_WARNING))) {
+    warnings++;
+    text = tp_message_text (msg);
+    fail_unless ((strstr (text, "further bad datagrams are only logged") != NULL)
+        == (warnings == 10), "warning %d: %s", warnings, text);
+    g_free (text);
+    gst_message_unref (msg);
+  }
+  fail_unless_equals_int (warnings, 10);
+  board_free (&b);
+}
+GST_END_TEST;
+
 GST_START_TEST (test_errors_at_start)
 {
   tp_expect_error ("videotestsrc num-buffers=5 ! mcvtselect ! mcvttrack ! fakesink", TRUE,
@@ -305,6 +332,7 @@ mcvtselect_suite (void)
   tcase_set_timeout (tc, 120);
   tcase_add_test (tc, test_select_replays);
   tcase_add_test (tc, test_bad_datagram);
+  tcase_add_test (tc, test_bad_datagrams_limited);
   tcase_add_test (tc, test_errors_at_start);
   return s;
 }
