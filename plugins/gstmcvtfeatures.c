@@ -466,24 +466,29 @@ gst_mcvt_features_class_init (GstMcvtFeaturesClass *klass)
   mcvt_track_props_install (gobject_class, PROP_INIT_BOX);
   g_object_class_install_property (gobject_class, PROP_TAU1,
       g_param_spec_double ("tau1", "Verification threshold",
-          "The prediction is kept when the verifier's score (NanoTrack head logit) is at "
-          "least this (read when the element starts)",
+          "With network-interval=0 (verification only): the prediction is kept when the "
+          "verifier's score (NanoTrack head logit) is at least this. With an interval it "
+          "only decides which verdicts report their best candidate (those below it) "
+          "(read when the element starts)",
           -100, 100, defaults.tau1, rw));
   g_object_class_install_property (gobject_class, PROP_TAU2,
       g_param_spec_double ("tau2", "Correction threshold",
-          "The verifier's best candidate may replace a rejected prediction when it scores "
-          "at least this (read when the element starts)",
+          "With network-interval=0 (verification only): the verifier's best candidate may "
+          "replace a rejected prediction when it scores at least this, and a prediction "
+          "scoring this ends a loss; unused otherwise (read when the element starts)",
           -100, 100, defaults.tau2, rw));
   g_object_class_install_property (gobject_class, PROP_HIDDEN_SCORE,
       g_param_spec_double ("hidden-score", "Hidden-target threshold",
-          "In sync mode, when the verifier scores the prediction below this and no "
-          "candidate reaches tau2, the target is taken as hidden: the track stays where "
-          "it was and the filters learn nothing from the frame (read when the element "
-          "starts)",
+          "The verifier's logit below which the target is taken as hidden: with "
+          "network-interval above 0, when its own box scores below this; with 0, when the "
+          "prediction does and no candidate reaches tau2. In sync mode the track then "
+          "stays where it was and the filters learn nothing from the frame (read when the "
+          "element starts)",
           -100, 100, defaults.hidden_score, rw));
   g_object_class_install_property (gobject_class, PROP_LOST_CHECK_INTERVAL,
       g_param_spec_uint ("lost-check-interval", "Checks of a lost target",
-          "In sync mode, once the target is hidden it is lost: the verifier looks on the "
+          "With network-interval=0, in sync mode (with an interval the verifier looks on "
+          "every lost frame): once the target is hidden it is lost: the verifier looks on the "
           "next frame and then on every this-many-th, whatever the gate says; on the "
           "frames between, and on those where it sees the target neither in the "
           "prediction (tau1) nor in a candidate (tau2), the track is held: the filters "
