@@ -266,7 +266,8 @@ typedef struct {
   McvtBox correction;            /* that best correction; when corrected, box takes its centre (the size is the scale filter's) */
   double dnn_ms;                 /* time spent in the network this frame */
   /* How sure the tracker is, 0..1: the probability of the network's last
-   * tracked_score (1 until it first runs); without the network (verify OFF)
+   * tracked_score (1 until it first runs; with an asynchronous verifier, of
+   * the last verdict applied late); without the network (verify OFF)
    * the logistic of gate_margin (0.5 on the gate's thresholds). mcvt-bench
    * measures how well it predicts failure (docs/benchmark.md). */
   double confidence;
@@ -411,8 +412,9 @@ McvtStatus mcvt_tracker_finish (McvtTracker *tracker, const McvtImage *image,
  * (the filters keep what they learnt meanwhile: the cheap rule of
  * docs/architecture.md) and 1 is returned; otherwise 0 (a late verdict that
  * finds the target hidden changes nothing: the frames since were learnt
- * already). A passed verification clears the doubt. @image is the current
- * frame. */
+ * already). A passed verification clears the doubt. The results of the
+ * frames finished from now on report the verdict's confidence. @image is the
+ * current frame. */
 int mcvt_tracker_apply_late_verdict (McvtTracker *tracker, const McvtImage *image,
     const McvtResult *frame, const McvtVerdict *verdict);
 

@@ -837,6 +837,9 @@ mcvt_tracker_apply_late_verdict (McvtTracker *t, const McvtImage *im,
 {
   if (!t || !t->initialised || !frame || !verdict)
     return 0;
+  /* the frames from now on report what the network last said, as in sync
+   * mode, only later */
+  t->confidence = logistic (verdict->tracked_score);
   Decision decision = decide (t, frame, verdict);
   const McvtBox *to = decision == DECISION_CORRECT ? &verdict->best_box
       : decision == DECISION_TRACK && !network_agrees (verdict) ? &verdict->tracked : NULL;

@@ -468,7 +468,8 @@ gst_mcvt_features_class_init (GstMcvtFeaturesClass *klass)
       g_param_spec_double ("tau1", "Verification threshold",
           "With network-interval=0 (verification only): the prediction is kept when the "
           "verifier's score (NanoTrack head logit) is at least this. With an interval it "
-          "only decides which verdicts report their best candidate (those below it) "
+          "decides whether a verified frame is reported verified (at least this) or "
+          "doubtful, and which verdicts report their best candidate (those below it) "
           "(read when the element starts)",
           -100, 100, defaults.tau1, rw));
   g_object_class_install_property (gobject_class, PROP_TAU2,
@@ -503,9 +504,9 @@ gst_mcvt_features_class_init (GstMcvtFeaturesClass *klass)
           "often after each one where they agreed, and at least every this-many-th "
           "frame; its box replaces the filters' unless its logit is below hidden-score "
           "(the target hidden), and the filters learn only on the frames sent to it. "
-          "0: it only verifies the frames the gate doubts, with tau1, tau2 and "
-          "hidden-score deciding, and the filters learn on every frame (read when the "
-          "element starts)",
+          "0: it verifies the frames the gate doubts and, while the target is lost, those "
+          "lost-check-interval picks, with tau1, tau2 and hidden-score deciding, and the "
+          "filters learn on every frame (read when the element starts)",
           0, G_MAXINT, defaults.network_interval, rw));
 
   /**

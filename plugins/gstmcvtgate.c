@@ -24,6 +24,7 @@
 #include "gstmcvtgate.h"
 
 #include "mcvtcontext.h"
+#include "mcvtprops.h"
 #include "mcvtstate.h"
 #include "mcvtimage.h"
 
@@ -91,6 +92,8 @@ gst_mcvt_gate_set_property (GObject *object, guint prop_id, const GValue *value,
 {
   GstMcvtGate *self = GST_MCVT_GATE (object);
 
+  if (!mcvt_props_settable (GST_ELEMENT (self), pspec))
+    return;
   GST_OBJECT_LOCK (self);
   switch (prop_id) {
     case PROP_GATE_G1:

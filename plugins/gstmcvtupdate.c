@@ -11,7 +11,8 @@
  * >= 1.24's analytics library, and an element message "mcvt-state" is
  * posted when the state changes, as mcvttrack does.
  *
- * In sync mode, on a frame the gate doubts, the stage waits for that frame's
+ * In sync mode, on a frame sent to the verifier (the gate doubts it, or the
+ * network-interval schedule asks for it), the stage waits for that frame's
  * verdict (at most verdict-timeout, then an element error; a flush, a state
  * change or the verifier's EOS end the wait): the boxes are those of the
  * library run directly, bit for bit. In async mode it never waits: the frame
@@ -463,9 +464,11 @@ gst_mcvt_update_class_init (GstMcvtUpdateClass *klass)
 
   g_object_class_install_property (gobject_class, PROP_MODE,
       g_param_spec_enum ("mode", "Mode",
-          "sync: wait for the verdict on each doubted frame; async: never wait, apply "
-          "verdicts late; auto: async when upstream is live, sync otherwise (read on the "
-          "first frame after the element starts)", GST_TYPE_MCVT_UPDATE_MODE,
+          "sync: wait for the verdict on each frame sent to the verifier (doubted by the "
+          "gate, or on the network-interval schedule); async: never wait, apply verdicts "
+          "late (the frames then are never reported verified or corrected, and the "
+          "confidence is that of the last verdict applied); auto: async when upstream is "
+          "live, sync otherwise (read on the first frame after the element starts)", GST_TYPE_MCVT_UPDATE_MODE,
           DEFAULT_PROP_MODE, rw | GST_PARAM_MUTABLE_READY));
   g_object_class_install_property (gobject_class, PROP_VERDICT_TIMEOUT,
       g_param_spec_uint ("verdict-timeout", "Verdict timeout",
@@ -474,7 +477,8 @@ gst_mcvt_update_class_init (GstMcvtUpdateClass *klass)
   g_object_class_install_property (gobject_class, PROP_LOST_AFTER,
       g_param_spec_uint ("lost-after", "Lost after",
           "The state becomes lost on this many doubtful frames in a row (0: never; "
-          "in sync mode a target the verifier finds hidden is lost at once)",
+          "in sync mode a target the verifier finds hidden is lost at once; in async mode "
+          "a late verdict at tau1 restarts the count)",
           0, G_MAXUINT, DEFAULT_PROP_LOST_AFTER, rw | GST_PARAM_MUTABLE_PLAYING));
   g_object_class_install_property (gobject_class, PROP_LOST_ROI, mcvt_state_param_lost_roi ());
   g_object_class_install_property (gobject_class, PROP_ACTIVE_MODE,

@@ -485,6 +485,9 @@ test_stages_equal_track (void)
         printf ("late correction: searched 30 px right, the filters' peak %.1f px from the old box\n",
             fabs (next.predicted.x - r.box.x));
         CHECK (fabs (next.predicted.x - r.box.x) < 5);
+        /* and the frames after it report the late verdict's confidence */
+        CHECK (mcvt_tracker_finish (t, &image, NULL, &next, &error) == MCVT_OK);
+        CHECK_NEAR (next.confidence, 1 / (1 + exp (-late.tracked_score)), 1e-12);
       }
     }
     free (rgb);

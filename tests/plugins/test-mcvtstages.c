@@ -321,28 +321,72 @@ GST_START_TEST (test_async_live_never_waits)
 GST_END_TEST;
 
 /* Frames as fast as jpegdec decodes them, each doubted: at EOS a
- * verification is in flight, and no result line is lost. */
+ * verification is in flight, and no result line is lost. The late verdicts
+ * set the confidence of the frames after them (it is 1 only until the
+ * first). */
 GST_START_TEST (test_eos_with_verification_in_flight)
 {
   gchar *txt = temp_path ("mcvt-test-eos.txt"), *seq = tp_shared_path (TP_SEQUENCE);
+  gchar *json = temp_path ("mcvt-test-eos.jsonl"), *lines;
   gdouble gt[4];
   gchar *init = gt_text (TP_SEQUENCE, 1, gt);
   gchar *desc = g_strdup_printf ("multifilesrc location=%s/img/%%06d.jpg index=1 "
       "stop-index=40 caps=image/jpeg,framerate=10/1 ! jpegdec ! mcvtbin name=bin mode=async "
-      "init-box=%s gate-g1=100 ! mcvtresults location=%s ! fakesink sync=false", seq, init, txt);
+      "init-box=%s gate-g1=100 ! mcvtresults location=%s json-location=%s ! fakesink sync=false",
+      seq, init, txt, json);
   GstElement *bin = run_to_eos (desc, NULL);
   guint64 waits, verifications;
+  int surer = 0;
 
   g_object_get (bin, "waits", &waits, "verifications", &verifications, NULL);
   fail_unless_equals_uint64 (waits, 0);
   fail_unless (verifications > 0);
   fail_unless_equals_int (file_lines (txt), 40);
+  fail_unless (g_file_get_contents (json, &lines, NULL, NULL));
+  for (const gchar *c = lines; (c = strstr (c, "\"confidence\":")); c++)
+    surer += g_ascii_strtod (c + strlen ("\"confidence\":"), NULL) < 1.0;
+  fail_unless (surer > 0, "every frame reported confidence 1 in async mode");
+  g_free (lines);
+  g_unlink (json);
+  g_free (json);
   gst_object_unref (bin);
   g_unlink (txt);
   g_free (txt);
   g_free (desc);
   g_free (init);
   g_free (seq);
+}
+GST_END_TEST;
+
+/* mcvtgate's thresholds are read when the pipeline starts: set while
+ * PAUSED they are refused with a warning naming them, and the value stays
+ * (as every such property of every element). */
+GST_START_TEST (test_gate_threshold_while_paused)
+{
+  GstElement *pipeline = gst_parse_launch ("fakesrc num-buffers=0 ! mcvtgate name=g ! "
+      "fakesink", NULL);
+  GstElement *gate = gst_bin_get_by_name (GST_BIN (pipeline), "g");
+  GstBus *bus = gst_element_get_bus (pipeline);
+  GstMessage *msg;
+  gdouble g1;
+  gchar *text;
+
+  fail_unless (gst_element_set_state (pipeline, GST_STATE_PAUSED) != GST_STATE_CHANGE_FAILURE);
+  fail_unless (gst_element_get_state (pipeline, NULL, NULL, 30 * GST_SECOND)
+      == GST_STATE_CHANGE_SUCCESS);
+  g_object_set (gate, "gate-g1", 3.0, NULL);
+  msg = gst_bus_timed_pop_filtered (bus, 10 * GST_SECOND, GST_MESSAGE_WARNING);
+  fail_unless (msg, "no warning");
+  text = tp_message_text (msg);
+  fail_unless (strstr (text, "gate-g1 is read when the element starts"), "%s", text);
+  g_object_get (gate, "gate-g1", &g1, NULL);
+  fail_unless_equals_float (g1, -7.0);
+  g_free (text);
+  gst_message_unref (msg);
+  gst_element_set_state (pipeline, GST_STATE_NULL);
+  gst_object_unref (bus);
+  gst_object_unref (gate);
+  gst_object_unref (pipeline);
 }
 GST_END_TEST;
 
@@ -1146,6 +1190,7 @@ mcvtstages_suite (void)
   tcase_add_test (tc, test_sync_same_as_library_car14);
   tcase_add_test (tc, test_sync_same_as_library_wakeboard7);
   tcase_add_test (tc, test_async_live_never_waits);
+  tcase_add_test (tc, test_gate_threshold_while_paused);
   tcase_add_test (tc, test_eos_with_verification_in_flight);
   tcase_add_test (tc, test_hidden_target_lost_and_reacquired);
   tcase_add_test (tc, test_lost_roi);
