@@ -39,12 +39,16 @@ public:
   }
 
   /* What a convolution that fused this layer calls on its output: @len
-   * values of channels cn0 .. cn1 - 1, planes @plane apart. */
+   * values of channels cn0 .. cn1 - 1, planes @plane apart. With more
+   * threads than a small plane has stripes, OpenCV hands the last threads
+   * stripes of no values or fewer (@len 0 or negative): nothing to do. */
   void
   forwardSlice (const float *src, float *dst, int len, size_t plane, int cn0, int cn1) const override
   {
+    if (len <= 0)
+      return;
     for (int c = cn0; c < cn1; c++, src += plane, dst += plane)
-      apply (src, dst, len);
+      apply (src, dst, (size_t) len);
   }
 
 private:

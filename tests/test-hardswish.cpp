@@ -13,7 +13,9 @@ extern "C" {
 
 #include <opencv2/core.hpp>
 #include <opencv2/dnn.hpp>
+#include <opencv2/dnn/all_layers.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -65,6 +67,45 @@ test_backbone (void)
   CHECK (hardswish == 11);
 }
 
+/* A convolution that fused the layer splits a small plane into one stripe
+ * per thread, and with more threads than stripes of values hands the last
+ * ones a length of 0 or less: they write nothing (a negative length once
+ * ran the loop over the heap). */
+void
+test_empty_slices (void)
+{
+  cv::dnn::LayerParams p;
+  p.name = "hs";
+  p.type = "HardSwish";
+  cv::Ptr<cv::dnn::ActivationLayer> layer
+      = mcvt_hardswish_create (p).dynamicCast<cv::dnn::ActivationLayer> ();
+  CHECK (!layer.empty ());
+  if (layer.empty ())
+    return;
+  std::vector<float> src (4 * 64, 1.f), dst (4 * 64, -1.f);
+  layer->forwardSlice (src.data (), dst.data (), 0, 64, 0, 4);
+  layer->forwardSlice (src.data (), dst.data (), -8, 64, 0, 4);
+  CHECK (std::count (dst.begin (), dst.end (), -1.f) == (long) dst.size ());
+  layer->forwardSlice (src.data (), dst.data (), 5, 64, 1, 3);
+  CHECK (std::count (dst.begin (), dst.end (), -1.f) == (long) dst.size () - 10);
+}
+
+/* The backbone with 16 of OpenCV's threads, more than its last planes (8 x
+ * 8 values of the template) have stripes: OpenCV's output. */
+void
+test_backbone_many_threads (void)
+{
+  int threads = cv::getNumThreads ();
+  cv::setNumThreads (16);
+  cv::Mat crop ({ 1, 3, 127, 127 }, CV_32F);
+  cv::RNG rng (9);
+  rng.fill (crop, cv::RNG::UNIFORM, 0.0, 255.0);
+  int hardswish = test_network_against_opencv ("models/nanotrackv2/nanotrack_backbone_sim.onnx",
+      { "" }, { crop }, { crop }, mcvt_is_hardswish_layer);
+  CHECK (hardswish == 11);
+  cv::setNumThreads (threads);
+}
+
 } // namespace
 
 int
@@ -73,6 +114,8 @@ main (void)
   test_against_opencv (16, 128, 128);  /* the backbone's first */
   test_against_opencv (3, 5, 7);       /* 105 values: a remainder of one */
   test_against_opencv (1, 1, 3);
+  test_empty_slices ();
   test_backbone ();
+  test_backbone_many_threads ();
   return test_finish ();
 }
