@@ -164,6 +164,45 @@ GST_START_TEST (test_nan_and_roi_lines)
 }
 GST_END_TEST;
 
+/* The frame rate changes mid-stream (10 fps, then 30 from 1 s on): the
+ * frames after the change are counted at the new rate from where the old
+ * one left off, one line each, none taken as dropped. */
+GST_START_TEST (test_rate_change_counts_on)
+{
+  gchar *path = temp_path ("rate.txt"), *json = temp_path ("rate.jsonl");
+  gchar *desc = g_strdup_printf ("mcvtresults location=\"%s\" json-location=\"%s\"", path, json);
+  GstHarness *h = gst_harness_new_parse (desc);
+  gchar **lines;
+  guint n;
+
+  gst_harness_set_src_caps_str (h, "video/x-raw,format=I420,width=160,height=120,framerate=10/1");
+  for (int i = 0; i < 10 + 30; i++) {
+    GstBuffer *b = gst_buffer_new_allocate (NULL, 160 * 120 * 3 / 2, NULL);
+    if (i == 10)
+      gst_harness_set_src_caps_str (h,
+          "video/x-raw,format=I420,width=160,height=120,framerate=30/1");
+    GST_BUFFER_PTS (b) = i < 10 ? i * GST_SECOND / 10 : GST_SECOND + (i - 10) * GST_SECOND / 30;
+    fail_unless_equals_int (gst_harness_push (h, b), GST_FLOW_OK);
+    gst_buffer_unref (gst_harness_pull (h));
+  }
+  fail_unless (gst_harness_push_event (h, gst_event_new_eos ()));
+  lines = read_lines (json, &n);
+  fail_unless_equals_int (n, 40);
+  for (guint i = 0; i < n; i++) {
+    gchar *frame = g_strdup_printf ("\"frame\":%u,", i);
+    fail_unless (strstr (lines[i], frame) != NULL, "line %u: %s", i, lines[i]);
+    fail_unless (strstr (lines[i], "\"missing\"") == NULL, "line %u: %s", i, lines[i]);
+    g_free (frame);
+  }
+  g_strfreev (lines);
+
+  gst_harness_teardown (h);
+  remove_temp (path);
+  remove_temp (json);
+  g_free (desc);
+}
+GST_END_TEST;
+
 /* A whole pipeline: at the EOS message, every frame's line is on disk. */
 GST_START_TEST (test_complete_at_eos)
 {
@@ -346,6 +385,7 @@ mcvtresults_suite (void)
   tcase_add_test (tc, test_complete_at_eos);
   tcase_add_test (tc, test_open_failure_names_path);
   tcase_add_test (tc, test_dropped_frame_keeps_alignment);
+  tcase_add_test (tc, test_rate_change_counts_on);
   tcase_add_test (tc, test_one_file_for_both_refused);
   tcase_add_test (tc, test_fifo_without_reader_refused);
   return s;
