@@ -468,8 +468,8 @@ gst_mcvt_update_class_init (GstMcvtUpdateClass *klass)
           "gate, or on the network-interval schedule); async: never wait, apply verdicts "
           "late (the frames then are never reported verified or corrected, and the "
           "confidence is that of the last verdict applied); auto: async when upstream is "
-          "live, sync otherwise (read on the first frame after the element starts)", GST_TYPE_MCVT_UPDATE_MODE,
-          DEFAULT_PROP_MODE, rw | GST_PARAM_MUTABLE_READY));
+          "live, sync otherwise (read on the first frame after the element starts)",
+          GST_TYPE_MCVT_UPDATE_MODE, DEFAULT_PROP_MODE, rw | GST_PARAM_MUTABLE_READY));
   g_object_class_install_property (gobject_class, PROP_VERDICT_TIMEOUT,
       g_param_spec_uint ("verdict-timeout", "Verdict timeout",
           "Sync mode: milliseconds to wait for a verdict before an element error",
