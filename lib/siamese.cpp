@@ -169,17 +169,19 @@ cell_offset (const McvtSiamese *s, int row, int col, double *dx, double *dy)
   return std::fabs (*dx) <= s->region_half && std::fabs (*dy) <= s->region_half;
 }
 
+/* A box of finite coordinates, at least @min_side pixels each way, or more
+ * than 0 when @min_side is 0. */
 McvtStatus
-check_box (const McvtBox *b, McvtError *error)
+check_box (const McvtBox *b, double min_side, McvtError *error)
 {
   if (!b)
     return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "no box given");
   if (!std::isfinite (b->x) || !std::isfinite (b->y) || !std::isfinite (b->width)
       || !std::isfinite (b->height))
     return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "box has a non-finite coordinate");
-  if (b->width < 1 || b->height < 1)
-    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
-        "box %gx%g is smaller than one pixel", b->width, b->height);
+  if (!(b->width > 0 && b->height > 0) || b->width < min_side || b->height < min_side)
+    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, min_side > 0
+        ? "box %gx%g is smaller than one pixel" : "box %gx%g has no area", b->width, b->height);
   return MCVT_OK;
 }
 
@@ -577,7 +579,7 @@ mcvt_siamese_set_template (McvtSiamese *s, const McvtImage *image,
   if (!s)
     return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "no Siamese network given");
   if ((status = mcvt_image_check (image, error)) != MCVT_OK
-      || (status = check_box (box, error)) != MCVT_OK)
+      || (status = check_box (box, 1.0, error)) != MCVT_OK)
     return status;
   if (box->x + box->width <= 0 || box->y + box->height <= 0 || box->x >= image->width
       || box->y >= image->height)
@@ -608,8 +610,12 @@ mcvt_siamese_evaluate (McvtSiamese *s, const McvtImage *image,
   if (!s->has_template)
     return mcvt_set_error (error, MCVT_ERROR_NOT_INITIALISED,
         "mcvt_siamese_evaluate() before mcvt_siamese_set_template()");
+  /* A prediction only needs an area: the box of a target of a few pixels
+   * can shrink below one (the scale filter's lower limit keeps its search
+   * patch at 5 pixels, not the box at one), and the search crop around it
+   * is still defined. */
   if ((status = mcvt_image_check (image, error)) != MCVT_OK
-      || (status = check_box (predicted, error)) != MCVT_OK)
+      || (status = check_box (predicted, 0.0, error)) != MCVT_OK)
     return status;
   try {
     return siamese_evaluate (s, image, predicted, out);

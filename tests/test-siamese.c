@@ -360,6 +360,15 @@ test_determinism (McvtSiamese *s, McvtSiamese *other, const Frame *f)
   CHECK (memcmp (&v1, &v3, sizeof v1) == 0);
   CHECK (memcmp (map1, mcvt_siamese_score_map (other, NULL), sizeof (float) * size * size) == 0);
 
+  /* a prediction below a pixel (a target of a few pixels, shrunk) is
+   * evaluated; one of no area is refused */
+  McvtBox speck = { p.x + p.width / 2, p.y + p.height / 2, 0.4, 0.7 }, flat = speck;
+  flat.height = 0;
+  CHECK (mcvt_siamese_evaluate (other, &f->image, &speck, &v3, &error) == MCVT_OK);
+  CHECK (isfinite (v3.track_score) && v3.track_box.width > 0 && v3.track_box.height > 0);
+  CHECK (mcvt_siamese_evaluate (other, &f->image, &flat, &v3, &error) == MCVT_ERROR_INVALID_ARGUMENT);
+  CHECK (strstr (error.message, "has no area") != NULL);
+
   int c = size / 2;
   CHECK (size == 16);
   CHECK (map1[c * size + c] == (float) v1.score);
