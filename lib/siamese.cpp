@@ -42,6 +42,7 @@ constexpr int TEMPLATE_SIDE = 127;  /* template crop, pixels */
 constexpr int SEARCH_SIDE = 255;    /* search crop, pixels */
 constexpr int STRIDE = 16;          /* search-crop pixels between score-map cells */
 constexpr double REGION_SIDE = 1.6; /* correction region side / target diagonal */
+constexpr double MIN_PREDICTED_SIDE = 1e-3; /* frame pixels: a prediction's smallest side */
 constexpr size_t OPENCV_MESSAGE_MAX = 200;
 /* NanoTrack's tracking step: OpenCV TrackerNano's values, not tuned here */
 constexpr double TRACK_PENALTY_K = 0.055;        /* size and aspect change penalty */
@@ -169,8 +170,7 @@ cell_offset (const McvtSiamese *s, int row, int col, double *dx, double *dy)
   return std::fabs (*dx) <= s->region_half && std::fabs (*dy) <= s->region_half;
 }
 
-/* A box of finite coordinates, at least @min_side pixels each way, or more
- * than 0 when @min_side is 0. */
+/* A box of finite coordinates, at least @min_side pixels each way. */
 McvtStatus
 check_box (const McvtBox *b, double min_side, McvtError *error)
 {
@@ -179,9 +179,9 @@ check_box (const McvtBox *b, double min_side, McvtError *error)
   if (!std::isfinite (b->x) || !std::isfinite (b->y) || !std::isfinite (b->width)
       || !std::isfinite (b->height))
     return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "box has a non-finite coordinate");
-  if (!(b->width > 0 && b->height > 0) || b->width < min_side || b->height < min_side)
-    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, min_side > 0
-        ? "box %gx%g is smaller than one pixel" : "box %gx%g has no area", b->width, b->height);
+  if (!(b->width >= min_side && b->height >= min_side))
+    return mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "box %gx%g is smaller than %g %s",
+        b->width, b->height, min_side, min_side == 1 ? "pixel" : "pixels");
   return MCVT_OK;
 }
 
@@ -610,12 +610,13 @@ mcvt_siamese_evaluate (McvtSiamese *s, const McvtImage *image,
   if (!s->has_template)
     return mcvt_set_error (error, MCVT_ERROR_NOT_INITIALISED,
         "mcvt_siamese_evaluate() before mcvt_siamese_set_template()");
-  /* A prediction only needs an area: the box of a target of a few pixels
+  /* A prediction may be below a pixel: the box of a target of a few pixels
    * can shrink below one (the scale filter's lower limit keeps its search
    * patch at 5 pixels, not the box at one), and the search crop around it
-   * is still defined. */
+   * is still defined; down to MIN_PREDICTED_SIDE, far below any target,
+   * where the crop's size would underflow. */
   if ((status = mcvt_image_check (image, error)) != MCVT_OK
-      || (status = check_box (predicted, 0.0, error)) != MCVT_OK)
+      || (status = check_box (predicted, MIN_PREDICTED_SIDE, error)) != MCVT_OK)
     return status;
   try {
     return siamese_evaluate (s, image, predicted, out);

@@ -90,8 +90,9 @@ typedef struct {
  * The correction region is the square of side 1.6 x the diagonal of
  * @predicted around its centre (at least the centre cell); its cells are a
  * quarter of the context size apart, about a quarter of the target size.
- * @predicted needs finite coordinates and an area, which may be below one
- * pixel (the template's box needs one pixel each way).
+ * @predicted needs finite coordinates and sides of at least a thousandth of
+ * a pixel, below one pixel too (the template's box needs one pixel each
+ * way).
  * Fills @out; every field but ms is the same on every run with one thread.
  * MCVT_ERROR_NOT_INITIALISED before mcvt_siamese_set_template(). */
 McvtStatus mcvt_siamese_evaluate (McvtSiamese *s, const McvtImage *image,

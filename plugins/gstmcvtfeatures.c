@@ -469,7 +469,8 @@ gst_mcvt_features_class_init (GstMcvtFeaturesClass *klass)
           "With network-interval=0 (verification only): the prediction is kept when the "
           "verifier's score (NanoTrack head logit) is at least this. With an interval it "
           "decides whether a verified frame is reported verified (at least this) or "
-          "doubtful, and which verdicts report their best candidate (those below it) "
+          "doubtful, unless the network's box moved the track (corrected), and which "
+          "verdicts report their best candidate (those below it) "
           "(read when the element starts)",
           -100, 100, defaults.tau1, rw));
   g_object_class_install_property (gobject_class, PROP_TAU2,

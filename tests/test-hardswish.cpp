@@ -97,6 +97,7 @@ test_backbone_many_threads (void)
 {
   int threads = cv::getNumThreads ();
   cv::setNumThreads (16);
+  CHECK (cv::getNumThreads () >= 16);  /* an OpenCV without a thread pool would test nothing */
   cv::Mat crop ({ 1, 3, 127, 127 }, CV_32F);
   cv::RNG rng (9);
   rng.fill (crop, cv::RNG::UNIFORM, 0.0, 255.0);

@@ -361,13 +361,15 @@ test_determinism (McvtSiamese *s, McvtSiamese *other, const Frame *f)
   CHECK (memcmp (map1, mcvt_siamese_score_map (other, NULL), sizeof (float) * size * size) == 0);
 
   /* a prediction below a pixel (a target of a few pixels, shrunk) is
-   * evaluated; one of no area is refused */
+   * evaluated; one of no area, or of a side too small to crop, is refused */
   McvtBox speck = { p.x + p.width / 2, p.y + p.height / 2, 0.4, 0.7 }, flat = speck;
   flat.height = 0;
   CHECK (mcvt_siamese_evaluate (other, &f->image, &speck, &v3, &error) == MCVT_OK);
   CHECK (isfinite (v3.track_score) && v3.track_box.width > 0 && v3.track_box.height > 0);
   CHECK (mcvt_siamese_evaluate (other, &f->image, &flat, &v3, &error) == MCVT_ERROR_INVALID_ARGUMENT);
-  CHECK (strstr (error.message, "has no area") != NULL);
+  CHECK (strstr (error.message, "smaller than 0.001 pixels") != NULL);
+  flat.height = 1e-200;
+  CHECK (mcvt_siamese_evaluate (other, &f->image, &flat, &v3, &error) == MCVT_ERROR_INVALID_ARGUMENT);
 
   int c = size / 2;
   CHECK (size == 16);

@@ -321,37 +321,67 @@ GST_START_TEST (test_async_live_never_waits)
 GST_END_TEST;
 
 /* Frames as fast as jpegdec decodes them, each doubted: at EOS a
- * verification is in flight, and no result line is lost. The late verdicts
- * set the confidence of the frames after them (it is 1 only until the
- * first). */
+ * verification is in flight, and no result line is lost. */
 GST_START_TEST (test_eos_with_verification_in_flight)
 {
   gchar *txt = temp_path ("mcvt-test-eos.txt"), *seq = tp_shared_path (TP_SEQUENCE);
-  gchar *json = temp_path ("mcvt-test-eos.jsonl"), *lines;
   gdouble gt[4];
   gchar *init = gt_text (TP_SEQUENCE, 1, gt);
   gchar *desc = g_strdup_printf ("multifilesrc location=%s/img/%%06d.jpg index=1 "
       "stop-index=40 caps=image/jpeg,framerate=10/1 ! jpegdec ! mcvtbin name=bin mode=async "
-      "init-box=%s gate-g1=100 ! mcvtresults location=%s json-location=%s ! fakesink sync=false",
-      seq, init, txt, json);
+      "init-box=%s gate-g1=100 ! mcvtresults location=%s ! fakesink sync=false", seq, init, txt);
   GstElement *bin = run_to_eos (desc, NULL);
   guint64 waits, verifications;
-  int surer = 0;
 
   g_object_get (bin, "waits", &waits, "verifications", &verifications, NULL);
   fail_unless_equals_uint64 (waits, 0);
   fail_unless (verifications > 0);
   fail_unless_equals_int (file_lines (txt), 40);
+  gst_object_unref (bin);
+  g_unlink (txt);
+  g_free (txt);
+  g_free (desc);
+  g_free (init);
+  g_free (seq);
+}
+GST_END_TEST;
+
+/* Async mode: the verdicts come after their frames, and each sets the
+ * confidence of the frames finished after it (it stayed 1 on every frame).
+ * The frames are paced (60 ms each) so that verdicts come while they flow,
+ * however slow the network is here (a sanitizer's build). */
+GST_START_TEST (test_async_confidence_from_late_verdicts)
+{
+  gchar *json = temp_path ("mcvt-test-async.jsonl"), *seq = tp_shared_path (TP_SEQUENCE);
+  gchar *lines;
+  gdouble gt[4];
+  gchar *init = gt_text (TP_SEQUENCE, 1, gt);
+  gchar *desc = g_strdup_printf ("multifilesrc location=%s/img/%%06d.jpg index=1 "
+      "stop-index=30 caps=image/jpeg,framerate=10/1 ! jpegdec ! identity sleep-time=60000 ! "
+      "mcvtbin name=bin mode=async init-box=%s gate-g1=100 ! mcvtresults json-location=%s ! "
+      "fakesink sync=false", seq, init, json);
+  GstElement *bin = run_to_eos (desc, NULL);
+  guint64 verdicts;
+  int confidences = 0, below_one = 0;
+
+  g_object_get (bin, "verdicts", &verdicts, NULL);
+  fail_unless (verdicts >= 2, "%" G_GUINT64_FORMAT " verdicts applied in 30 frames", verdicts);
   fail_unless (g_file_get_contents (json, &lines, NULL, NULL));
-  for (const gchar *c = lines; (c = strstr (c, "\"confidence\":")); c++)
-    surer += g_ascii_strtod (c + strlen ("\"confidence\":"), NULL) < 1.0;
-  fail_unless (surer > 0, "every frame reported confidence 1 in async mode");
+  for (const gchar *c = lines; (c = strstr (c, "\"confidence\":")); c++) {
+    const gchar *number = c + strlen ("\"confidence\":");
+    gchar *end;
+    gdouble v = g_ascii_strtod (number, &end);
+    if (end == number)
+      continue;  /* null: a frame without a track */
+    confidences++;
+    below_one += v < 1.0;
+  }
+  fail_unless_equals_int (confidences, 30);
+  fail_unless (below_one > 0, "every frame reported confidence 1 in async mode");
   g_free (lines);
   g_unlink (json);
   g_free (json);
   gst_object_unref (bin);
-  g_unlink (txt);
-  g_free (txt);
   g_free (desc);
   g_free (init);
   g_free (seq);
@@ -1191,6 +1221,7 @@ mcvtstages_suite (void)
   tcase_add_test (tc, test_sync_same_as_library_wakeboard7);
   tcase_add_test (tc, test_async_live_never_waits);
   tcase_add_test (tc, test_gate_threshold_while_paused);
+  tcase_add_test (tc, test_async_confidence_from_late_verdicts);
   tcase_add_test (tc, test_eos_with_verification_in_flight);
   tcase_add_test (tc, test_hidden_target_lost_and_reacquired);
   tcase_add_test (tc, test_lost_roi);
