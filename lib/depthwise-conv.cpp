@@ -4,6 +4,8 @@
  * depthwise-conv.h for why. */
 #include "depthwise-conv.h"
 
+#include "layer-mats.h"
+
 #include <opencv2/core.hpp>
 #include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/core/utility.hpp>
@@ -67,11 +69,9 @@ public:
   forward (cv::InputArrayOfArrays inputs_arr, cv::OutputArrayOfArrays outputs_arr, cv::OutputArrayOfArrays) override
   {
     std::vector<cv::Mat> inputs, outputs;
-    inputs_arr.getMatVector (inputs);
-    outputs_arr.getMatVector (outputs);
+    mcvt_layer_mats (inputs_arr, outputs_arr, inputs, outputs);
     const cv::Mat &in = inputs[0];
     cv::Mat &out = outputs[0];
-    CV_Assert (in.type () == CV_32F && out.type () == CV_32F && in.isContinuous () && out.isContinuous ());
     int planes = in.size[0] * channels_;
     /* The zero-padded copy of a channel, its border zeroed once for all the
      * channels a thread convolves (only the inside is copied over), and

@@ -2,6 +2,8 @@
  * global-pool.h for why. */
 #include "global-pool.h"
 
+#include "layer-mats.h"
+
 #include <opencv2/core.hpp>
 #include <opencv2/core/hal/intrin.hpp>
 
@@ -32,11 +34,9 @@ public:
   forward (cv::InputArrayOfArrays inputs_arr, cv::OutputArrayOfArrays outputs_arr, cv::OutputArrayOfArrays) override
   {
     std::vector<cv::Mat> inputs, outputs;
-    inputs_arr.getMatVector (inputs);
-    outputs_arr.getMatVector (outputs);
+    mcvt_layer_mats (inputs_arr, outputs_arr, inputs, outputs);
     const cv::Mat &in = inputs[0];
     cv::Mat &out = outputs[0];
-    CV_Assert (in.type () == CV_32F && out.type () == CV_32F && in.isContinuous () && out.isContinuous ());
     size_t planes = (size_t) in.size[0] * in.size[1];
     size_t area = in.total () / planes;
     const float *src = in.ptr<float> ();

@@ -1,6 +1,8 @@
 /* HardSwish, four values at a time. See hardswish.h for why. */
 #include "hardswish.h"
 
+#include "layer-mats.h"
+
 #include <opencv2/core.hpp>
 #include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/dnn/all_layers.hpp>
@@ -28,12 +30,9 @@ public:
   forward (cv::InputArrayOfArrays inputs_arr, cv::OutputArrayOfArrays outputs_arr, cv::OutputArrayOfArrays) override
   {
     std::vector<cv::Mat> inputs, outputs;
-    inputs_arr.getMatVector (inputs);
-    outputs_arr.getMatVector (outputs);
+    mcvt_layer_mats (inputs_arr, outputs_arr, inputs, outputs);
     for (size_t i = 0; i < inputs.size (); i++) {
-      CV_Assert (inputs[i].type () == CV_32F && outputs[i].type () == CV_32F
-          && inputs[i].isContinuous () && outputs[i].isContinuous ()
-          && inputs[i].total () == outputs[i].total ());
+      CV_Assert (inputs[i].total () == outputs[i].total ());
       apply (inputs[i].ptr<float> (), outputs[i].ptr<float> (), inputs[i].total ());
     }
   }

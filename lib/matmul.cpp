@@ -3,6 +3,8 @@
  * InnerProduct computes it. See matmul.h for why. */
 #include "matmul.h"
 
+#include "layer-mats.h"
+
 #include <opencv2/core.hpp>
 #include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/dnn/all_layers.hpp>
@@ -39,12 +41,9 @@ public:
   forward (cv::InputArrayOfArrays inputs_arr, cv::OutputArrayOfArrays outputs_arr, cv::OutputArrayOfArrays) override
   {
     std::vector<cv::Mat> inputs, outputs;
-    inputs_arr.getMatVector (inputs);
-    outputs_arr.getMatVector (outputs);
+    mcvt_layer_mats (inputs_arr, outputs_arr, inputs, outputs);
     const cv::Mat &a = inputs[0], &b = inputs[1];
     cv::Mat &out = outputs[0];
-    CV_Assert (a.type () == CV_32F && b.type () == CV_32F && out.type () == CV_32F
-        && a.isContinuous () && b.isContinuous () && out.isContinuous ());
     int d = a.dims;
     int m = a.size[d - 2], k = a.size[d - 1], n = b.size[d - 1];
     size_t slices = a.total () / ((size_t) m * k);
