@@ -596,7 +596,7 @@ set_pair (GstMcvtGpio *self, const GValue *value, const gchar *name, gboolean nu
     g_clear_pointer (text, g_free);
     return;
   }
-  if (!mcvt_box_parse_pair (s, &a, &b) || (positive && (a <= 0 || b <= 0))) {
+  if (!(positive ? mcvt_box_parse_size : mcvt_box_parse_pair) (s, &a, &b)) {
     g_warning ("%s: %s \"%s\" is not %s: kept \"%s\"", GST_OBJECT_NAME (self), name,
         s ? s : "(null)", positive ? "two numbers above 0, \"w,h\"" : "two numbers, \"x,y\"",
         *text ? *text : "(null)");

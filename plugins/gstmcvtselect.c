@@ -34,8 +34,6 @@
  */
 #include "gstmcvtselect.h"
 
-#include <math.h>
-
 #include "mcvtbox.h"
 #include "mcvtcapturetime.h"
 #include "mcvtprops.h"
@@ -516,19 +514,6 @@ gst_mcvt_select_change_state (GstElement *element, GstStateChange transition)
 
 /* ----------------------------------------------------------- properties */
 
-/* "w,h", both positive. */
-static gboolean
-parse_size (const gchar *text, gdouble *w, gdouble *h)
-{
-  gdouble a, b;
-
-  if (!mcvt_box_parse_pair (text, &a, &b) || a <= 0 || b <= 0)
-    return FALSE;
-  *w = a;
-  *h = b;
-  return TRUE;
-}
-
 static void
 gst_mcvt_select_set_property (GObject *object, guint prop_id, const GValue *value,
     GParamSpec *pspec)
@@ -555,7 +540,7 @@ gst_mcvt_select_set_property (GObject *object, guint prop_id, const GValue *valu
       self->history = g_value_get_uint (value);
       break;
     case PROP_POINT_BOX_SIZE:
-      if (parse_size (g_value_get_string (value), &w, &h)) {
+      if (mcvt_box_parse_size (g_value_get_string (value), &w, &h)) {
         self->point_w = w;
         self->point_h = h;
       } else {
@@ -706,7 +691,7 @@ gst_mcvt_select_init (GstMcvtSelect *self)
   self->port = DEFAULT_PROP_PORT;
   self->address = g_strdup (DEFAULT_PROP_ADDRESS);
   self->history = DEFAULT_PROP_HISTORY;
-  parse_size (DEFAULT_PROP_POINT_BOX_SIZE, &self->point_w, &self->point_h);
+  mcvt_box_parse_size (DEFAULT_PROP_POINT_BOX_SIZE, &self->point_w, &self->point_h);
   g_queue_init (&self->frames);
 
   self->sinkpad = gst_pad_new_from_static_template (&sink_template, "sink");

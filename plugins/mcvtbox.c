@@ -62,6 +62,18 @@ mcvt_box_parse_pair (const gchar *text, gdouble *a, gdouble *b)
   return TRUE;
 }
 
+gboolean
+mcvt_box_parse_size (const gchar *text, gdouble *w, gdouble *h)
+{
+  gdouble a, b;
+
+  if (!mcvt_box_parse_pair (text, &a, &b) || a <= 0 || b <= 0)
+    return FALSE;
+  *w = a;
+  *h = b;
+  return TRUE;
+}
+
 GstMcvtBox
 mcvt_box_centred_at (gdouble x, gdouble y, gdouble w, gdouble h)
 {

@@ -17,6 +17,9 @@ gboolean mcvt_box_parse (const gchar *text, GstMcvtBox *box);
  * and points of mcvtgpio's and mcvtselect's properties. */
 gboolean mcvt_box_parse_pair (const gchar *text, gdouble *a, gdouble *b);
 
+/* As mcvt_box_parse_pair(), "w,h" both above 0: a box's size. */
+gboolean mcvt_box_parse_size (const gchar *text, gdouble *w, gdouble *h);
+
 /* The box of @w x @h centred on (@x, @y). */
 GstMcvtBox mcvt_box_centred_at (gdouble x, gdouble y, gdouble w, gdouble h);
 

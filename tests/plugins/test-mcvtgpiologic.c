@@ -243,6 +243,12 @@ GST_START_TEST (test_pairs_and_box)
     fail_unless (a == 12.5 && b == -3, "\"%s\" changed the values", bad[i]);
   }
   fail_if (mcvt_box_parse_pair (NULL, &a, &b));
+  /* a size: both above 0, the values untouched otherwise */
+  fail_unless (mcvt_box_parse_size ("64, 48", &a, &b));
+  fail_unless (a == 64 && b == 48);
+  fail_if (mcvt_box_parse_size ("12.5,-3", &a, &b));
+  fail_if (mcvt_box_parse_size ("0,4", &a, &b));
+  fail_unless (a == 64 && b == 48);
 
   box = mcvt_box_centred_at (160, 120, 64, 48);
   fail_unless (box.x == 128 && box.y == 96 && box.width == 64 && box.height == 48);
