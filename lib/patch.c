@@ -1,5 +1,7 @@
 #include "patch.h"
 
+#include "vec4.h"
+
 #include <math.h>
 #include <stdint.h>
 
@@ -13,7 +15,11 @@ typedef struct {
 size_t
 mcvt_sample_patch_scratch_size (int out_width, int out_height)
 {
-  return sizeof (Tap) * ((size_t) out_width + out_height);
+  /* the taps, then the row buffers: at most an output row's 3 channels
+   * and two cached source rows of 3 channels (I420: 3 caches of 2 rows
+   * of one channel) */
+  size_t floats = 9 * (size_t) out_width + 2;   /* + 1 a slot: packed_row_x's last store */
+  return sizeof (Tap) * ((size_t) out_width + out_height) + sizeof (float) * floats;
 }
 
 static int
@@ -66,26 +72,175 @@ yuv_to_rgb (float y, float u, float v, float *out)
   out[2] = clamp_255 (y + 1.772f * u);
 }
 
+/* What a row along x is read from: the frame's plane and the layout of a
+ * pixel in it, for one of the fill functions below. */
+typedef struct {
+  const uint8_t *plane;
+  int stride;
+  const Tap *cols;
+  int out_width;
+  int bpp, ro, bo;       /* packed RGB: bytes a pixel, red's and blue's offset */
+  int half, step;        /* a plane: columns halved (chroma), bytes a sample */
+  int yo, uo, vo;        /* 4:2:2: Y's, U's and V's byte offsets in a pair */
+} RowSource;
+
+/* Fills @h with source row @y of @src interpolated along x. */
+typedef void (*RowFill) (const RowSource *src, int y, float *restrict h);
+
+/* The two source rows an output row needs, interpolated along x, from a
+ * cache of two: consecutive output rows share source rows (always when a
+ * patch is enlarged, often when it is shrunk by less than two).
+ * Interpolating along x first and then along y is the order the bilinear
+ * formula has, so the samples are those of the direct formula bit for bit;
+ * only the x pass repeats less and the y pass runs over contiguous floats,
+ * which compilers vectorise. */
+typedef struct {
+  int key[2];      /* the source row each slot holds, -1: none */
+  float *slot[2];
+  RowFill fill;
+  RowSource src;
+} RowCache;
+
+static void
+row_cache_init (RowCache *c, float *buffer, size_t slot_floats, RowFill fill,
+    const RowSource *src)
+{
+  c->key[0] = c->key[1] = -1;
+  c->slot[0] = buffer;
+  c->slot[1] = buffer + slot_floats;
+  c->fill = fill;
+  c->src = *src;
+}
+
+/* h[k] = source row key[k] along x, for k = 0, 1. */
+static void
+row_cache_pair (RowCache *c, const int key[2], const float *h[2])
+{
+  for (int k = 0; k < 2; k++) {
+    int s = c->key[0] == key[k] ? 0 : (c->key[1] == key[k] ? 1 : -1);
+    if (s < 0) {
+      /* not the slot of the other row this output row needs */
+      s = c->key[0] == key[1 - k] ? 1 : 0;
+      c->key[s] = key[k];
+      c->fill (&c->src, key[k], c->slot[s]);
+    }
+    h[k] = c->slot[s];
+  }
+}
+
+/* out[i] = lerp (top[i], bottom[i], @w) for @n floats, minus @offset. */
+static void
+lerp_rows (const float *restrict top, const float *restrict bottom, float w,
+    float offset, size_t n, float *restrict out)
+{
+  for (size_t i = 0; i < n; i++)
+    out[i] = lerp (top[i], bottom[i], w) - offset;
+}
+
+/* Y, U, V rows (U and V centred on 0) into interleaved RGB, converted in
+ * place (the rows become R, G, B: whole rows, so that the conversion is
+ * vectorised) and then interleaved. */
+static void
+yuv_rows_to_rgb (float *restrict y, float *restrict u, float *restrict v,
+    int n, float *restrict out)
+{
+  for (int i = 0; i < n; i++) {
+    float rgb[3];
+    yuv_to_rgb (y[i], u[i], v[i], rgb);
+    y[i] = rgb[0];
+    u[i] = rgb[1];
+    v[i] = rgb[2];
+  }
+  for (int i = 0; i < n; i++, out += 3) {
+    out[0] = y[i];
+    out[1] = u[i];
+    out[2] = v[i];
+  }
+}
+
+/* Pixel @p's red, green and blue (red at byte @ro, green at 1, blue at
+ * @bo), and a fourth lane of 0. Three bytes are read, not four: the last
+ * pixel of an RGB frame ends its buffer. */
+static inline V4
+pixel_rgb (const uint8_t *p, int ro, int bo)
+{
+  V4i v = { p[ro], p[1], p[bo], 0 };
+  return __builtin_convertvector (v, V4);
+}
+
+/* A packed row: R, G, B per output column, the three channels in one
+ * vector (the same operations as three scalar lerps, lane by lane); @h
+ * has room for one float more than the row's, the last store's fourth
+ * lane. @ro and @bo are constants at each call, so that the byte order
+ * folds into the loads. */
+static inline void
+packed_row_lanes (const RowSource *src, int y, float *restrict h, int ro, int bo)
+{
+  const uint8_t *row = src->plane + (size_t) y * src->stride;
+  const Tap *cols = src->cols;
+  int bpp = src->bpp;
+  for (int i = 0; i < src->out_width; i++, h += 3) {
+    V4 a = pixel_rgb (row + cols[i].i0 * bpp, ro, bo);
+    V4 b = pixel_rgb (row + cols[i].i1 * bpp, ro, bo);
+    v4_store (h, a + (b - a) * v4_splat (cols[i].w1));
+  }
+}
+
+static void
+packed_row_x (const RowSource *src, int y, float *restrict h)
+{
+  if (src->ro == 0)
+    packed_row_lanes (src, y, h, 0, 2);
+  else
+    packed_row_lanes (src, y, h, 2, 0);
+}
+
+/* A row of one plane, at the columns (luma) or at half of them (chroma). */
+static void
+plane_row_x (const RowSource *src, int y, float *restrict h)
+{
+  const uint8_t *row = src->plane + (size_t) y * src->stride;
+  for (int i = 0; i < src->out_width; i++) {
+    int x0 = (src->cols[i].i0 >> src->half) * src->step;
+    int x1 = (src->cols[i].i1 >> src->half) * src->step;
+    h[i] = lerp (row[x0], row[x1], src->cols[i].w1);
+  }
+}
+
+/* A 4:2:2 row: all its Y, then U, then V. */
+static void
+row_422_x (const RowSource *src, int y, float *restrict h)
+{
+  const uint8_t *row = src->plane + (size_t) y * src->stride;
+  int w = src->out_width;
+  for (int i = 0; i < w; i++) {
+    int i0 = src->cols[i].i0, i1 = src->cols[i].i1;
+    int l0 = 2 * i0 + src->yo, l1 = 2 * i1 + src->yo;   /* luma bytes */
+    int p0 = (i0 >> 1) * 4, p1 = (i1 >> 1) * 4;          /* their pairs */
+    float wx = src->cols[i].w1;
+    h[i] = lerp (row[l0], row[l1], wx);
+    h[w + i] = lerp (row[p0 + src->uo], row[p1 + src->uo], wx);
+    h[2 * w + i] = lerp (row[p0 + src->vo], row[p1 + src->vo], wx);
+  }
+}
+
 static void
 sample_packed (const McvtImage *im, const Tap *cols, const Tap *rows,
-    int out_width, int out_height, float *out)
+    int out_width, int out_height, float *out, float *buffer)
 {
   int bgr = im->format == MCVT_FORMAT_BGR || im->format == MCVT_FORMAT_BGRX;
-  int bpp = im->format == MCVT_FORMAT_RGB || im->format == MCVT_FORMAT_BGR ? 3 : 4;
-  int ro = bgr ? 2 : 0, bo = bgr ? 0 : 2;
+  RowSource src = { .plane = im->plane[0], .stride = im->stride[0],
+    .cols = cols, .out_width = out_width,
+    .bpp = im->format == MCVT_FORMAT_RGB || im->format == MCVT_FORMAT_BGR ? 3 : 4,
+    .ro = bgr ? 2 : 0, .bo = bgr ? 0 : 2 };
+  size_t n = 3 * (size_t) out_width;
+  RowCache cache;
 
-  for (int j = 0; j < out_height; j++) {
-    const uint8_t *row0 = im->plane[0] + (size_t) rows[j].i0 * im->stride[0];
-    const uint8_t *row1 = im->plane[0] + (size_t) rows[j].i1 * im->stride[0];
-    float wy = rows[j].w1;
-    for (int i = 0; i < out_width; i++, out += 3) {
-      const uint8_t *a = row0 + cols[i].i0 * bpp, *b = row0 + cols[i].i1 * bpp;
-      const uint8_t *c = row1 + cols[i].i0 * bpp, *d = row1 + cols[i].i1 * bpp;
-      float wx = cols[i].w1;
-      out[0] = lerp (lerp (a[ro], b[ro], wx), lerp (c[ro], d[ro], wx), wy);
-      out[1] = lerp (lerp (a[1], b[1], wx), lerp (c[1], d[1], wx), wy);
-      out[2] = lerp (lerp (a[bo], b[bo], wx), lerp (c[bo], d[bo], wx), wy);
-    }
+  row_cache_init (&cache, buffer, n + 1, packed_row_x, &src);
+  for (int j = 0; j < out_height; j++, out += n) {
+    const float *h[2];
+    row_cache_pair (&cache, (int[2]) { rows[j].i0, rows[j].i1 }, h);
+    lerp_rows (h[0], h[1], rows[j].w1, 0.f, n, out);
   }
 }
 
@@ -95,31 +250,41 @@ sample_packed (const McvtImage *im, const Tap *cols, const Tap *rows,
  * converting the corners first, the conversion being linear. */
 static void
 sample_yuv (const McvtImage *im, const Tap *cols, const Tap *rows,
-    int out_width, int out_height, float *out)
+    int out_width, int out_height, float *out, float *buffer)
 {
   int nv12 = im->format == MCVT_FORMAT_NV12;
-  int chroma_step = nv12 ? 2 : 1;
-  const uint8_t *u_plane = im->plane[1];
-  const uint8_t *v_plane = nv12 ? im->plane[1] + 1 : im->plane[2];
-  int u_stride = im->stride[1], v_stride = nv12 ? im->stride[1] : im->stride[2];
+  RowSource y_src = { .plane = im->plane[0], .stride = im->stride[0],
+    .cols = cols, .out_width = out_width, .half = 0, .step = 1 };
+  RowSource u_src = y_src, v_src = y_src;
+  size_t w = (size_t) out_width;
+  float *y = buffer, *u = y + w, *v = u + w;   /* one output row's Y, U, V */
+  RowCache caches[3];
 
-  for (int j = 0; j < out_height; j++) {
-    const uint8_t *y0 = im->plane[0] + (size_t) rows[j].i0 * im->stride[0];
-    const uint8_t *y1 = im->plane[0] + (size_t) rows[j].i1 * im->stride[0];
-    const uint8_t *u0 = u_plane + (size_t) (rows[j].i0 >> 1) * u_stride;
-    const uint8_t *u1 = u_plane + (size_t) (rows[j].i1 >> 1) * u_stride;
-    const uint8_t *v0 = v_plane + (size_t) (rows[j].i0 >> 1) * v_stride;
-    const uint8_t *v1 = v_plane + (size_t) (rows[j].i1 >> 1) * v_stride;
+  u_src.plane = im->plane[1];
+  u_src.stride = im->stride[1];
+  u_src.half = 1;
+  u_src.step = nv12 ? 2 : 1;
+  v_src = u_src;
+  if (nv12)
+    v_src.plane = im->plane[1] + 1;
+  else {
+    v_src.plane = im->plane[2];
+    v_src.stride = im->stride[2];
+  }
+  row_cache_init (&caches[0], v + w, w, plane_row_x, &y_src);
+  row_cache_init (&caches[1], v + 3 * w, w, plane_row_x, &u_src);
+  row_cache_init (&caches[2], v + 5 * w, w, plane_row_x, &v_src);
+  for (int j = 0; j < out_height; j++, out += 3 * w) {
+    const float *h[2];
     float wy = rows[j].w1;
-    for (int i = 0; i < out_width; i++, out += 3) {
-      int x0 = cols[i].i0, x1 = cols[i].i1;
-      int c0 = (x0 >> 1) * chroma_step, c1 = (x1 >> 1) * chroma_step;
-      float wx = cols[i].w1;
-      float y = lerp (lerp (y0[x0], y0[x1], wx), lerp (y1[x0], y1[x1], wx), wy);
-      float u = lerp (lerp (u0[c0], u0[c1], wx), lerp (u1[c0], u1[c1], wx), wy) - 128.f;
-      float v = lerp (lerp (v0[c0], v0[c1], wx), lerp (v1[c0], v1[c1], wx), wy) - 128.f;
-      yuv_to_rgb (y, u, v, out);
-    }
+    int chroma[2] = { rows[j].i0 >> 1, rows[j].i1 >> 1 };
+    row_cache_pair (&caches[0], (int[2]) { rows[j].i0, rows[j].i1 }, h);
+    lerp_rows (h[0], h[1], wy, 0.f, w, y);
+    row_cache_pair (&caches[1], chroma, h);
+    lerp_rows (h[0], h[1], wy, 128.f, w, u);
+    row_cache_pair (&caches[2], chroma, h);
+    lerp_rows (h[0], h[1], wy, 128.f, w, v);
+    yuv_rows_to_rgb (y, u, v, out_width, out);
   }
 }
 
@@ -129,26 +294,23 @@ sample_yuv (const McvtImage *im, const Tap *cols, const Tap *rows,
  * horizontal resolution and the full vertical one. */
 static void
 sample_422 (const McvtImage *im, const Tap *cols, const Tap *rows,
-    int out_width, int out_height, float *out)
+    int out_width, int out_height, float *out, float *buffer)
 {
   int uyvy = im->format == MCVT_FORMAT_UYVY;
-  int yo = uyvy ? 1 : 0, uo = uyvy ? 0 : 1, vo = uo + 2;  /* byte offsets in a pair */
+  RowSource src = { .plane = im->plane[0], .stride = im->stride[0],
+    .cols = cols, .out_width = out_width,
+    .yo = uyvy ? 1 : 0, .uo = uyvy ? 0 : 1, .vo = uyvy ? 2 : 3 };
+  size_t w = (size_t) out_width;
+  float *yuv = buffer;   /* one output row's Y, U, V */
+  RowCache cache;
 
-  for (int j = 0; j < out_height; j++) {
-    const uint8_t *r0 = im->plane[0] + (size_t) rows[j].i0 * im->stride[0];
-    const uint8_t *r1 = im->plane[0] + (size_t) rows[j].i1 * im->stride[0];
-    float wy = rows[j].w1;
-    for (int i = 0; i < out_width; i++, out += 3) {
-      int l0 = 2 * cols[i].i0 + yo, l1 = 2 * cols[i].i1 + yo;   /* luma bytes */
-      int p0 = (cols[i].i0 >> 1) * 4, p1 = (cols[i].i1 >> 1) * 4;  /* their pairs */
-      float wx = cols[i].w1;
-      float y = lerp (lerp (r0[l0], r0[l1], wx), lerp (r1[l0], r1[l1], wx), wy);
-      float u = lerp (lerp (r0[p0 + uo], r0[p1 + uo], wx),
-          lerp (r1[p0 + uo], r1[p1 + uo], wx), wy) - 128.f;
-      float v = lerp (lerp (r0[p0 + vo], r0[p1 + vo], wx),
-          lerp (r1[p0 + vo], r1[p1 + vo], wx), wy) - 128.f;
-      yuv_to_rgb (y, u, v, out);
-    }
+  row_cache_init (&cache, yuv + 3 * w, 3 * w, row_422_x, &src);
+  for (int j = 0; j < out_height; j++, out += 3 * w) {
+    const float *h[2];
+    row_cache_pair (&cache, (int[2]) { rows[j].i0, rows[j].i1 }, h);
+    lerp_rows (h[0], h[1], rows[j].w1, 0.f, w, yuv);
+    lerp_rows (h[0] + w, h[1] + w, rows[j].w1, 128.f, 2 * w, yuv + w);
+    yuv_rows_to_rgb (yuv, yuv + w, yuv + 2 * w, out_width, out);
   }
 }
 
@@ -156,17 +318,21 @@ sample_422 (const McvtImage *im, const Tap *cols, const Tap *rows,
  * full-range BT.601, zero chroma). */
 static void
 sample_gray8 (const McvtImage *im, const Tap *cols, const Tap *rows,
-    int out_width, int out_height, float *out)
+    int out_width, int out_height, float *out, float *buffer)
 {
+  RowSource src = { .plane = im->plane[0], .stride = im->stride[0],
+    .cols = cols, .out_width = out_width, .half = 0, .step = 1 };
+  size_t w = (size_t) out_width;
+  float *y = buffer;
+  RowCache cache;
+
+  row_cache_init (&cache, y + w, w, plane_row_x, &src);
   for (int j = 0; j < out_height; j++) {
-    const uint8_t *r0 = im->plane[0] + (size_t) rows[j].i0 * im->stride[0];
-    const uint8_t *r1 = im->plane[0] + (size_t) rows[j].i1 * im->stride[0];
-    float wy = rows[j].w1;
-    for (int i = 0; i < out_width; i++, out += 3) {
-      int x0 = cols[i].i0, x1 = cols[i].i1;
-      float wx = cols[i].w1;
-      out[0] = out[1] = out[2] = lerp (lerp (r0[x0], r0[x1], wx), lerp (r1[x0], r1[x1], wx), wy);
-    }
+    const float *h[2];
+    row_cache_pair (&cache, (int[2]) { rows[j].i0, rows[j].i1 }, h);
+    lerp_rows (h[0], h[1], rows[j].w1, 0.f, w, y);
+    for (size_t i = 0; i < w; i++, out += 3)
+      out[0] = out[1] = out[2] = y[i];
   }
 }
 
@@ -177,26 +343,27 @@ mcvt_sample_patch (const McvtImage *image, double cx, double cy,
 {
   Tap *cols = scratch;
   Tap *rows = cols + out_width;
+  float *buffer = (float *) (rows + out_height);
 
   axis_taps (cols, out_width, cx, src_width, image->width);
   axis_taps (rows, out_height, cy, src_height, image->height);
   switch (image->format) {
     case MCVT_FORMAT_I420:
     case MCVT_FORMAT_NV12:
-      sample_yuv (image, cols, rows, out_width, out_height, out);
+      sample_yuv (image, cols, rows, out_width, out_height, out, buffer);
       break;
     case MCVT_FORMAT_YUY2:
     case MCVT_FORMAT_UYVY:
-      sample_422 (image, cols, rows, out_width, out_height, out);
+      sample_422 (image, cols, rows, out_width, out_height, out, buffer);
       break;
     case MCVT_FORMAT_GRAY8:
-      sample_gray8 (image, cols, rows, out_width, out_height, out);
+      sample_gray8 (image, cols, rows, out_width, out_height, out, buffer);
       break;
     case MCVT_FORMAT_RGB:
     case MCVT_FORMAT_BGR:
     case MCVT_FORMAT_RGBX:
     case MCVT_FORMAT_BGRX:
-      sample_packed (image, cols, rows, out_width, out_height, out);
+      sample_packed (image, cols, rows, out_width, out_height, out, buffer);
       break;
   }
 }

@@ -2,6 +2,7 @@
 #include "error.h"
 #include "fft.h"
 #include "linalg.h"
+#include "vec4.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -112,18 +113,6 @@ update_projection (McvtTranslationFilter *f)
       f->projection[i * f->compressed + c] = (float) f->basis[i * d + c];
 }
 
-/* Four floats in one vector register (GCC's and Clang's vector extension:
- * SSE on x86-64, NEON on arm64). */
-typedef float V4 __attribute__ ((vector_size (16)));
-
-static V4
-load4 (const float *p)
-{
-  V4 v;
-  memcpy (&v, p, sizeof v);
-  return v;
-}
-
 /* Compressed dimensions projected together: their sums stay in vector
  * registers over all the feature dimensions, two registers each. */
 #define PROJECTION_GROUP 6
@@ -140,17 +129,17 @@ project_group (const McvtTranslationFilter *f, const float *x, int c0, size_t n)
   for (; k + 8 <= n; k += 8) {
     V4 lo[PROJECTION_GROUP] = { 0 }, hi[PROJECTION_GROUP] = { 0 };
     for (int d = 0; d < f->dims; d++) {
-      V4 a = load4 (x + d * n + k), b = load4 (x + d * n + k + 4);
+      V4 a = v4_load (x + d * n + k), b = v4_load (x + d * n + k + 4);
       const float *wd = w + d * f->compressed + c0;
       for (int g = 0; g < PROJECTION_GROUP; g++) {
-        V4 s = { wd[g], wd[g], wd[g], wd[g] };
+        V4 s = v4_splat (wd[g]);
         lo[g] += s * a;
         hi[g] += s * b;
       }
     }
     for (int g = 0; g < PROJECTION_GROUP; g++) {
-      memcpy (out + (c0 + g) * n + k, &lo[g], sizeof lo[g]);
-      memcpy (out + (c0 + g) * n + k + 4, &hi[g], sizeof hi[g]);
+      v4_store (out + (c0 + g) * n + k, lo[g]);
+      v4_store (out + (c0 + g) * n + k + 4, hi[g]);
     }
   }
   for (; k < n; k++)

@@ -135,6 +135,23 @@ test_fusion (void)
     total += sa[i];
   CHECK_NEAR (total, 1.0, 1e-5);
 
+  /* The softmax's exponentials (four at a time, not expf's) over a range
+   * that spans 0 to underflow, against exp in double. */
+  enum { W = 1001 };
+  static float wide_range[W], wide_softmax[W];
+  double log_z = 0;
+  for (int i = 0; i < W; i++) {
+    wide_range[i] = -0.1f * i + 0.013f * (i % 7);
+    log_z += exp ((double) wide_range[i]);
+  }
+  log_z = log (log_z);
+  mcvt_softmax (wide_range, W, wide_softmax);
+  for (int i = 0; i < W; i++) {
+    double want = exp ((double) wide_range[i] - log_z);
+    if (want > 1e-37)
+      CHECK_NEAR (wide_softmax[i], want, 2e-5 * want);
+  }
+
   size_t best = mcvt_fuse (maps, 3, N, MCVT_FUSION_SOFTMAX, fused);
   size_t direct_best = 0;
   for (int i = 0; i < N; i++) {

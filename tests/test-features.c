@@ -232,6 +232,17 @@ patch_difference (const float *a, const float *b, int n, double *mean, double *m
   }
 }
 
+/* The first frame of car14 (UAV123, 1280 x 720) as packed RGB, checked
+ * to be there. */
+static uint8_t *
+load_car14_frame (int *w, int *h)
+{
+  uint8_t *rgb = test_load_rgb (test_frame_path (test_shared_path ("data/UAV123_10fps/car14"),
+          1), w, h);
+  CHECK (rgb != NULL);
+  return rgb;
+}
+
 /* A real frame (car14 of UAV123, 1280 x 720) converted to the camera formats
  * by the test's own code samples the RGB frame's patch within what the
  * conversion loses: 4:2:2 the chroma of every other pixel in a row, as
@@ -248,10 +259,8 @@ test_patch_camera_formats_real_frame (void)
   double mean[4], max[4];
   McvtImage rgb_image;
   int w, h;
-  uint8_t *rgb = test_load_rgb (test_frame_path (test_shared_path ("data/UAV123_10fps/car14"),
-          1), &w, &h);
+  uint8_t *rgb = load_car14_frame (&w, &h);
 
-  CHECK (rgb != NULL);
   if (!rgb)
     return;
   mcvt_image_init_packed (&rgb_image, MCVT_FORMAT_RGB, w, h, rgb, 3 * w);
@@ -277,6 +286,115 @@ test_patch_camera_formats_real_frame (void)
   free (rgb);
 }
 
+/* The sampler as the bilinear formula reads, sample by sample: the
+ * oracle for the sampler's two passes with their cached rows. */
+static float
+oracle_tap (double centre, double extent, int n, int i, int size, int *i0, int *i1)
+{
+  double pos = centre - extent / 2.0 + extent / n * (i + 0.5) - 0.5;
+  pos = fmin (fmax (pos, -1.0), (double) size);
+  double f = floor (pos);
+  *i0 = (int) fmin (fmax (f, 0), size - 1);
+  *i1 = (int) fmin (fmax (f + 1, 0), size - 1);
+  return (float) (pos - f);
+}
+
+static float
+oracle_lerp (float a, float b, float w)
+{
+  return a + (b - a) * w;
+}
+
+/* Channel value of plane @p (row stride @s, @bpp bytes a sample) at the
+ * four corners, bilinearly. */
+static float
+oracle_sample (const uint8_t *p, int s, int bpp, int x0, int x1, int y0, int y1,
+    float wx, float wy)
+{
+  return oracle_lerp (oracle_lerp (p[y0 * s + x0 * bpp], p[y0 * s + x1 * bpp], wx),
+      oracle_lerp (p[y1 * s + x0 * bpp], p[y1 * s + x1 * bpp], wx), wy);
+}
+
+static float
+oracle_clamp (float v)
+{
+  return v < 0.f ? 0.f : (v > 255.f ? 255.f : v);
+}
+
+static void
+oracle_patch (const McvtImage *im, double cx, double cy, double sw, double sh,
+    int ow, int oh, float *out)
+{
+  for (int j = 0; j < oh; j++)
+    for (int i = 0; i < ow; i++, out += 3) {
+      int x0, x1, y0, y1;
+      float wx = oracle_tap (cx, sw, ow, i, im->width, &x0, &x1);
+      float wy = oracle_tap (cy, sh, oh, j, im->height, &y0, &y1);
+      if (im->format == MCVT_FORMAT_BGR) {
+        for (int c = 0; c < 3; c++)
+          out[c] = oracle_sample (im->plane[0] + 2 - c, im->stride[0], 3, x0, x1, y0, y1,
+              wx, wy);
+        continue;
+      }
+      float y = oracle_sample (im->plane[0], im->stride[0], 1, x0, x1, y0, y1, wx, wy);
+      float u = oracle_sample (im->plane[1], im->stride[1], 1, x0 >> 1, x1 >> 1, y0 >> 1,
+          y1 >> 1, wx, wy) - 128.f;
+      float v = oracle_sample (im->plane[2], im->stride[2], 1, x0 >> 1, x1 >> 1, y0 >> 1,
+          y1 >> 1, wx, wy) - 128.f;
+      out[0] = oracle_clamp (y + 1.402f * v);
+      out[1] = oracle_clamp (y - 0.344136f * u - 0.714136f * v);
+      out[2] = oracle_clamp (y + 1.772f * u);
+    }
+}
+
+/* On a real frame, in the two formats the benchmark decodes to (BGR, and
+ * I420 as jpegdec gives it), patches shrunk four times, enlarged three
+ * times (rows shared by consecutive samples), over the frame's corners
+ * (clamped) and of odd sizes: the sampler's patch is the bilinear
+ * formula's, bit for bit in BGR; in I420 within float rounding, the
+ * library being built with -fassociative-math, which lets the compiler
+ * reorder the conversion's sums. */
+static void
+test_patch_is_the_bilinear_formula (void)
+{
+  const struct { double cx, cy, sw, sh; int ow, oh; } patches[] = {
+    { 640.3, 360.7, 400.0, 300.0, 100, 75 },   /* shrunk 4x */
+    { 301.6, 222.2, 85.0, 85.0, 255, 255 },    /* enlarged 3x: the network's crop */
+    { 5.5, 3.2, 60.0, 41.0, 37, 29 },          /* over the corner */
+    { 1279.0, 719.9, 33.3, 17.7, 61, 30 },     /* over the far corner */
+    { 700.0, 400.0, 200.0, 120.0, 123, 121 },  /* shrunk less than 2x */
+  };
+  static float ref[255 * 255 * 3], out[255 * 255 * 3];
+  int w, h;
+  uint8_t *rgb = load_car14_frame (&w, &h);
+
+  if (!rgb)
+    return;
+  void *scratch = malloc (mcvt_sample_patch_scratch_size (255, 255));
+  const McvtFormat formats[] = { MCVT_FORMAT_BGR, MCVT_FORMAT_I420 };
+  for (int k = 0; k < 2; k++) {
+    McvtImage im;
+    uint8_t *pixels = test_convert_rgb (rgb, w, h, formats[k], &im);
+    for (size_t p = 0; p < sizeof patches / sizeof patches[0]; p++) {
+      size_t n = (size_t) patches[p].ow * patches[p].oh * 3;
+      oracle_patch (&im, patches[p].cx, patches[p].cy, patches[p].sw, patches[p].sh,
+          patches[p].ow, patches[p].oh, ref);
+      mcvt_sample_patch (&im, patches[p].cx, patches[p].cy, patches[p].sw, patches[p].sh,
+          patches[p].ow, patches[p].oh, out, scratch);
+      if (formats[k] == MCVT_FORMAT_BGR)
+        CHECK (memcmp (ref, out, n * sizeof (float)) == 0);
+      else {
+        double mean, max;
+        patch_difference (ref, out, (int) n, &mean, &max);
+        CHECK (max < 1e-4);
+      }
+    }
+    free (pixels);
+  }
+  free (scratch);
+  free (rgb);
+}
+
 int
 main (void)
 {
@@ -293,6 +411,7 @@ main (void)
   test_patch_formats ();
   test_patch_camera_layouts ();
   test_patch_camera_formats_real_frame ();
+  test_patch_is_the_bilinear_formula ();
   mcvt_colornames_free (cn);
   return test_finish ();
 }
