@@ -14,6 +14,11 @@ read_table (FILE *f, const char *path, McvtColorNames *cn, McvtError *error)
   size_t got = fread (cn->table, 1, expected, f);
   int extra = fgetc (f);
 
+  /* A directory opens, and then fails to read (EISDIR): say so, not "found
+   * 0 bytes". */
+  if (got != expected && ferror (f))
+    return mcvt_set_error (error, MCVT_ERROR_IO, "cannot read Colour-Names table %s: %s",
+        path, strerror (errno));
   if (got != expected || extra != EOF)
     return mcvt_set_error (error, MCVT_ERROR_BAD_FILE,
         "Colour-Names table %s: expected %zu bytes (32768 x 10 float32), found %s%zu",

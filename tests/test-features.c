@@ -93,6 +93,14 @@ test_colornames_errors (void)
   CHECK (error.code == MCVT_ERROR_BAD_FILE);
   CHECK (strstr (error.message, truncated) != NULL);
   unlink (truncated);
+
+  /* A folder given as the table: a read error naming it, not a size. */
+  char folder[] = "/tmp/mcvt-test-cn-dir-XXXXXX";
+  CHECK (mkdtemp (folder) != NULL);
+  CHECK (mcvt_colornames_load (folder, &error) == NULL);
+  CHECK (error.code == MCVT_ERROR_IO);
+  CHECK (strstr (error.message, folder) != NULL && strstr (error.message, "cannot read") != NULL);
+  rmdir (folder);
 }
 
 /* A 32 x 16 test frame whose colour varies along x and y. */
