@@ -6,7 +6,9 @@
  * "x,y,w,h" line per frame, numbers as mcvt-bench writes them ("%.10g" in the
  * C locale), "NaN,NaN,NaN,NaN" for a frame without a box. The box is that of
  * the buffer's #GstMcvtMeta, else of its first region-of-interest meta (so
- * the boxes of other trackers, e.g. cvtracker, are written too). Optionally
+ * the boxes of other trackers, e.g. cvtracker, are written too). With
+ * trackers in series (each adds its own #GstMcvtMeta), track-id picks the
+ * one of that track; by default the first is written. Optionally
  * writes a JSON-lines file beside it with the state of each frame.
  *
  * Line n is frame n of the stream, counted by PTS at the caps' frame rate
@@ -29,6 +31,10 @@
  * gst-launch-1.0 videotestsrc num-buffers=60 pattern=ball ! video/x-raw,width=320,height=240,framerate=120/1 ! mcvttrack init-box=135,95,50,50 ! mcvtresults location=ball.txt json-location=ball.jsonl ! fakesink
  * ]|
  * Writes 60 lines to ball.txt and 60 JSON objects to ball.jsonl.
+ * |[
+ * gst-launch-1.0 videotestsrc num-buffers=60 pattern=ball ! video/x-raw,width=320,height=240,framerate=120/1 ! mcvttrack init-box=135,95,50,50 track-id=1 ! mcvttrack init-box=10,10,40,40 track-id=2 ! mcvtresults track-id=2 location=corner.txt ! fakesink
+ * ]|
+ * Two tracks on one stream: corner.txt gets the second one's boxes.
  */
 /* open(), fcntl(), fdopen(), fileno() under -std=c11 */
 #define _XOPEN_SOURCE 700
@@ -51,11 +57,13 @@ GST_DEBUG_CATEGORY_STATIC (gst_mcvt_results_debug);
 
 #define DEFAULT_PROP_LOCATION NULL
 #define DEFAULT_PROP_JSON_LOCATION NULL
+#define DEFAULT_PROP_TRACK_ID MCVT_RESULTS_ANY_TRACK
 
 enum {
   PROP_0,
   PROP_LOCATION,
   PROP_JSON_LOCATION,
+  PROP_TRACK_ID,
 };
 
 /* Any video: only the metas are read. */
@@ -203,11 +211,11 @@ gst_mcvt_results_transform_ip (GstBaseTransform *trans, GstBuffer *buf)
   if (!write_missing (self, frame))
     return GST_FLOW_ERROR;
   g_string_truncate (self->line, 0);
-  mcvt_results_append_otb (self->line, buf);
+  mcvt_results_append_otb (self->line, buf, self->track);
   if (!write_line (self, &self->otb, self->line))
     return GST_FLOW_ERROR;
   g_string_truncate (self->line, 0);
-  mcvt_results_append_json (self->line, buf, frame);
+  mcvt_results_append_json (self->line, buf, frame, self->track);
   if (!write_line (self, &self->json, self->line))
     return GST_FLOW_ERROR;
   self->frame = MAX (self->frame, frame + 1);
@@ -255,6 +263,7 @@ gst_mcvt_results_start (GstBaseTransform *trans)
   GST_OBJECT_LOCK (self);
   location = g_strdup (self->location);
   json_location = g_strdup (self->json_location);
+  self->track = self->track_id;
   GST_OBJECT_UNLOCK (self);
 
   if (!location && !json_location) {
@@ -309,6 +318,9 @@ gst_mcvt_results_set_property (GObject *object, guint prop_id, const GValue *val
       g_free (self->json_location);
       self->json_location = g_value_dup_string (value);
       break;
+    case PROP_TRACK_ID:
+      self->track_id = g_value_get_int64 (value);
+      break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
       break;
@@ -329,6 +341,9 @@ gst_mcvt_results_get_property (GObject *object, guint prop_id, GValue *value,
       break;
     case PROP_JSON_LOCATION:
       g_value_set_string (value, self->json_location);
+      break;
+    case PROP_TRACK_ID:
+      g_value_set_int64 (value, self->track_id);
       break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
@@ -370,6 +385,13 @@ gst_mcvt_results_class_init (GstMcvtResultsClass *klass)
           "File to write one JSON object per frame to (frame, pts, state, box, gate, "
           "ISLRs, scores); NULL: none",
           DEFAULT_PROP_JSON_LOCATION, rw));
+  g_object_class_install_property (gobject_class, PROP_TRACK_ID,
+      g_param_spec_int64 ("track-id", "Track",
+          "The track whose boxes and states are written: the GstMcvtMeta of this "
+          "track-id (mcvttrack's, mcvtbin's or mcvtfeatures' track-id), a frame without "
+          "it writing no box; -1: the first GstMcvtMeta, whatever its track, else the "
+          "first region-of-interest meta",
+          MCVT_RESULTS_ANY_TRACK, G_MAXUINT, DEFAULT_PROP_TRACK_ID, rw));
 
   gst_element_class_set_static_metadata (element_class, "MCVT results writer",
       "Filter/Analyzer/Video",
@@ -400,4 +422,5 @@ gst_mcvt_results_init (GstMcvtResults *self)
   gst_base_transform_set_passthrough (GST_BASE_TRANSFORM (self), TRUE);
   gst_base_transform_set_in_place (GST_BASE_TRANSFORM (self), TRUE);
   self->line = g_string_new (NULL);
+  self->track_id = DEFAULT_PROP_TRACK_ID;
 }

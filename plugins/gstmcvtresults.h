@@ -25,11 +25,13 @@ struct _GstMcvtResults {
   /* Properties: under the object lock. */
   gchar *location;
   gchar *json_location;
+  gint64 track_id;              /* MCVT_RESULTS_ANY_TRACK or a track-id */
 
   /* Between start and stop (or EOS): the streaming thread. */
   GstMcvtResultsFile otb, json;
   McvtFrameClock clock;         /* which frame each buffer is */
   guint64 frame;                /* the next line's frame */
+  gint64 track;                 /* track_id, read at start */
   GString *line;
 };
 

@@ -8,17 +8,39 @@
 
 static const gchar *cue_names[GST_MCVT_N_CUES] = { "hog", "gray", "cn" };
 
-gboolean
-mcvt_results_box (GstBuffer *buffer, GstMcvtBox *box)
+/* @buffer's GstMcvtMeta of @track (MCVT_RESULTS_ANY_TRACK: the first). */
+static GstMcvtMeta *
+meta_of_track (GstBuffer *buffer, gint64 track)
 {
-  GstMcvtMeta *meta = gst_buffer_get_mcvt_meta (buffer);
+  gpointer state = NULL;
+  GstMeta *m;
+
+  while ((m = gst_buffer_iterate_meta_filtered (buffer, &state, GST_MCVT_META_API_TYPE)))
+    if (track == MCVT_RESULTS_ANY_TRACK || ((GstMcvtMeta *) m)->track_id == track)
+      return (GstMcvtMeta *) m;
+  return NULL;
+}
+
+/* The region-of-interest meta whose box is written when there is no
+ * GstMcvtMeta: only when any track will do. */
+static GstVideoRegionOfInterestMeta *
+roi_of_track (GstBuffer *buffer, gint64 track)
+{
+  return track == MCVT_RESULTS_ANY_TRACK
+      ? gst_buffer_get_video_region_of_interest_meta (buffer) : NULL;
+}
+
+gboolean
+mcvt_results_box (GstBuffer *buffer, gint64 track, GstMcvtBox *box)
+{
+  GstMcvtMeta *meta = meta_of_track (buffer, track);
   GstVideoRegionOfInterestMeta *roi;
 
   if (meta) {
     *box = meta->box;
     return TRUE;
   }
-  roi = gst_buffer_get_video_region_of_interest_meta (buffer);
+  roi = roi_of_track (buffer, track);
   if (roi) {
     *box = (GstMcvtBox) { roi->x, roi->y, roi->w, roi->h };
     return TRUE;
@@ -27,11 +49,11 @@ mcvt_results_box (GstBuffer *buffer, GstMcvtBox *box)
 }
 
 void
-mcvt_results_append_otb (GString *s, GstBuffer *buffer)
+mcvt_results_append_otb (GString *s, GstBuffer *buffer, gint64 track)
 {
   GstMcvtBox box;
 
-  mcvt_box_append (s, mcvt_results_box (buffer, &box) ? &box : NULL);
+  mcvt_box_append (s, mcvt_results_box (buffer, track, &box) ? &box : NULL);
   g_string_append_c (s, '\n');
 }
 
@@ -118,10 +140,10 @@ json_track (GString *s, const GstMcvtMeta *m)
 }
 
 void
-mcvt_results_append_json (GString *s, GstBuffer *buffer, guint64 frame)
+mcvt_results_append_json (GString *s, GstBuffer *buffer, guint64 frame, gint64 track)
 {
-  GstMcvtMeta *meta = gst_buffer_get_mcvt_meta (buffer);
-  GstVideoRegionOfInterestMeta *roi = gst_buffer_get_video_region_of_interest_meta (buffer);
+  GstMcvtMeta *meta = meta_of_track (buffer, track);
+  GstVideoRegionOfInterestMeta *roi = roi_of_track (buffer, track);
   guint64 capture_us;
 
   g_string_append_printf (s, "{\"frame\":%" G_GUINT64_FORMAT, frame);

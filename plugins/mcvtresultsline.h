@@ -6,20 +6,27 @@
 
 G_BEGIN_DECLS
 
-/* The box a results file gets for @buffer: its first GstMcvtMeta's box,
- * else its first region-of-interest meta's, else none (FALSE). */
-gboolean mcvt_results_box (GstBuffer *buffer, GstMcvtBox *box);
+/* Which track the lines are of: MCVT_RESULTS_ANY_TRACK, the first
+ * GstMcvtMeta whatever its track (else the first region-of-interest
+ * meta), or a track-id, the GstMcvtMeta of that track only. */
+#define MCVT_RESULTS_ANY_TRACK (-1)
 
-/* Appends the OTB line of @buffer: "x,y,w,h\n" in mcvt-bench's number
- * format, NaN,NaN,NaN,NaN when it carries no box. */
-void mcvt_results_append_otb (GString *s, GstBuffer *buffer);
+/* The box a results file gets for @buffer: the box of its GstMcvtMeta of
+ * @track, with MCVT_RESULTS_ANY_TRACK its first GstMcvtMeta's, else its
+ * first region-of-interest meta's; else none (FALSE). */
+gboolean mcvt_results_box (GstBuffer *buffer, gint64 track, GstMcvtBox *box);
+
+/* Appends the OTB line of @buffer for @track: "x,y,w,h\n" in mcvt-bench's
+ * number format, NaN,NaN,NaN,NaN when it carries no box. */
+void mcvt_results_append_otb (GString *s, GstBuffer *buffer, gint64 track);
 
 /* Appends one JSON object and a newline describing @buffer, the @frame-th
  * buffer: its pts, its capture time (microseconds since 1970 UTC) when it
- * has a timestamp/x-unix reference meta, and the state of its first GstMcvtMeta, else the box
- * of its first region-of-interest meta, else "state": null, "box": null.
- * Non-finite numbers are null. */
-void mcvt_results_append_json (GString *s, GstBuffer *buffer, guint64 frame);
+ * has a timestamp/x-unix reference meta, and the state of its GstMcvtMeta
+ * of @track (as in mcvt_results_box()), else (MCVT_RESULTS_ANY_TRACK
+ * only) the box of its first region-of-interest meta, else "state": null,
+ * "box": null. Non-finite numbers are null. */
+void mcvt_results_append_json (GString *s, GstBuffer *buffer, guint64 frame, gint64 track);
 
 /* The lines of frame @frame, which never arrived (dropped upstream: its
  * PTS, @pts, was skipped): NaN,NaN,NaN,NaN, and {"frame": @frame, "pts":

@@ -372,6 +372,93 @@ GST_START_TEST (test_fifo_without_reader_refused)
 }
 GST_END_TEST;
 
+/* Pushes @frames through the launch line @desc, then EOS. */
+static void
+push_all (const gchar *desc, GPtrArray *frames, GstCaps *caps)
+{
+  GstHarness *h = gst_harness_new_parse (desc);
+
+  gst_harness_set_src_caps (h, gst_caps_ref (caps));
+  for (guint i = 0; i < frames->len; i++) {
+    fail_unless_equals_int (gst_harness_push (h, gst_buffer_ref (frames->pdata[i])), GST_FLOW_OK);
+    gst_buffer_unref (gst_harness_pull (h));
+  }
+  fail_unless (gst_harness_push_event (h, gst_event_new_eos ()));
+  gst_harness_teardown (h);
+}
+
+static gchar *
+file_text (const gchar *path)
+{
+  gchar *text = NULL;
+
+  fail_unless (g_file_get_contents (path, &text, NULL, NULL), "cannot read %s", path);
+  return text;
+}
+
+/* Two trackers in series, each adding its GstMcvtMeta: track-id writes the
+ * boxes of that track, the same as the track alone gives; the default the
+ * first meta's; a track-id no meta has, NaN lines and null states. */
+GST_START_TEST (test_track_id_picks_the_track)
+{
+  GstCaps *caps;
+  GPtrArray *frames = tp_decode (TP_SEQUENCE, 8, NULL, 0, 0, &caps);
+  gchar *second = temp_path ("second.txt"), *second_json = temp_path ("second.jsonl");
+  gchar *first = temp_path ("first.txt"), *absent = temp_path ("absent.txt");
+  gchar *alone = temp_path ("alone.txt"), *alone_json = temp_path ("alone.jsonl");
+  gdouble gt[4];
+  gchar *init, *desc, *text;
+
+  tp_groundtruth (TP_SEQUENCE, 1, gt);
+  init = tp_box_text (gt[0], gt[1], gt[2], gt[3]);
+  /* the second track is the sequence's target; the first a patch of ground */
+  /* the writers in series: each passes the buffers on unchanged */
+  desc = g_strdup_printf ("mcvttrack init-box=40,40,60,60 track-id=1 ! mcvttrack "
+      "init-box=%s track-id=2 ! mcvtresults track-id=2 location=\"%s\" "
+      "json-location=\"%s\" ! mcvtresults location=\"%s\" ! mcvtresults track-id=7 "
+      "location=\"%s\"", init, second, second_json, first, absent);
+  push_all (desc, frames, caps);
+  g_free (desc);
+  desc = g_strdup_printf ("mcvttrack init-box=%s track-id=2 ! mcvtresults location=\"%s\" "
+      "json-location=\"%s\"", init, alone, alone_json);
+  push_all (desc, frames, caps);
+
+  gchar *a = file_text (second), *b = file_text (alone);
+  fail_unless_equals_string (a, b);
+  g_free (a);
+  g_free (b);
+  a = file_text (second_json);
+  b = file_text (alone_json);
+  fail_unless_equals_string (a, b);   /* the state is that track's too */
+  g_free (a);
+  g_free (b);
+  text = file_text (first);
+  fail_unless (g_str_has_prefix (text, "40,40,60,60\n"), "%s", text);
+  g_free (text);
+  text = file_text (absent);
+  gchar *nan_lines = g_strnfill (0, 0);
+  for (guint i = 0; i < frames->len; i++) {
+    gchar *more = g_strconcat (nan_lines, "NaN,NaN,NaN,NaN\n", NULL);
+    g_free (nan_lines);
+    nan_lines = more;
+  }
+  fail_unless_equals_string (text, nan_lines);
+  g_free (nan_lines);
+  g_free (text);
+
+  remove_temp (second);
+  remove_temp (second_json);
+  remove_temp (first);
+  remove_temp (absent);
+  remove_temp (alone);
+  remove_temp (alone_json);
+  g_free (desc);
+  g_free (init);
+  gst_caps_unref (caps);
+  g_ptr_array_unref (frames);
+}
+GST_END_TEST;
+
 static Suite *
 mcvtresults_suite (void)
 {
@@ -388,6 +475,7 @@ mcvtresults_suite (void)
   tcase_add_test (tc, test_rate_change_counts_on);
   tcase_add_test (tc, test_one_file_for_both_refused);
   tcase_add_test (tc, test_fifo_without_reader_refused);
+  tcase_add_test (tc, test_track_id_picks_the_track);
   return s;
 }
 
