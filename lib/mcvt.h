@@ -105,6 +105,15 @@ typedef enum {
 
 #define MCVT_CUE_BIT(cue) (1u << (cue))
 #define MCVT_CUES_ALL (MCVT_CUE_BIT (MCVT_CUE_HOG) | MCVT_CUE_BIT (MCVT_CUE_GRAY) | MCVT_CUE_BIT (MCVT_CUE_CN))
+/* The cues of the full tracker, the network tracking beside the filters:
+ * fHOG alone. There the filters only bridge the frames between the
+ * network's runs, and fHOG alone places the target better than the three
+ * fused (the gray and Colour-Names responses are broad and pull the
+ * product's peak towards where the search started); chosen by leaving one
+ * dataset out, every fold choosing it (docs/protocol.md). Without the
+ * network the three fused are better (docs/ablation.md): MCVT_CUES_ALL,
+ * mcvt_params_init()'s default. */
+#define MCVT_CUES_WITH_NETWORK MCVT_CUE_BIT (MCVT_CUE_HOG)
 
 /* Short lowercase name of a cue ("hog", "gray", "cn"). */
 const char *mcvt_cue_name (McvtCue cue);
@@ -148,7 +157,7 @@ typedef enum {
 /* --------------------------------------------------------------- parameters */
 
 typedef struct {
-  unsigned cues;               /* MCVT_CUE_BIT mask of the enabled cues; default all three */
+  unsigned cues;               /* MCVT_CUE_BIT mask of the enabled cues; default all three (the filters alone); with the network, MCVT_CUES_WITH_NETWORK */
 
   /* fDSST translation filter */
   double padding;              /* search patch = (1 + padding) x target; 2.0 */

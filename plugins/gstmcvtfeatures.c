@@ -463,7 +463,8 @@ gst_mcvt_features_class_init (GstMcvtFeaturesClass *klass)
   gobject_class->get_property = gst_mcvt_features_get_property;
   gobject_class->finalize = gst_mcvt_features_finalize;
 
-  mcvt_track_props_install (gobject_class, PROP_INIT_BOX);
+  /* the network tracks beside these filters: MCVT_CUES_WITH_NETWORK */
+  mcvt_track_props_install (gobject_class, PROP_INIT_BOX, GST_MCVT_CUE_HOG);
   g_object_class_install_property (gobject_class, PROP_TAU1,
       g_param_spec_double ("tau1", "Verification threshold",
           "With network-interval=0 (verification only): the prediction is kept when the "
@@ -564,7 +565,7 @@ gst_mcvt_features_init (GstMcvtFeatures *self)
 
   mcvt_params_init (&defaults);
   mcvt_image_reader_init (GST_BASE_TRANSFORM (self));
-  mcvt_track_props_init (&self->props);
+  mcvt_track_props_init (&self->props, GST_MCVT_CUE_HOG);
   self->tau1 = defaults.tau1;
   self->tau2 = defaults.tau2;
   self->hidden_score = defaults.hidden_score;

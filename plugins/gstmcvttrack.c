@@ -400,7 +400,7 @@ gst_mcvt_track_class_init (GstMcvtTrackClass *klass)
   gobject_class->get_property = gst_mcvt_track_get_property;
   gobject_class->finalize = gst_mcvt_track_finalize;
 
-  mcvt_track_props_install (gobject_class, PROP_INIT_BOX);
+  mcvt_track_props_install (gobject_class, PROP_INIT_BOX, GST_MCVT_CUES_ALL);
   g_object_class_install_property (gobject_class, PROP_LOST_AFTER,
       g_param_spec_uint ("lost-after", "Lost after",
           "The state becomes lost on this many doubtful frames in a row (0: never)",
@@ -464,7 +464,7 @@ gst_mcvt_track_init (GstMcvtTrack *self)
   /* A dropped frame would be a frame missing from the track and from the
    * results: keep them all, late or not. */
   mcvt_image_reader_init (GST_BASE_TRANSFORM (self));
-  mcvt_track_props_init (&self->props);
+  mcvt_track_props_init (&self->props, GST_MCVT_CUES_ALL);
   self->lost_after = DEFAULT_PROP_LOST_AFTER;
   self->lost_roi = TRUE;
   mcvt_state_default_gate (self->gate);

@@ -32,11 +32,15 @@ param_init_roi_type (void)
 }
 
 static GParamSpec *
-param_cues (void)
+param_cues (GstMcvtCues default_cues)
 {
   return g_param_spec_flags ("cues", "Cues",
-      "Features the correlation filters use (read when the element starts)",
-      GST_TYPE_MCVT_CUES, GST_MCVT_CUES_ALL,
+      default_cues == GST_MCVT_CUES_ALL
+      ? "Features the correlation filters use (read when the element starts)"
+      : "Features the correlation filters use (read when the element starts); with "
+      "the network tracking beside them, fHOG alone places the target better than "
+      "the three fused",
+      GST_TYPE_MCVT_CUES, default_cues,
       G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY);
 }
 
@@ -51,11 +55,12 @@ param_colornames_location (void)
 }
 
 void
-mcvt_track_props_install (GObjectClass *klass, guint first_id)
+mcvt_track_props_install (GObjectClass *klass, guint first_id, GstMcvtCues default_cues)
 {
   g_object_class_install_property (klass, first_id + MCVT_TRACK_PROPS_INIT_BOX, param_init_box ());
   g_object_class_install_property (klass, first_id + MCVT_TRACK_PROPS_TRACK_ID, param_track_id ());
-  g_object_class_install_property (klass, first_id + MCVT_TRACK_PROPS_CUES, param_cues ());
+  g_object_class_install_property (klass, first_id + MCVT_TRACK_PROPS_CUES,
+      param_cues (default_cues));
   g_object_class_install_property (klass, first_id + MCVT_TRACK_PROPS_COLORNAMES_LOCATION,
       param_colornames_location ());
   g_object_class_install_property (klass, first_id + MCVT_TRACK_PROPS_INIT_ROI_TYPE,
@@ -67,11 +72,11 @@ mcvt_track_props_install (GObjectClass *klass, guint first_id)
 }
 
 void
-mcvt_track_props_init (McvtTrackProps *props)
+mcvt_track_props_init (McvtTrackProps *props, GstMcvtCues default_cues)
 {
   memset (props, 0, sizeof *props);
   mcvt_init_routes_init (&props->routes);
-  props->cues = GST_MCVT_CUES_ALL;
+  props->cues = default_cues;
 }
 
 gboolean

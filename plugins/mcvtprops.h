@@ -32,7 +32,7 @@ enum {
   MCVT_TRACK_PROPS_N,
 };
 
-void mcvt_track_props_install (GObjectClass *klass, guint first_id);
+void mcvt_track_props_install (GObjectClass *klass, guint first_id, GstMcvtCues default_cues);
 
 /* Whether @pspec may be set on @element now. A property flagged
  * GST_PARAM_MUTABLE_READY is read when the element starts: set while the
@@ -43,7 +43,7 @@ gboolean mcvt_props_settable (GstElement *element, const GParamSpec *pspec);
 
 /* The defaults: no init box, track id 0, all cues, the library's table, no
  * ROI type (on-disagreement at IoU 0.5 once one is set). */
-void mcvt_track_props_init (McvtTrackProps *props);
+void mcvt_track_props_init (McvtTrackProps *props, GstMcvtCues default_cues);
 
 /* Sets or gets property @prop_id (installed from @first_id); FALSE when it
  * is not one of these, for the element's own switch. */

@@ -81,6 +81,7 @@ library_boxes (GPtrArray *frames, GstCaps *caps, const gdouble init[4], gdouble 
 
   mcvt_params_init (&params);
   params.verify = MCVT_VERIFY_GATED;
+  params.cues = MCVT_CUES_WITH_NETWORK;   /* mcvtbin's */
   if (!isnan (gate_g1))
     params.gate_g1 = gate_g1;
   t = mcvt_tracker_new (&params, &error);
@@ -510,8 +511,9 @@ s0601_states (const gchar *props)
  * These are the verification-only rules (network-interval=0). */
 GST_START_TEST (test_hidden_target_lost_and_reacquired)
 {
-  gchar *states = s0601_states ("network-interval=0");
-  gchar *without = s0601_states ("network-interval=0 hidden-score=-100");
+  /* the three cues, as the verification-only rules were calibrated */
+  gchar *states = s0601_states ("network-interval=0 cues=cn+gray+hog");
+  gchar *without = s0601_states ("network-interval=0 cues=cn+gray+hog hidden-score=-100");
   const gchar *lost = strstr (states, "lost@");
 
   GST_INFO ("S0601 states: %s; with hidden-score=-100: %s", states, without);
@@ -1120,7 +1122,9 @@ GST_END_TEST;
 
 GST_START_TEST (test_missing_colornames)
 {
-  check_start_fails ("colornames-location=/nonexistent/w2crs.f32", "/nonexistent/w2crs.f32");
+  /* the cn cue reads the table; the default, fHOG alone, does not */
+  check_start_fails ("cues=cn+gray+hog colornames-location=/nonexistent/w2crs.f32",
+      "/nonexistent/w2crs.f32");
 }
 GST_END_TEST;
 
@@ -1160,7 +1164,7 @@ GST_START_TEST (test_response_map_through_bin)
   gchar *init = gt_text ("data/OTB100/Deer", 1, gt);
   gchar *bin_desc = g_strdup_printf ("mcvtbin mode=sync init-box=%s track-id=3 "
       "response-map=true network-interval=0", init);
-  gchar *track_desc = g_strdup_printf ("mcvttrack init-box=%s track-id=3 response-map=true",
+  gchar *track_desc = g_strdup_printf ("mcvttrack init-box=%s track-id=3 cues=hog response-map=true",
       init);
   guint corrected = 0;
 

@@ -11,16 +11,18 @@
 
 /* ------------------------------------------------------------------ table */
 
-/* The full tracker: the library's defaults. */
+/* The full tracker: the library's defaults, with the network's cues. */
 static void
 mcvt_full (McvtParams *params)
 {
+  params->cues = MCVT_CUES_WITH_NETWORK;
   params->verify = MCVT_VERIFY_GATED;
 }
 
 static void
 mcvt_always (McvtParams *params)
 {
+  params->cues = MCVT_CUES_WITH_NETWORK;
   params->verify = MCVT_VERIFY_ALWAYS;
 }
 
@@ -58,7 +60,7 @@ cue_cn (McvtParams *params)
  * say as much about that check as about the filters. kcf-ungated turns the
  * check off. */
 static const BenchTrackerInfo table[] = {
-  { "mcvt", BENCH_KIND_MCVT, "MCVT: fused filters, ISLR gate, the Siamese network tracking on its schedule", mcvt_full, NULL },
+  { "mcvt", BENCH_KIND_MCVT, "MCVT: the fHOG filter, ISLR gate, the Siamese network tracking on its schedule", mcvt_full, NULL },
   { "mcvt-always", BENCH_KIND_MCVT, "MCVT with the network on every frame (gate bypassed)", mcvt_always, NULL },
   { "mcvt-cf", BENCH_KIND_MCVT, "MCVT's correlation filters on fHOG, gray and CN, fused", cues_all, NULL },
   { "mcvt-hog", BENCH_KIND_MCVT, "MCVT's correlation filter on the fHOG cue alone", cue_hog, NULL },
