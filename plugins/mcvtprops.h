@@ -32,6 +32,9 @@ enum {
   MCVT_TRACK_PROPS_N,
 };
 
+/* Installs the properties from @first_id on; "cues" defaults to
+ * @default_cues (the filters alone: all three; beside the network: fHOG,
+ * MCVT_CUES_WITH_NETWORK). */
 void mcvt_track_props_install (GObjectClass *klass, guint first_id, GstMcvtCues default_cues);
 
 /* Whether @pspec may be set on @element now. A property flagged
@@ -41,8 +44,9 @@ void mcvt_track_props_install (GObjectClass *klass, guint first_id, GstMcvtCues 
  * top of set_property, without the object lock. */
 gboolean mcvt_props_settable (GstElement *element, const GParamSpec *pspec);
 
-/* The defaults: no init box, track id 0, all cues, the library's table, no
- * ROI type (on-disagreement at IoU 0.5 once one is set). */
+/* The defaults: no init box, track id 0, @default_cues (as installed),
+ * the library's table, no ROI type (on-disagreement at IoU 0.5 once one is
+ * set). */
 void mcvt_track_props_init (McvtTrackProps *props, GstMcvtCues default_cues);
 
 /* Sets or gets property @prop_id (installed from @first_id); FALSE when it
