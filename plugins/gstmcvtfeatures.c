@@ -47,7 +47,9 @@ GST_DEBUG_CATEGORY_STATIC (gst_mcvt_features_debug);
  * init-roi-policy, init-roi-iou: specs and defaults shared with mcvttrack
  * (mcvtprops.c); tau1, tau2, hidden-score,
  * lost-check-interval and network-interval default to the library's values
- * (mcvt_params_init). */
+ * (mcvt_params_init); the cues to the library's for the filters beside the
+ * network (the bits of GstMcvtCues are McvtCue's, mcvtstate.c checks). */
+#define DEFAULT_CUES ((GstMcvtCues) MCVT_CUES_WITH_NETWORK)
 
 enum {
   PROP_0,
@@ -463,8 +465,7 @@ gst_mcvt_features_class_init (GstMcvtFeaturesClass *klass)
   gobject_class->get_property = gst_mcvt_features_get_property;
   gobject_class->finalize = gst_mcvt_features_finalize;
 
-  /* the network tracks beside these filters: MCVT_CUES_WITH_NETWORK */
-  mcvt_track_props_install (gobject_class, PROP_INIT_BOX, GST_MCVT_CUE_HOG);
+  mcvt_track_props_install (gobject_class, PROP_INIT_BOX, DEFAULT_CUES);
   g_object_class_install_property (gobject_class, PROP_TAU1,
       g_param_spec_double ("tau1", "Verification threshold",
           "With network-interval=0 (verification only): the prediction is kept when the "
@@ -565,7 +566,7 @@ gst_mcvt_features_init (GstMcvtFeatures *self)
 
   mcvt_params_init (&defaults);
   mcvt_image_reader_init (GST_BASE_TRANSFORM (self));
-  mcvt_track_props_init (&self->props, GST_MCVT_CUE_HOG);
+  mcvt_track_props_init (&self->props, DEFAULT_CUES);
   self->tau1 = defaults.tau1;
   self->tau2 = defaults.tau2;
   self->hidden_score = defaults.hidden_score;

@@ -64,7 +64,9 @@ GST_DEBUG_CATEGORY_STATIC (gst_mcvt_track_debug);
 
 /* init-box, track-id, cues, colornames-location, init-roi-type,
  * init-roi-policy, init-roi-iou: their specs and defaults are shared with
- * mcvtfeatures (mcvtprops.c). */
+ * mcvtfeatures (mcvtprops.c), but for the cues: the filters alone fuse all
+ * three (the bits of GstMcvtCues are McvtCue's, mcvtstate.c checks). */
+#define DEFAULT_CUES ((GstMcvtCues) MCVT_CUES_ALL)
 #define DEFAULT_PROP_LOST_AFTER 10
 #define DEFAULT_PROP_RESPONSE_MAP MCVT_RESPONSE_MAP_DEFAULT
 
@@ -400,7 +402,7 @@ gst_mcvt_track_class_init (GstMcvtTrackClass *klass)
   gobject_class->get_property = gst_mcvt_track_get_property;
   gobject_class->finalize = gst_mcvt_track_finalize;
 
-  mcvt_track_props_install (gobject_class, PROP_INIT_BOX, GST_MCVT_CUES_ALL);
+  mcvt_track_props_install (gobject_class, PROP_INIT_BOX, DEFAULT_CUES);
   g_object_class_install_property (gobject_class, PROP_LOST_AFTER,
       g_param_spec_uint ("lost-after", "Lost after",
           "The state becomes lost on this many doubtful frames in a row (0: never)",
@@ -464,7 +466,7 @@ gst_mcvt_track_init (GstMcvtTrack *self)
   /* A dropped frame would be a frame missing from the track and from the
    * results: keep them all, late or not. */
   mcvt_image_reader_init (GST_BASE_TRANSFORM (self));
-  mcvt_track_props_init (&self->props, GST_MCVT_CUES_ALL);
+  mcvt_track_props_init (&self->props, DEFAULT_CUES);
   self->lost_after = DEFAULT_PROP_LOST_AFTER;
   self->lost_roi = TRUE;
   mcvt_state_default_gate (self->gate);
