@@ -137,6 +137,17 @@ lerp_rows (const float *restrict top, const float *restrict bottom, float w,
     out[i] = lerp (top[i], bottom[i], w) - offset;
 }
 
+/* Output row @row (its source rows and weight along y) from the cache: @n
+ * floats, minus @offset. */
+static void
+row_cache_sample (RowCache *c, const Tap *row, float offset, size_t n, float *out)
+{
+  const float *h[2];
+
+  row_cache_pair (c, (int[2]) { row->i0, row->i1 }, h);
+  lerp_rows (h[0], h[1], row->w1, offset, n, out);
+}
+
 /* Y, U, V rows (U and V centred on 0) into interleaved RGB, converted in
  * place (the rows become R, G, B: whole rows, so that the conversion is
  * vectorised) and then interleaved. */
@@ -237,11 +248,8 @@ sample_packed (const McvtImage *im, const Tap *cols, const Tap *rows,
   RowCache cache;
 
   row_cache_init (&cache, buffer, n + 1, packed_row_x, &src);
-  for (int j = 0; j < out_height; j++, out += n) {
-    const float *h[2];
-    row_cache_pair (&cache, (int[2]) { rows[j].i0, rows[j].i1 }, h);
-    lerp_rows (h[0], h[1], rows[j].w1, 0.f, n, out);
-  }
+  for (int j = 0; j < out_height; j++, out += n)
+    row_cache_sample (&cache, &rows[j], 0.f, n, out);
 }
 
 /* I420 (separate U and V planes) and NV12 (one interleaved UV plane), both
@@ -275,15 +283,10 @@ sample_yuv (const McvtImage *im, const Tap *cols, const Tap *rows,
   row_cache_init (&caches[1], v + 3 * w, w, plane_row_x, &u_src);
   row_cache_init (&caches[2], v + 5 * w, w, plane_row_x, &v_src);
   for (int j = 0; j < out_height; j++, out += 3 * w) {
-    const float *h[2];
-    float wy = rows[j].w1;
-    int chroma[2] = { rows[j].i0 >> 1, rows[j].i1 >> 1 };
-    row_cache_pair (&caches[0], (int[2]) { rows[j].i0, rows[j].i1 }, h);
-    lerp_rows (h[0], h[1], wy, 0.f, w, y);
-    row_cache_pair (&caches[1], chroma, h);
-    lerp_rows (h[0], h[1], wy, 128.f, w, u);
-    row_cache_pair (&caches[2], chroma, h);
-    lerp_rows (h[0], h[1], wy, 128.f, w, v);
+    Tap chroma = { rows[j].i0 >> 1, rows[j].i1 >> 1, rows[j].w1 };
+    row_cache_sample (&caches[0], &rows[j], 0.f, w, y);
+    row_cache_sample (&caches[1], &chroma, 128.f, w, u);
+    row_cache_sample (&caches[2], &chroma, 128.f, w, v);
     yuv_rows_to_rgb (y, u, v, out_width, out);
   }
 }
@@ -328,9 +331,7 @@ sample_gray8 (const McvtImage *im, const Tap *cols, const Tap *rows,
 
   row_cache_init (&cache, y + w, w, plane_row_x, &src);
   for (int j = 0; j < out_height; j++) {
-    const float *h[2];
-    row_cache_pair (&cache, (int[2]) { rows[j].i0, rows[j].i1 }, h);
-    lerp_rows (h[0], h[1], rows[j].w1, 0.f, w, y);
+    row_cache_sample (&cache, &rows[j], 0.f, w, y);
     for (size_t i = 0; i < w; i++, out += 3)
       out[0] = out[1] = out[2] = y[i];
   }

@@ -436,14 +436,11 @@ GST_START_TEST (test_track_id_picks_the_track)
   fail_unless (g_str_has_prefix (text, "40,40,60,60\n"), "%s", text);
   g_free (text);
   text = file_text (absent);
-  gchar *nan_lines = g_strnfill (0, 0);
-  for (guint i = 0; i < frames->len; i++) {
-    gchar *more = g_strconcat (nan_lines, "NaN,NaN,NaN,NaN\n", NULL);
-    g_free (nan_lines);
-    nan_lines = more;
-  }
-  fail_unless_equals_string (text, nan_lines);
-  g_free (nan_lines);
+  GString *nan_lines = g_string_new (NULL);
+  for (guint i = 0; i < frames->len; i++)
+    g_string_append (nan_lines, "NaN,NaN,NaN,NaN\n");
+  fail_unless_equals_string (text, nan_lines->str);
+  g_string_free (nan_lines, TRUE);
   g_free (text);
 
   remove_temp (second);
