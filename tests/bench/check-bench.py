@@ -31,7 +31,8 @@ MODE is one of:
                   the folders of a tree, whose good sequences still run
   pixels          --pixels bgr and i420 on wakeboard7: both run, the boxes
                   differ a little; i420 with csrt and an unknown value are
-                  usage errors
+                  usage errors; --idct slow on i420 runs and differs a little,
+                  an unknown --idct is a usage error
 The error modes expect a non-zero exit that is not a signal, and a message
 naming the offending path. No timing or memory is checked anywhere.
 """
@@ -486,6 +487,18 @@ def mode_pixels(bench, shared, tmp):
                         trackers="mcvt-cf,csrt")
     check(proc.returncode == 2, f"a usage error (exit {proc.returncode})")
     proc = expect_error(bench, ["--pixels", "nv12", seq], "nv12", "--pixels nv12")
+    check(proc.returncode == 2, f"a usage error (exit {proc.returncode})")
+
+    # --idct slow on jpegdec's planes: the same frames a grey level apart.
+    results = os.path.join(tmp, "i420-slow")
+    proc = run(bench, ["--trackers", "mcvt-cf", "--pixels", "i420", "--idct", "slow",
+                       "--results", results, seq])
+    check(proc.returncode == 0, f"--pixels i420 --idct slow runs (exit {proc.returncode})")
+    slow = read_boxes(os.path.join(results, "mcvt-cf", "wakeboard7.txt"))
+    check(len(slow) == 67 and slow != out["i420"], "the other IDCT gives other boxes")
+    close = sum(1 for a, b in zip(out["i420"], slow) if centre_error(a, b) <= 20)
+    check(close >= 0.8 * len(slow), f"{close} of 67 boxes within 20 px of the fast IDCT's")
+    proc = expect_error(bench, ["--idct", "float", seq], "float", "--idct float")
     check(proc.returncode == 2, f"a usage error (exit {proc.returncode})")
 
 

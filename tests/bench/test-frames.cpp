@@ -7,7 +7,9 @@
 //    too;
 //  - a clean error naming the file, and no pixels, for a missing, empty,
 //    non-JPEG, PNG, truncated or corrupt file; the decoder works after it;
-//  - a harmless warning (bytes between markers) decodes, noted.
+//  - a harmless warning (bytes between markers) decodes, noted;
+//  - --idct: each decoding's default is its decoder's (slow for BGR, fast
+//    for I420); the other method gives pixels about a grey level off.
 #include "frames.h"
 
 extern "C" {
@@ -20,6 +22,7 @@ extern "C" {
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -104,7 +107,7 @@ test_same_pixels_as_imread ()
 
   int compared = 0, identical = 0;
   for (const auto &frames : sequences) {
-    BenchFrame *frame = bench_frame_new (BENCH_PIXELS_BGR);
+    BenchFrame *frame = bench_frame_new ({ BENCH_PIXELS_BGR, BENCH_IDCT_DEFAULT });
     const uint8_t *first_buffer = nullptr;
     for (size_t i = 0; i < frames.size (); i++) {
       if (i % 10 != 0 && i + 1 != frames.size ())
@@ -144,7 +147,7 @@ test_grey ()
   std::string path = tmp_dir + "/grey.jpg";
   CHECK (cv::imwrite (path, grey));
 
-  BenchFrame *frame = bench_frame_new (BENCH_PIXELS_BGR);
+  BenchFrame *frame = bench_frame_new ({ BENCH_PIXELS_BGR, BENCH_IDCT_DEFAULT });
   CHECK (bench_frame_load (frame, path.c_str (), nullptr));
   CHECK (frame->width == 64 && frame->height == 48);
   CHECK (same_as_imread (frame, path));
@@ -159,7 +162,7 @@ test_buffer_reuse (const std::string &big)
   std::string small_path = tmp_dir + "/small.jpg";
   CHECK (cv::imwrite (small_path, small));
 
-  BenchFrame *frame = bench_frame_new (BENCH_PIXELS_BGR);
+  BenchFrame *frame = bench_frame_new ({ BENCH_PIXELS_BGR, BENCH_IDCT_DEFAULT });
   CHECK (bench_frame_load (frame, big.c_str (), nullptr));
   const uint8_t *buffer = frame->data;
   CHECK (bench_frame_load (frame, small_path.c_str (), nullptr));
@@ -197,7 +200,7 @@ test_errors (const std::string &good)
 {
   std::vector<unsigned char> jpeg = read_file (good);
   CHECK (jpeg.size () > 10000);
-  BenchFrame *frame = bench_frame_new (BENCH_PIXELS_BGR);
+  BenchFrame *frame = bench_frame_new ({ BENCH_PIXELS_BGR, BENCH_IDCT_DEFAULT });
 
   expect_error (frame, tmp_dir + "/missing.jpg", "cannot open", good);
   expect_error (frame, write_file ("empty.jpg", {}), "empty file", good);
@@ -236,7 +239,7 @@ test_harmless_warning (const std::string &good)
   jpeg.insert (jpeg.end () - 2, { 0x00, 0x11, 0x22 });
   std::string path = write_file ("extraneous.jpg", jpeg);
 
-  BenchFrame *frame = bench_frame_new (BENCH_PIXELS_BGR);
+  BenchFrame *frame = bench_frame_new ({ BENCH_PIXELS_BGR, BENCH_IDCT_DEFAULT });
   GError *error = nullptr;
   CHECK (bench_frame_load (frame, path.c_str (), &error));
   CHECK (error == nullptr);
@@ -245,6 +248,61 @@ test_harmless_warning (const std::string &good)
     printf ("warning kept: %s\n", frame->warning);
   CHECK (same_as_imread (frame, path));
   bench_frame_free (frame);
+}
+
+// The bytes @frame holds after decoding @path as @decoding: the BGR rows,
+// or the three I420 planes one after the other.
+std::vector<uint8_t>
+decode (BenchDecoding decoding, const std::string &path)
+{
+  BenchFrame *frame = bench_frame_new (decoding);
+  std::vector<uint8_t> out;
+  CHECK (bench_frame_load (frame, path.c_str (), nullptr));
+  int planes = decoding.pixels == BENCH_PIXELS_I420 ? 3 : 1;
+  for (int p = 0; p < planes && frame->data; p++) {
+    int sub = p == 0 ? 1 : 2;
+    int row_bytes = decoding.pixels == BENCH_PIXELS_I420 ? frame->width / sub : 3 * frame->width;
+    const uint8_t *base = decoding.pixels == BENCH_PIXELS_I420 ? frame->planes[p] : frame->data;
+    int stride = decoding.pixels == BENCH_PIXELS_I420 ? frame->strides[p] : frame->stride;
+    for (int y = 0; y < frame->height / sub; y++)
+      out.insert (out.end (), base + (size_t) y * stride, base + (size_t) y * stride + row_bytes);
+  }
+  bench_frame_free (frame);
+  return out;
+}
+
+// How far apart two decodings of one frame are: the largest and the mean
+// absolute difference of their bytes.
+void
+compare (const std::vector<uint8_t> &a, const std::vector<uint8_t> &b, int *max_diff, double *mean)
+{
+  CHECK (a.size () == b.size () && !a.empty ());
+  long sum = 0;
+  *max_diff = 0;
+  for (size_t i = 0; i < a.size () && i < b.size (); i++) {
+    int d = std::abs ((int) a[i] - (int) b[i]);
+    sum += d;
+    *max_diff = std::max (*max_diff, d);
+  }
+  *mean = a.empty () ? 0 : (double) sum / a.size ();
+}
+
+void
+test_idct (const std::string &good)
+{
+  for (BenchPixels pixels : { BENCH_PIXELS_BGR, BENCH_PIXELS_I420 }) {
+    BenchIdct own = pixels == BENCH_PIXELS_I420 ? BENCH_IDCT_FAST : BENCH_IDCT_SLOW;
+    BenchIdct other = pixels == BENCH_PIXELS_I420 ? BENCH_IDCT_SLOW : BENCH_IDCT_FAST;
+    std::vector<uint8_t> by_default = decode ({ pixels, BENCH_IDCT_DEFAULT }, good);
+    CHECK (by_default == decode ({ pixels, own }, good));
+    int max_diff;
+    double mean;
+    compare (by_default, decode ({ pixels, other }, good), &max_diff, &mean);
+    printf ("%s, the other IDCT: bytes differ by up to %d, %.3f on average\n",
+        pixels == BENCH_PIXELS_I420 ? "I420" : "BGR", max_diff, mean);
+    CHECK (max_diff > 0);           /* another decoding */
+    CHECK (mean > 0.01 && mean < 2.0);  /* of the same picture */
+  }
 }
 
 } // namespace
@@ -261,6 +319,7 @@ main ()
   test_buffer_reuse (good);
   test_errors (good);
   test_harmless_warning (good);
+  test_idct (good);
 
   GDir *d = g_dir_open (dir, 0, nullptr);
   for (const char *name; d && (name = g_dir_read_name (d));)

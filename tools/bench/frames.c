@@ -34,6 +34,7 @@ typedef struct {
   struct jpeg_decompress_struct cinfo;
   DecodeError err;
   BenchPixels format;
+  J_DCT_METHOD dct_method;
   uint8_t *pixels;
   size_t capacity;  /* bytes allocated at pixels */
 } Decoder;
@@ -83,13 +84,26 @@ on_output (j_common_ptr cinfo)
 
 /* ---------------------------------------------------------------- frames */
 
+static J_DCT_METHOD
+dct_method_of (BenchDecoding decoding)
+{
+  switch (decoding.idct) {
+    case BENCH_IDCT_SLOW: return JDCT_ISLOW;
+    case BENCH_IDCT_FAST: return JDCT_IFAST;
+    case BENCH_IDCT_DEFAULT: break;
+  }
+  /* jpegdec's idct-method default; libjpeg's default, and OpenCV's */
+  return decoding.pixels == BENCH_PIXELS_I420 ? JDCT_IFAST : JDCT_ISLOW;
+}
+
 BenchFrame *
-bench_frame_new (BenchPixels pixels)
+bench_frame_new (BenchDecoding decoding)
 {
   BenchFrame *frame = g_new0 (BenchFrame, 1);
   Decoder *d = g_new0 (Decoder, 1);
 
-  frame->pixels = d->format = pixels;
+  frame->pixels = d->format = decoding.pixels;
+  d->dct_method = dct_method_of (decoding);
   d->cinfo.err = jpeg_std_error (&d->err.pub);
   d->err.pub.error_exit = on_error;
   d->err.pub.emit_message = on_message;
@@ -197,7 +211,7 @@ set_raw_output (Decoder *d, const char *path, GError **error)
     return false;
   }
   cinfo->raw_data_out = TRUE;
-  cinfo->dct_method = JDCT_IFAST;      /* jpegdec's idct-method default */
+  cinfo->dct_method = d->dct_method;
   cinfo->do_fancy_upsampling = FALSE;
   return true;
 }
@@ -221,7 +235,7 @@ set_output (Decoder *d, const char *path, GError **error)
 #else
   cinfo->out_color_space = JCS_RGB;      /* swapped to BGR row by row */
 #endif
-  cinfo->dct_method = JDCT_ISLOW;        /* libjpeg's default, and OpenCV's */
+  cinfo->dct_method = d->dct_method;
   cinfo->do_fancy_upsampling = TRUE;
   return true;
 }

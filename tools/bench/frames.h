@@ -23,6 +23,22 @@ typedef enum {
   BENCH_PIXELS_I420,
 } BenchPixels;
 
+/* Which inverse DCT libjpeg runs. The two differ by about one grey level
+ * per pixel: decoding a sequence with both tells a result that turns on a
+ * decoder's rounding from one that does not (docs/protocol.md). */
+typedef enum {
+  BENCH_IDCT_DEFAULT,  /* each decoding's own: cv::imread's slow one for BGR,
+                        * jpegdec's fast one for I420 */
+  BENCH_IDCT_SLOW,     /* JDCT_ISLOW (jpegdec idct-method=islow) */
+  BENCH_IDCT_FAST,     /* JDCT_IFAST (jpegdec's default) */
+} BenchIdct;
+
+/* How a run decodes its frames. */
+typedef struct {
+  BenchPixels pixels;
+  BenchIdct idct;
+} BenchDecoding;
+
 /* One decoded frame: packed 8-bit BGR, @stride bytes per row. The pixels
  * belong to the frame and stay valid until the next load or the free. One
  * frame is meant to be loaded with every frame of a sequence in turn: its
@@ -40,8 +56,8 @@ typedef struct {
 } BenchFrame;
 
 /* A frame with no pixels yet, to be filled by bench_frame_load() as
- * @pixels. */
-BenchFrame *bench_frame_new (BenchPixels pixels);
+ * @decoding says. */
+BenchFrame *bench_frame_new (BenchDecoding decoding);
 
 /* Decodes the JPEG file @path into @frame as BGR (grey JPEGs are expanded)
  * or I420 (only 4:2:0 colour JPEGs, else an error naming @path).

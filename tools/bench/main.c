@@ -36,7 +36,7 @@ typedef struct {
   const char *json;
   const char *results_dir;
   const char *plots_dir;
-  BenchPixels pixels;
+  BenchDecoding decoding;  /* --pixels, --idct */
   int threads;
   BenchOverrides *overrides;  /* --param */
   char **paths;
@@ -76,6 +76,11 @@ print_help (FILE *out)
       "                       GStreamer's jpegdec gives (4:2:0 JPEGs, its default\n"
       "                       fast IDCT), so that MCVT's trackers see the pixels of a\n"
       "                       `multifilesrc ! jpegdec` pipeline; MCVT trackers only\n"
+      "      --idct METHOD    slow or fast: the inverse DCT libjpeg runs, instead of\n"
+      "                       the decoding's own (slow for bgr, as cv::imread; fast\n"
+      "                       for i420, as jpegdec; jpegdec idct-method=islow gives\n"
+      "                       i420 with slow): a result that changes with it turns on\n"
+      "                       the decoder's rounding\n"
       "      --threads N      threads OpenCV may use when it is loaded (default 1: each\n"
       "                       tracker runs on one thread, as on the target board)\n"
       "      --param N=V      set the McvtParams field N to V on every MCVT tracker\n"
@@ -144,7 +149,7 @@ parse_int (const char *text, int *value)
 static int
 parse_options (int argc, char **argv, Options *opt)
 {
-  enum { OPT_THREADS = 1000, OPT_PIXELS, OPT_PARAM };
+  enum { OPT_THREADS = 1000, OPT_PIXELS, OPT_IDCT, OPT_PARAM };
   static const struct option longopts[] = {
     { "trackers", required_argument, NULL, 't' },
     { "json", required_argument, NULL, 'j' },
@@ -152,6 +157,7 @@ parse_options (int argc, char **argv, Options *opt)
     { "plots", required_argument, NULL, 'p' },
     { "threads", required_argument, NULL, OPT_THREADS },
     { "pixels", required_argument, NULL, OPT_PIXELS },
+    { "idct", required_argument, NULL, OPT_IDCT },
     { "param", required_argument, NULL, OPT_PARAM },
     { "help", no_argument, NULL, 'h' },
     { NULL, 0, NULL, 0 },
@@ -168,11 +174,21 @@ parse_options (int argc, char **argv, Options *opt)
       case 'p': opt->plots_dir = optarg; break;
       case OPT_PIXELS:
         if (strcmp (optarg, "bgr") == 0)
-          opt->pixels = BENCH_PIXELS_BGR;
+          opt->decoding.pixels = BENCH_PIXELS_BGR;
         else if (strcmp (optarg, "i420") == 0)
-          opt->pixels = BENCH_PIXELS_I420;
+          opt->decoding.pixels = BENCH_PIXELS_I420;
         else {
           fprintf (stderr, "mcvt-bench: --pixels takes bgr or i420, not \"%s\"\n", optarg);
+          return EXIT_USAGE;
+        }
+        break;
+      case OPT_IDCT:
+        if (strcmp (optarg, "slow") == 0)
+          opt->decoding.idct = BENCH_IDCT_SLOW;
+        else if (strcmp (optarg, "fast") == 0)
+          opt->decoding.idct = BENCH_IDCT_FAST;
+        else {
+          fprintf (stderr, "mcvt-bench: --idct takes slow or fast, not \"%s\"\n", optarg);
           return EXIT_USAGE;
         }
         break;
@@ -362,7 +378,7 @@ peak_rss_mb (void)
 static bool
 check_pixels (const Options *opt, GPtrArray *trackers, GError **error)
 {
-  for (guint t = 0; opt->pixels == BENCH_PIXELS_I420 && t < trackers->len; t++) {
+  for (guint t = 0; opt->decoding.pixels == BENCH_PIXELS_I420 && t < trackers->len; t++) {
     const BenchTrackerSpec *spec = trackers->pdata[t];
     if (spec->info->kind == BENCH_KIND_OPENCV) {
       g_set_error (error, BENCH_ERROR, BENCH_ERROR_USAGE,
@@ -440,7 +456,7 @@ run_all (const Options *opt, BenchResults *results, GError **error)
     for (guint t = 0; t < results->trackers->len; t++) {
       const BenchTrackerSpec *spec = results->trackers->pdata[t];
       BenchCell *cell = bench_results_cell (results, t, s);
-      if (!bench_run_sequence (spec, seq, opt->pixels, &progress, &cell->run, error)) {
+      if (!bench_run_sequence (spec, seq, opt->decoding, &progress, &cell->run, error)) {
         bench_progress_clear (&progress);
         return false;
       }

@@ -42,12 +42,12 @@ load_frame (BenchFrame *frame, const char *path, BenchRun *run, GError **error)
 }
 
 static bool
-run_live (const BenchTrackerSpec *spec, const BenchSequence *seq, BenchPixels pixels,
+run_live (const BenchTrackerSpec *spec, const BenchSequence *seq, BenchDecoding decoding,
     BenchProgress *progress, BenchRun *run, GError **error)
 {
   int n = seq->frames->len;
   BenchBox box = g_array_index (seq->truth, BenchBox, 0);
-  BenchFrame *frame = bench_frame_new (pixels);
+  BenchFrame *frame = bench_frame_new (decoding);
   BenchTracker *tracker = NULL;
   bool ok = false;
 
@@ -143,10 +143,10 @@ out:
 
 bool
 bench_run_sequence (const BenchTrackerSpec *spec, const BenchSequence *sequence,
-    BenchPixels pixels, BenchProgress *progress, BenchRun *run, GError **error)
+    BenchDecoding decoding, BenchProgress *progress, BenchRun *run, GError **error)
 {
   memset (run, 0, sizeof *run);
   if (spec->info->kind == BENCH_KIND_STORED)
     return run_stored (spec, sequence, run, error);
-  return run_live (spec, sequence, pixels, progress, run, error);
+  return run_live (spec, sequence, decoding, progress, run, error);
 }

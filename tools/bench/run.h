@@ -33,9 +33,9 @@ typedef struct {
  * stored result file with fewer boxes than frames or a bad line, and with
  * the tracker's message when it cannot be created or started. A failure on
  * a later frame is not an error: the previous box is kept and counted.
- * Frames are decoded as @pixels. */
+ * Frames are decoded as @decoding says. */
 bool bench_run_sequence (const BenchTrackerSpec *spec,
-    const BenchSequence *sequence, BenchPixels pixels, BenchProgress *progress,
+    const BenchSequence *sequence, BenchDecoding decoding, BenchProgress *progress,
     BenchRun *run, GError **error);
 
 /* Frees what @run holds. */

@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
 """Leave-one-dataset-out choice of one MCVT parameter (docs/protocol.md).
 
-For every candidate value the benchmark is run once per decoding (bgr, i420)
+For every candidate value the benchmark is run once per decoding (bgr, i420;
+with --other-idct also each with the other inverse DCT, a grey level off)
 over all of ../shared/data. For each dataset D, the value is chosen on the
-other datasets (the best frame-weighted AUC, both decodings averaged) and
-scored on D alone, where it was not chosen. The held-out scores of all folds
+other datasets (the best frame-weighted AUC, the decodings averaged) and
+scored on D alone, where it was not chosen. A sequence whose result turns on
+a decoder's rounding weighs in by its mean over the decodings, not by the
+one it happened to get. The held-out scores of all folds
 together say what the choosing does on footage it did not see; a value is
 kept only when that beats the current default's score on the same frames.
 
@@ -19,13 +22,16 @@ import os
 import subprocess
 import sys
 
-DECODINGS = ("bgr", "i420")
+# A decoding's name in the JSON files' names, and its mcvt-bench options.
+DECODINGS = {"bgr": ["--pixels", "bgr"], "i420": ["--pixels", "i420"]}
+OTHER_IDCT = {"bgr-fast-idct": ["--pixels", "bgr", "--idct", "fast"],
+              "i420-slow-idct": ["--pixels", "i420", "--idct", "slow"]}
 
 
-def run_bench(args, value, pixels):
-    path = os.path.join(args.out, f"{args.param}={value}-{pixels}.json")
+def run_bench(args, value, decoding, options):
+    path = os.path.join(args.out, f"{args.param}={value}-{decoding}.json")
     if not os.path.exists(path):
-        cmd = [args.bench, "-t", args.tracker, "--pixels", pixels, "--json", path,
+        cmd = [args.bench, "-t", args.tracker] + options + ["--json", path,
                "--param", f"{args.param}={value}"]
         for extra in args.fixed:
             cmd += ["--param", extra]
@@ -60,41 +66,45 @@ def main():
     ap.add_argument("--values", required=True, help="comma-separated candidates, fixed before the run")
     ap.add_argument("--default", required=True, help="the value in the code now")
     ap.add_argument("--fixed", action="append", default=[], help="NAME=VALUE set on every run")
+    ap.add_argument("--other-idct", action="store_true",
+                    help="also decode with the other inverse DCT (four decodings)")
     ap.add_argument("--out", required=True)
     args = ap.parse_args()
+    decodings = dict(DECODINGS, **(OTHER_IDCT if args.other_idct else {}))
     os.makedirs(args.out, exist_ok=True)
 
     values = args.values.split(",")
     if args.default not in values:
         values.append(args.default)
-    tables = {(v, d): per_sequence(run_bench(args, v, d), args.tracker) for v in values for d in DECODINGS}
-    any_table = tables[(values[0], DECODINGS[0])]
+    tables = {(v, d): per_sequence(run_bench(args, v, d, o), args.tracker)
+              for v in values for d, o in decodings.items()}
+    any_table = tables[(values[0], "bgr")]
     datasets = sorted({row[0] for row in any_table.values()})
     names_of = {D: [n for n, row in any_table.items() if row[0] == D] for D in datasets}
     everything = list(any_table)
 
     def score(v, names, field=2):
-        return sum(weighted(tables[(v, d)], names, field) for d in DECODINGS) / len(DECODINGS)
+        return sum(weighted(tables[(v, d)], names, field) for d in decodings) / len(decodings)
 
     print(f"parameter {args.param}, candidates {','.join(values)}, default {args.default}")
-    print("frame-weighted AUC, mean of bgr and i420; per value over all datasets:")
+    print(f"frame-weighted AUC, mean of {', '.join(decodings)}; per value over all datasets:")
     for v in values:
         parts = "  ".join(f"{d} {weighted(tables[(v, d)], everything, 2):.3f}/{weighted(tables[(v, d)], everything, 3):.3f}"
-                          for d in DECODINGS)
+                          for d in decodings)
         print(f"  {args.param}={v:<8} AUC {score(v, everything):.3f}   (AUC/P@20 {parts})")
 
-    print("\nper dataset (AUC, mean of both decodings):")
+    print("\nper dataset (AUC, mean of the decodings):")
     print("  " + " " * 16 + "".join(f"{v:>9}" for v in values))
     for D in datasets:
         print(f"  {D:<16}" + "".join(f"{score(v, names_of[D]):9.3f}" for v in values))
 
     print("\nfold (held out)   chosen on the rest   held-out AUC chosen / default")
-    held_chosen, held_default = {d: [] for d in DECODINGS}, {d: [] for d in DECODINGS}
+    held_chosen, held_default = {d: [] for d in decodings}, {d: [] for d in decodings}
     for D in datasets:
         rest = [n for n in everything if n not in names_of[D]]
         chosen = max(values, key=lambda v: score(v, rest))
         print(f"  {D:<16} {args.param}={chosen:<12} {score(chosen, names_of[D]):.3f} / {score(args.default, names_of[D]):.3f}")
-        for d in DECODINGS:
+        for d in decodings:
             for n in names_of[D]:
                 held_chosen[d].append(tables[(chosen, d)][n])
                 held_default[d].append(tables[(args.default, d)][n])
@@ -103,11 +113,11 @@ def main():
         frames = sum(r[1] for r in rows)
         return sum(r[1] * r[2] for r in rows) / frames
 
-    lodo = sum(pooled(held_chosen[d]) for d in DECODINGS) / 2
-    base = sum(pooled(held_default[d]) for d in DECODINGS) / 2
+    lodo = sum(pooled(held_chosen[d]) for d in decodings) / len(decodings)
+    base = sum(pooled(held_default[d]) for d in decodings) / len(decodings)
     final = max(values, key=lambda v: score(v, everything))
     print(f"\nheld-out AUC of the choosing: {lodo:.3f} "
-          f"(bgr {pooled(held_chosen['bgr']):.3f}, i420 {pooled(held_chosen['i420']):.3f}); "
+          f"({', '.join(f'{d} {pooled(held_chosen[d]):.3f}' for d in decodings)}); "
           f"default {args.default}: {base:.3f}")
     print(f"best on all 16: {args.param}={final}; "
           + ("keep the change" if lodo > base and final != args.default else "keep the default"))
