@@ -145,6 +145,30 @@ parse_int (const char *text, int *value)
   return true;
 }
 
+/* An option's value by its name. */
+typedef struct {
+  const char *name;
+  int value;
+} Choice;
+
+static const Choice PIXELS_CHOICES[2] = { { "bgr", BENCH_PIXELS_BGR }, { "i420", BENCH_PIXELS_I420 } };
+static const Choice IDCT_CHOICES[2] = { { "slow", BENCH_IDCT_SLOW }, { "fast", BENCH_IDCT_FAST } };
+
+/* The value of the one of --@option's two @choices named @text; false, said
+ * on stderr, when it is neither. */
+static bool
+parse_choice (const char *option, const char *text, const Choice choices[2], int *value)
+{
+  for (int i = 0; i < 2; i++)
+    if (strcmp (text, choices[i].name) == 0) {
+      *value = choices[i].value;
+      return true;
+    }
+  fprintf (stderr, "mcvt-bench: --%s takes %s or %s, not \"%s\"\n", option, choices[0].name,
+      choices[1].name, text);
+  return false;
+}
+
 /* Returns -1 to go on, or the exit status. */
 static int
 parse_options (int argc, char **argv, Options *opt)
@@ -162,7 +186,7 @@ parse_options (int argc, char **argv, Options *opt)
     { "help", no_argument, NULL, 'h' },
     { NULL, 0, NULL, 0 },
   };
-  int c;
+  int c, choice;
 
   *opt = (Options) { .trackers = DEFAULT_TRACKERS, .threads = 1,
     .overrides = bench_overrides_new () };
@@ -173,24 +197,14 @@ parse_options (int argc, char **argv, Options *opt)
       case 'r': opt->results_dir = optarg; break;
       case 'p': opt->plots_dir = optarg; break;
       case OPT_PIXELS:
-        if (strcmp (optarg, "bgr") == 0)
-          opt->decoding.pixels = BENCH_PIXELS_BGR;
-        else if (strcmp (optarg, "i420") == 0)
-          opt->decoding.pixels = BENCH_PIXELS_I420;
-        else {
-          fprintf (stderr, "mcvt-bench: --pixels takes bgr or i420, not \"%s\"\n", optarg);
+        if (!parse_choice ("pixels", optarg, PIXELS_CHOICES, &choice))
           return EXIT_USAGE;
-        }
+        opt->decoding.pixels = choice;
         break;
       case OPT_IDCT:
-        if (strcmp (optarg, "slow") == 0)
-          opt->decoding.idct = BENCH_IDCT_SLOW;
-        else if (strcmp (optarg, "fast") == 0)
-          opt->decoding.idct = BENCH_IDCT_FAST;
-        else {
-          fprintf (stderr, "mcvt-bench: --idct takes slow or fast, not \"%s\"\n", optarg);
+        if (!parse_choice ("idct", optarg, IDCT_CHOICES, &choice))
           return EXIT_USAGE;
-        }
+        opt->decoding.idct = choice;
         break;
       case OPT_PARAM: {
         GError *error = NULL;
