@@ -29,6 +29,9 @@ MODE is one of:
                   ones, a frame of another size): refused naming the file when
                   the sequence is given, skipped and reported when it is one of
                   the folders of a tree, whose good sequences still run
+  decodings       tools/protocol/decodings.py on mcvt-cf's bgr and i420 runs of
+                  wakeboard7 and Deer: the AUCs, ranges and forks of the
+                  JSONs, an SVG with a row per sequence
   pixels          --pixels bgr and i420 on wakeboard7: both run, the boxes
                   differ a little; i420 with csrt and an unknown value are
                   usage errors; --idct slow on i420 runs and differs a little,
@@ -502,6 +505,58 @@ def mode_pixels(bench, shared, tmp):
     check(proc.returncode == 2, f"a usage error (exit {proc.returncode})")
 
 
+def mode_decodings(bench, shared, tmp):
+    """tools/protocol/decodings.py on two real runs (wakeboard7 and Deer,
+    mcvt-cf, bgr and i420): a row per sequence whose AUCs and range are the
+    JSONs', the forks counted at the --fork given, and an SVG that parses,
+    with a row of markers per sequence and the forked ones in red."""
+    tool = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools", "protocol",
+                        "decodings.py")
+    seqs = [os.path.join(shared, "data", SEQUENCES[n]) for n in ("wakeboard7", "Deer")]
+    reports = {}
+    for pixels in ("bgr", "i420"):
+        path = os.path.join(tmp, pixels + ".json")
+        proc = run(bench, ["--trackers", "mcvt-cf", "--pixels", pixels, "--json", path] + seqs)
+        check(proc.returncode == 0, f"--pixels {pixels} runs (exit {proc.returncode})")
+        with open(path) as f:
+            reports[pixels] = json.load(f)["trackers"]["mcvt-cf"]["sequences"]
+    spread = {n: abs(reports["bgr"][n]["auc"] - reports["i420"][n]["auc"]) for n in reports["bgr"]}
+    # a threshold between the two sequences' ranges, so that one of them forks
+    fork = (min(spread.values()) + max(spread.values())) / 2
+    svg_path = os.path.join(tmp, "plot.svg")
+    proc = subprocess.run([sys.executable, tool, "--tracker", "mcvt-cf", "--fork", f"{fork:.6f}",
+                           "--svg", svg_path, "bgr=" + os.path.join(tmp, "bgr.json"),
+                           "i420=" + os.path.join(tmp, "i420.json")], capture_output=True, text=True)
+    sys.stderr.write(proc.stderr)
+    check(proc.returncode == 0, f"decodings.py runs (exit {proc.returncode})")
+    rows = {line.split()[0]: line.split()[1:] for line in proc.stdout.splitlines() if line.strip()}
+    for name in spread:
+        row = rows.get(name, [])
+        check(len(row) >= 3, f"a row for {name}")
+        if len(row) >= 3:
+            check(near(float(row[0]), reports["bgr"][name]["auc"], 6e-4)
+                  and near(float(row[1]), reports["i420"][name]["auc"], 6e-4),
+                  f"{name}: the JSONs' AUCs ({row[0]}, {row[1]})")
+            check(near(float(row[2]), spread[name], 1.1e-3), f"{name}: its range {row[2]}")
+            check((row[-1] == "fork") == (spread[name] > fork), f"{name}: fork marked as its range says")
+    forked = sum(1 for v in spread.values() if v > fork)
+    check(f"{forked} of 2 sequences" in proc.stdout, f"{forked} of 2 sequences counted as forks")
+    import xml.etree.ElementTree as ET
+    root = ET.parse(svg_path).getroot()
+    ns = "{http://www.w3.org/2000/svg}"
+    names = {t.text: t.get("fill") for t in root.iter(ns + "text")}
+    for name in spread:
+        check(name in names, f"the SVG names {name}")
+        check((names.get(name) == "#c00") == (spread[name] > fork), f"the SVG marks {name}'s fork as its range says")
+    markers = len(list(root.iter(ns + "circle"))) + len(list(root.iter(ns + "rect"))) - 1  # the background
+    expected = len(reports) * (1 + len(spread))
+    check(markers == expected, f"a marker per decoding in the legend and in each sequence's row "
+          f"({markers}, expected {expected})")
+    proc = subprocess.run([sys.executable, tool, "--tracker", "csrt", "bgr=" + os.path.join(tmp, "bgr.json")],
+                          capture_output=True, text=True)
+    check(proc.returncode != 0 and "no tracker csrt" in proc.stderr, "a tracker not in the JSON is an error")
+
+
 def mode_peers(bench, shared, tmp):
     """The network alone (nanotrack) beside mcvt with --param on Gull2, which
     both lose for a while (so that there are good and bad frames): nanotrack
@@ -548,6 +603,7 @@ MODES = {
     "memory": mode_memory,
     "no-module": mode_no_module,
     "pixels": mode_pixels,
+    "decodings": mode_decodings,
 }
 
 

@@ -1,0 +1,127 @@
+#!/usr/bin/env python3
+"""One tracker's AUC per sequence across several decodings (docs/protocol.md,
+"Four decodings"): which sequences score alike in all of them and which fork,
+scoring far apart on pixels a grey level apart.
+
+Each NAME=FILE is a JSON report of mcvt-bench over the same sequences, run
+with one decoding (--pixels, --idct). Prints a row per sequence with its AUC
+in each, its range, and a mark where the range is above --fork; with --svg,
+draws the same as a dot plot, a row per sequence, forks in red.
+
+  tools/protocol/decodings.py --tracker mcvt --svg docs/images/four-decodings.svg \\
+      bgr=out/bgr.json i420=out/i420.json bgr-fast-idct=out/bgrf.json i420-slow-idct=out/i420s.json
+"""
+import argparse
+import json
+import sys
+from xml.sax.saxutils import escape
+
+# A marker's colour and shape per decoding, in the order they are given.
+STYLES = [("#1f77b4", "circle"), ("#ff7f0e", "square"), ("#2ca02c", "diamond"), ("#9467bd", "triangle")]
+ROW = 20          # px per sequence
+LEFT, RIGHT = 130, 40
+PLOT = 460        # px for AUC 0..1
+TOP = 58
+
+
+def load(specs, tracker):
+    """[(name, {sequence: (auc, scored frames)})], the sequences in the first's order."""
+    runs = []
+    for spec in specs:
+        name, sep, path = spec.partition("=")
+        if not sep or not name or not path:
+            sys.exit(f"decodings.py: \"{spec}\" is not NAME=FILE")
+        with open(path) as f:
+            report = json.load(f)
+        if tracker not in report["trackers"]:
+            sys.exit(f"decodings.py: {path} has no tracker {tracker} "
+                     f"(it has {', '.join(report['trackers'])})")
+        cells = report["trackers"][tracker]["sequences"]
+        runs.append((name, {s: (c["auc"], c["scored_frames"]) for s, c in cells.items()}))
+    first = set(runs[0][1])
+    for name, cells in runs[1:]:
+        if set(cells) != first:
+            sys.exit(f"decodings.py: {name} holds other sequences than {runs[0][0]}")
+    return runs
+
+
+def marker(shape, x, y, colour):
+    r = 4.5
+    if shape == "circle":
+        return f'<circle cx="{x:.1f}" cy="{y:.1f}" r="{r}" fill="{colour}"/>'
+    if shape == "square":
+        return f'<rect x="{x - r:.1f}" y="{y - r:.1f}" width="{2 * r}" height="{2 * r}" fill="{colour}"/>'
+    if shape == "diamond":
+        pts = [(x, y - r - 1), (x + r + 1, y), (x, y + r + 1), (x - r - 1, y)]
+    else:
+        pts = [(x, y - r - 1), (x + r + 1, y + r), (x - r - 1, y + r)]
+    return f'<polygon points="{" ".join(f"{a:.1f},{b:.1f}" for a, b in pts)}" fill="{colour}"/>'
+
+
+def svg(runs, sequences, fork, tracker):
+    height = TOP + ROW * len(sequences) + 30
+    width = LEFT + PLOT + RIGHT
+    x_of = lambda auc: LEFT + auc * PLOT
+    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" '
+           f'font-family="sans-serif" font-size="12">',
+           f'<rect width="{width}" height="{height}" fill="white"/>',
+           f'<text x="{LEFT}" y="18" font-size="14">{escape(tracker)}: success AUC per sequence, '
+           f'one marker per decoding</text>']
+    for i, (name, _) in enumerate(runs):
+        colour, shape = STYLES[i % len(STYLES)]
+        x = LEFT + i * (PLOT // len(runs))
+        out.append(marker(shape, x + 6, 37, colour))
+        out.append(f'<text x="{x + 16}" y="41">{escape(name)}</text>')
+    bottom = TOP + ROW * len(sequences)
+    for tick in range(6):
+        x = x_of(tick / 5)
+        out.append(f'<line x1="{x:.1f}" y1="{TOP - 8}" x2="{x:.1f}" y2="{bottom}" stroke="#ddd"/>')
+        out.append(f'<text x="{x:.1f}" y="{bottom + 16}" text-anchor="middle">{tick / 5:.1f}</text>')
+    for row, seq in enumerate(sequences):
+        y = TOP + ROW * row + ROW / 2 - 4
+        aucs = [cells[seq][0] for _, cells in runs]
+        forked = max(aucs) - min(aucs) > fork
+        style = ' fill="#c00" font-weight="bold"' if forked else ""
+        out.append(f'<text x="{LEFT - 8}" y="{y + 4:.1f}" text-anchor="end"{style}>{escape(seq)}</text>')
+        out.append(f'<line x1="{x_of(min(aucs)):.1f}" y1="{y:.1f}" x2="{x_of(max(aucs)):.1f}" '
+                   f'y2="{y:.1f}" stroke="{"#c00" if forked else "#999"}" stroke-width="2"/>')
+        for i, auc in enumerate(aucs):
+            colour, shape = STYLES[i % len(STYLES)]
+            out.append(marker(shape, x_of(auc), y, colour))
+    out.append("</svg>")
+    return "\n".join(out) + "\n"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--tracker", default="mcvt")
+    ap.add_argument("--fork", type=float, default=0.10, help="AUC range above which a sequence forks")
+    ap.add_argument("--svg", help="write the dot plot here")
+    ap.add_argument("runs", nargs="+", metavar="NAME=FILE")
+    args = ap.parse_args()
+    if len(args.runs) > len(STYLES):
+        sys.exit(f"decodings.py: at most {len(STYLES)} decodings")
+
+    runs = load(args.runs, args.tracker)
+    sequences = list(runs[0][1])
+    print(f"{'sequence':<16}" + "".join(f"{name:>16}" for name, _ in runs) + "     range")
+    forks = 0
+    for seq in sequences:
+        aucs = [cells[seq][0] for _, cells in runs]
+        spread = max(aucs) - min(aucs)
+        forks += spread > args.fork
+        print(f"{seq:<16}" + "".join(f"{a:16.3f}" for a in aucs)
+              + f"{spread:10.3f}" + ("  fork" if spread > args.fork else ""))
+    totals = []
+    for _, cells in runs:
+        frames = sum(n for _, n in cells.values())
+        totals.append(sum(a * n for a, n in cells.values()) / frames)
+    print(f"{'all':<16}" + "".join(f"{t:16.3f}" for t in totals))
+    print(f"{forks} of {len(sequences)} sequences range over more than {args.fork:g} AUC")
+    if args.svg:
+        with open(args.svg, "w") as f:
+            f.write(svg(runs, sequences, args.fork, args.tracker))
+
+
+if __name__ == "__main__":
+    main()
