@@ -21,7 +21,8 @@ test_bench_confidence = executable('test-bench-confidence',
 test('bench-confidence', test_bench_confidence, suite : 'unit', env : test_env)
 
 # frames.c against cv::imread: the same bytes on the shared sequences, one
-# buffer per sequence, clean errors for bad files.
+# buffer per sequence, clean errors for bad files; its I420 planes against
+# jpegdec's with either IDCT (gst-launch-1.0).
 test_bench_frames = executable('test-bench-frames',
   bench_frames_sources + ['test-frames.cpp', '../test-common.c'],
   c_args : bench_c_args,

@@ -9,7 +9,9 @@
 //    non-JPEG, PNG, truncated or corrupt file; the decoder works after it;
 //  - a harmless warning (bytes between markers) decodes, noted;
 //  - --idct: each decoding's default is its decoder's (slow for BGR, fast
-//    for I420); the other method gives pixels about a grey level off.
+//    for I420); the other method gives pixels about a grey level off; the
+//    I420 planes with either equal GStreamer jpegdec's with that
+//    idct-method, byte for byte.
 #include "frames.h"
 
 extern "C" {
@@ -305,6 +307,35 @@ test_idct (const std::string &good)
   }
 }
 
+// jpegdec's I420 planes of @path with @method (gst-launch-1.0, as a user's
+// pipeline would decode it): one buffer of the three planes, which have no
+// padding at the shared sequences' sizes (multiples of 8).
+std::vector<uint8_t>
+jpegdec_planes (const std::string &path, const char *method)
+{
+  std::string out = tmp_dir + "/jpegdec.yuv";
+  std::string cmd = "gst-launch-1.0 -q filesrc location=\"" + path + "\" ! jpegdec idct-method="
+      + method + " ! video/x-raw,format=I420 ! filesink location=\"" + out + "\"";
+  int status = 0;
+  CHECK (g_spawn_command_line_sync (cmd.c_str (), nullptr, nullptr, &status, nullptr));
+  CHECK (status == 0);
+  std::vector<unsigned char> bytes = read_file (out);
+  g_unlink (out.c_str ());
+  return std::vector<uint8_t> (bytes.begin (), bytes.end ());
+}
+
+void
+test_idct_as_jpegdec ()
+{
+  const char *frames[] = { "data/UAV123_10fps/wakeboard7/img/000001.jpg",
+    "data/UAVDT/S0601/img/img000001.jpg", "data/OTB100/MotorRolling/img/0001.jpg" };
+  for (const char *f : frames) {
+    std::string path = test_shared_path (f);
+    CHECK (decode ({ BENCH_PIXELS_I420, BENCH_IDCT_SLOW }, path) == jpegdec_planes (path, "islow"));
+    CHECK (decode ({ BENCH_PIXELS_I420, BENCH_IDCT_FAST }, path) == jpegdec_planes (path, "ifast"));
+  }
+}
+
 } // namespace
 
 int
@@ -320,6 +351,7 @@ main ()
   test_errors (good);
   test_harmless_warning (good);
   test_idct (good);
+  test_idct_as_jpegdec ();
 
   GDir *d = g_dir_open (dir, 0, nullptr);
   for (const char *name; d && (name = g_dir_read_name (d));)
