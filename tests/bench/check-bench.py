@@ -49,6 +49,7 @@ import struct
 import subprocess
 import sys
 import tempfile
+import xml.etree.ElementTree as ET
 import zlib
 
 TRACKERS = ["mcvt-cf", "kcf"]
@@ -474,7 +475,9 @@ def mode_no_module(bench, shared, tmp):
 def mode_pixels(bench, shared, tmp):
     """--pixels i420 decodes as jpegdec does: MCVT tracks on those planes, the
     boxes are close to the BGR run's (the same frames, another decoding) but
-    not the same; OpenCV's trackers are refused; a bad value is a usage error."""
+    not the same; OpenCV's trackers are refused; a bad value is a usage error.
+    --idct slow on those planes: close to the fast IDCT's boxes, not the same;
+    a bad --idct is a usage error."""
     seq = os.path.join(shared, "data", SEQUENCES["wakeboard7"])
     out = {}
     for pixels in ("bgr", "i420"):
@@ -522,6 +525,8 @@ def mode_decodings(bench, shared, tmp):
             reports[pixels] = json.load(f)["trackers"]["mcvt-cf"]["sequences"]
     spread = {n: abs(reports["bgr"][n]["auc"] - reports["i420"][n]["auc"]) for n in reports["bgr"]}
     # a threshold between the two sequences' ranges, so that one of them forks
+    check(max(spread.values()) > min(spread.values()) + 1e-3,
+          f"the two sequences' ranges differ ({spread}), so that one forks and one does not")
     fork = (min(spread.values()) + max(spread.values())) / 2
     svg_path = os.path.join(tmp, "plot.svg")
     proc = subprocess.run([sys.executable, tool, "--tracker", "mcvt-cf", "--fork", f"{fork:.6f}",
@@ -541,17 +546,29 @@ def mode_decodings(bench, shared, tmp):
             check((row[-1] == "fork") == (spread[name] > fork), f"{name}: fork marked as its range says")
     forked = sum(1 for v in spread.values() if v > fork)
     check(f"{forked} of 2 sequences" in proc.stdout, f"{forked} of 2 sequences counted as forks")
-    import xml.etree.ElementTree as ET
     root = ET.parse(svg_path).getroot()
     ns = "{http://www.w3.org/2000/svg}"
-    names = {t.text: t.get("fill") for t in root.iter(ns + "text")}
+    texts = {t.text: t for t in root.iter(ns + "text")}
+    # bgr's markers are circles, i420's squares (the order given): each row
+    # has one of each, at the x of its AUC (the axis's labels give the scale)
+    x0, x1 = float(texts["0.0"].get("x")), float(texts["1.0"].get("x"))
+    circles = [(float(c.get("cx")), float(c.get("cy"))) for c in root.iter(ns + "circle")]
+    squares = [(float(r.get("x")) + float(r.get("width")) / 2, float(r.get("y")) + float(r.get("height")) / 2)
+               for r in root.iter(ns + "rect") if r.get("fill") != "white"]  # not the background
     for name in spread:
-        check(name in names, f"the SVG names {name}")
-        check((names.get(name) == "#c00") == (spread[name] > fork), f"the SVG marks {name}'s fork as its range says")
-    markers = len(list(root.iter(ns + "circle"))) + len(list(root.iter(ns + "rect"))) - 1  # the background
+        label = texts.get(name)
+        check(label is not None, f"the SVG names {name}")
+        if label is None:
+            continue
+        check((label.get("fill") == "#c00") == (spread[name] > fork), f"the SVG marks {name}'s fork as its range says")
+        y = float(label.get("y"))
+        for decoding, shapes in (("bgr", circles), ("i420", squares)):
+            x = x0 + reports[decoding][name]["auc"] * (x1 - x0)
+            check(any(abs(mx - x) < 0.2 and 0 < y - my < 10 for mx, my in shapes),
+                  f"{name}'s {decoding} marker at its AUC ({reports[decoding][name]['auc']:.3f})")
     expected = len(reports) * (1 + len(spread))
-    check(markers == expected, f"a marker per decoding in the legend and in each sequence's row "
-          f"({markers}, expected {expected})")
+    check(len(circles) + len(squares) == expected, f"a marker per decoding in the legend and in each "
+          f"sequence's row ({len(circles) + len(squares)}, expected {expected})")
     proc = subprocess.run([sys.executable, tool, "--tracker", "csrt", "bgr=" + os.path.join(tmp, "bgr.json")],
                           capture_output=True, text=True)
     check(proc.returncode != 0 and "no tracker csrt" in proc.stderr, "a tracker not in the JSON is an error")

@@ -92,7 +92,7 @@ dct_method_of (BenchDecoding decoding)
     case BENCH_IDCT_FAST: return JDCT_IFAST;
     case BENCH_IDCT_DEFAULT: break;
   }
-  /* jpegdec's idct-method default; libjpeg's default, and OpenCV's */
+  /* I420: jpegdec's idct-method default; BGR: libjpeg's, which OpenCV keeps */
   return decoding.pixels == BENCH_PIXELS_I420 ? JDCT_IFAST : JDCT_ISLOW;
 }
 

@@ -1,8 +1,9 @@
 /* Decoding JPEG frames with libjpeg into packed 8-bit BGR, the layout both
- * MCVT (MCVT_FORMAT_BGR) and OpenCV's trackers (CV_8UC3) take. The pixels
- * are those cv::imread (IMREAD_COLOR) gives on the same libjpeg-turbo: the
- * same output colour space, the default (JDCT_ISLOW) inverse DCT and fancy
- * upsampling. */
+ * MCVT (MCVT_FORMAT_BGR) and OpenCV's trackers (CV_8UC3) take, or into the
+ * I420 planes GStreamer's jpegdec gives. By default the BGR pixels are those
+ * cv::imread (IMREAD_COLOR) gives on the same libjpeg-turbo: the same output
+ * colour space, the default (JDCT_ISLOW) inverse DCT and fancy upsampling;
+ * BenchIdct picks the other inverse DCT. */
 #ifndef BENCH_FRAMES_H
 #define BENCH_FRAMES_H
 

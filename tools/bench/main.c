@@ -115,9 +115,10 @@ print_help (FILE *out)
       "the whole run: the most resident memory it had (VmHWM), OpenCV's included\n"
       "when it was loaded.\n"
       "\n"
-      "Frames are decoded with libjpeg into BGR, the pixels cv::imread gives. A frame\n"
-      "that is not a JPEG, or whose data is damaged (truncated, corrupt), stops the\n"
-      "run; harmless warnings (extraneous bytes) are noted on the tracker's line.\n"
+      "Frames are decoded with libjpeg into BGR, by default the pixels cv::imread gives\n"
+      "(--pixels and --idct choose others). A frame that is not a JPEG, or whose data\n"
+      "is damaged (truncated, corrupt), stops the run; harmless warnings (extraneous\n"
+      "bytes) are noted on the tracker's line.\n"
       "\n"
       "OpenCV's trackers and --plots live in a module, " BENCH_OPENCV_MODULE_NAME ", loaded\n"
       "only when the run asks for one of them: a run of MCVT's trackers alone loads\n"
@@ -151,21 +152,27 @@ typedef struct {
   int value;
 } Choice;
 
-static const Choice PIXELS_CHOICES[2] = { { "bgr", BENCH_PIXELS_BGR }, { "i420", BENCH_PIXELS_I420 } };
-static const Choice IDCT_CHOICES[2] = { { "slow", BENCH_IDCT_SLOW }, { "fast", BENCH_IDCT_FAST } };
+static const Choice PIXELS_CHOICES[] = {
+  { "bgr", BENCH_PIXELS_BGR }, { "i420", BENCH_PIXELS_I420 }, { NULL, 0 },
+};
+static const Choice IDCT_CHOICES[] = {
+  { "slow", BENCH_IDCT_SLOW }, { "fast", BENCH_IDCT_FAST }, { NULL, 0 },
+};
 
-/* The value of the one of --@option's two @choices named @text; false, said
- * on stderr, when it is neither. */
+/* The value of the one of --@option's @choices (ended by a NULL name) named
+ * @text; false, said on stderr with the names it takes, when it is none. */
 static bool
-parse_choice (const char *option, const char *text, const Choice choices[2], int *value)
+parse_choice (const char *option, const char *text, const Choice *choices, int *value)
 {
-  for (int i = 0; i < 2; i++)
-    if (strcmp (text, choices[i].name) == 0) {
-      *value = choices[i].value;
+  for (const Choice *c = choices; c->name; c++)
+    if (strcmp (text, c->name) == 0) {
+      *value = c->value;
       return true;
     }
-  fprintf (stderr, "mcvt-bench: --%s takes %s or %s, not \"%s\"\n", option, choices[0].name,
-      choices[1].name, text);
+  fprintf (stderr, "mcvt-bench: --%s takes", option);
+  for (const Choice *c = choices; c->name; c++)
+    fprintf (stderr, "%s %s", c == choices ? "" : c[1].name ? "," : " or", c->name);
+  fprintf (stderr, ", not \"%s\"\n", text);
   return false;
 }
 

@@ -124,7 +124,7 @@ check_numbering (GPtrArray *frames, GError **error)
 static bool
 check_sizes (GPtrArray *frames, GError **error)
 {
-  BenchFrame *probe = bench_frame_new ((BenchDecoding) { BENCH_PIXELS_BGR });
+  BenchFrame *probe = bench_frame_new ((BenchDecoding) { .pixels = BENCH_PIXELS_BGR, .idct = BENCH_IDCT_DEFAULT });
   int width0 = 0, height0 = 0;
   bool ok = true;
   for (guint i = 0; i < frames->len && ok; i++) {

@@ -8,7 +8,7 @@ with one decoding (--pixels, --idct). Prints a row per sequence with its AUC
 in each, its range, and a mark where the range is above --fork; with --svg,
 draws the same as a dot plot, a row per sequence, forks in red.
 
-  tools/protocol/decodings.py --tracker mcvt --svg docs/images/four-decodings.svg \\
+  tools/protocol/decodings.py --tracker mcvt --svg docs/images/four-decodings-mcvt.svg \\
       bgr=out/bgr.json i420=out/i420.json bgr-fast-idct=out/bgrf.json i420-slow-idct=out/i420s.json
 """
 import argparse
@@ -18,10 +18,16 @@ from xml.sax.saxutils import escape
 
 # A marker's colour and shape per decoding, in the order they are given.
 STYLES = [("#1f77b4", "circle"), ("#ff7f0e", "square"), ("#2ca02c", "diamond"), ("#9467bd", "triangle")]
-ROW = 20          # px per sequence
-LEFT, RIGHT = 130, 40
-PLOT = 460        # px for AUC 0..1
-TOP = 58
+FORK_COLOUR = "#c00"
+# The plot's layout, in pixels.
+TITLE_Y = 18            # the title's baseline
+LEGEND_Y = 37           # the legend's markers' centre
+ROW = 20                # a sequence's row
+LEFT, RIGHT = 130, 40   # the names' column; the margin right of AUC 1
+PLOT = 460              # AUC 0 to 1
+TOP = 58                # the first row's top
+MARKER_R = 4.5          # a marker's half side
+TEXT_DROP = 4           # a label's baseline below the centre of its marker
 
 
 def load(specs, tracker):
@@ -46,7 +52,8 @@ def load(specs, tracker):
 
 
 def marker(shape, x, y, colour):
-    r = 4.5
+    """One SVG marker centred on (x, y): a circle, square, diamond or triangle."""
+    r = MARKER_R
     if shape == "circle":
         return f'<circle cx="{x:.1f}" cy="{y:.1f}" r="{r}" fill="{colour}"/>'
     if shape == "square":
@@ -58,36 +65,57 @@ def marker(shape, x, y, colour):
     return f'<polygon points="{" ".join(f"{a:.1f},{b:.1f}" for a, b in pts)}" fill="{colour}"/>'
 
 
-def svg(runs, sequences, fork, tracker):
-    height = TOP + ROW * len(sequences) + 30
-    width = LEFT + PLOT + RIGHT
-    x_of = lambda auc: LEFT + auc * PLOT
-    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" '
-           f'font-family="sans-serif" font-size="12">',
-           f'<rect width="{width}" height="{height}" fill="white"/>',
-           f'<text x="{LEFT}" y="18" font-size="14">{escape(tracker)}: success AUC per sequence, '
-           f'one marker per decoding</text>']
+def x_of(auc):
+    return LEFT + auc * PLOT
+
+
+def legend(runs):
+    """A marker and the name of each decoding, spread over the plot's width."""
+    out = []
     for i, (name, _) in enumerate(runs):
-        colour, shape = STYLES[i % len(STYLES)]
-        x = LEFT + i * (PLOT // len(runs))
-        out.append(marker(shape, x + 6, 37, colour))
-        out.append(f'<text x="{x + 16}" y="41">{escape(name)}</text>')
-    bottom = TOP + ROW * len(sequences)
+        colour, shape = STYLES[i]
+        x = LEFT + i * (PLOT // len(runs)) + 2 * MARKER_R
+        out.append(marker(shape, x, LEGEND_Y, colour))
+        out.append(f'<text x="{x + 2 * MARKER_R}" y="{LEGEND_Y + TEXT_DROP}">{escape(name)}</text>')
+    return out
+
+
+def axis(bottom):
+    """Vertical grid lines at AUC 0, 0.2, ..., 1, labelled below the rows."""
+    out = []
     for tick in range(6):
         x = x_of(tick / 5)
         out.append(f'<line x1="{x:.1f}" y1="{TOP - 8}" x2="{x:.1f}" y2="{bottom}" stroke="#ddd"/>')
         out.append(f'<text x="{x:.1f}" y="{bottom + 16}" text-anchor="middle">{tick / 5:.1f}</text>')
-    for row, seq in enumerate(sequences):
-        y = TOP + ROW * row + ROW / 2 - 4
-        aucs = [cells[seq][0] for _, cells in runs]
-        forked = max(aucs) - min(aucs) > fork
-        style = ' fill="#c00" font-weight="bold"' if forked else ""
-        out.append(f'<text x="{LEFT - 8}" y="{y + 4:.1f}" text-anchor="end"{style}>{escape(seq)}</text>')
-        out.append(f'<line x1="{x_of(min(aucs)):.1f}" y1="{y:.1f}" x2="{x_of(max(aucs)):.1f}" '
-                   f'y2="{y:.1f}" stroke="{"#c00" if forked else "#999"}" stroke-width="2"/>')
-        for i, auc in enumerate(aucs):
-            colour, shape = STYLES[i % len(STYLES)]
-            out.append(marker(shape, x_of(auc), y, colour))
+    return out
+
+
+def row(runs, seq, y, fork):
+    """A sequence's name, a line over the range of its AUCs (red where it
+    forks) and a marker per decoding."""
+    aucs = [cells[seq][0] for _, cells in runs]
+    forked = max(aucs) - min(aucs) > fork
+    style = f' fill="{FORK_COLOUR}" font-weight="bold"' if forked else ""
+    out = [f'<text x="{LEFT - 8}" y="{y + TEXT_DROP:.1f}" text-anchor="end"{style}>{escape(seq)}</text>',
+           f'<line x1="{x_of(min(aucs)):.1f}" y1="{y:.1f}" x2="{x_of(max(aucs)):.1f}" y2="{y:.1f}" '
+           f'stroke="{FORK_COLOUR if forked else "#999"}" stroke-width="2"/>']
+    for i, auc in enumerate(aucs):
+        colour, shape = STYLES[i]
+        out.append(marker(shape, x_of(auc), y, colour))
+    return out
+
+
+def svg(runs, sequences, fork, tracker):
+    bottom = TOP + ROW * len(sequences)
+    width, height = LEFT + PLOT + RIGHT, bottom + 30
+    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" '
+           f'font-family="sans-serif" font-size="12">',
+           f'<rect width="{width}" height="{height}" fill="white"/>',
+           f'<text x="{LEFT}" y="{TITLE_Y}" font-size="14">{escape(tracker)}: success AUC per sequence, '
+           f'one marker per decoding</text>']
+    out += legend(runs) + axis(bottom)
+    for i, seq in enumerate(sequences):
+        out += row(runs, seq, TOP + ROW * i + ROW / 2 - TEXT_DROP, fork)
     out.append("</svg>")
     return "\n".join(out) + "\n"
 
