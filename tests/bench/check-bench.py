@@ -230,6 +230,8 @@ def mode_run(bench, shared, tmp):
     for key in ("trackers", "peak_rss_mb", "threads", "command"):
         check(key in report, f"JSON has top-level {key}")
     check(report.get("threads") == 1, "threads defaults to 1")
+    check(report.get("pixels") == "bgr" and report.get("idct") == "slow",
+          f"the default decoding is bgr with the slow IDCT ({report.get('pixels')}, {report.get('idct')})")
     # kcf and --plots load mcvt-bench-opencv.so.
     check(isinstance(report.get("opencv_version"), str), "opencv_version is given when OpenCV is loaded")
     check(report.get("opencv_threads") == 1, "OpenCV runs on the 1 thread asked for")
@@ -497,9 +499,14 @@ def mode_pixels(bench, shared, tmp):
 
     # --idct slow on jpegdec's planes: the same frames a grey level apart.
     results = os.path.join(tmp, "i420-slow")
+    report = os.path.join(tmp, "i420-slow.json")
     proc = run(bench, ["--trackers", "mcvt-cf", "--pixels", "i420", "--idct", "slow",
-                       "--results", results, seq])
+                       "--results", results, "--json", report, seq])
     check(proc.returncode == 0, f"--pixels i420 --idct slow runs (exit {proc.returncode})")
+    with open(report) as f:
+        decoding = json.load(f)
+    check(decoding.get("pixels") == "i420" and decoding.get("idct") == "slow",
+          f"the JSON names the decoding ({decoding.get('pixels')}, {decoding.get('idct')})")
     slow = read_boxes(os.path.join(results, "mcvt-cf", "wakeboard7.txt"))
     check(len(slow) == 67 and slow != out["i420"], "the other IDCT gives other boxes")
     close = sum(1 for a, b in zip(out["i420"], slow) if centre_error(a, b) <= 20)
@@ -572,6 +579,10 @@ def mode_decodings(bench, shared, tmp):
     proc = subprocess.run([sys.executable, tool, "--tracker", "csrt", "bgr=" + os.path.join(tmp, "bgr.json")],
                           capture_output=True, text=True)
     check(proc.returncode != 0 and "no tracker csrt" in proc.stderr, "a tracker not in the JSON is an error")
+    proc = subprocess.run([sys.executable, tool, "--tracker", "mcvt-cf", "bgr=" + os.path.join(tmp, "bgr.json"),
+                           "again=" + os.path.join(tmp, "bgr.json")], capture_output=True, text=True)
+    check(proc.returncode != 0 and "both decoded as --pixels bgr --idct slow" in proc.stderr,
+          f"one decoding given twice is an error ({proc.stderr.strip()})")
 
 
 def mode_peers(bench, shared, tmp):

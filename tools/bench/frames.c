@@ -84,16 +84,13 @@ on_output (j_common_ptr cinfo)
 
 /* ---------------------------------------------------------------- frames */
 
-static J_DCT_METHOD
-dct_method_of (BenchDecoding decoding)
+BenchIdct
+bench_decoding_idct (BenchDecoding decoding)
 {
-  switch (decoding.idct) {
-    case BENCH_IDCT_SLOW: return JDCT_ISLOW;
-    case BENCH_IDCT_FAST: return JDCT_IFAST;
-    case BENCH_IDCT_DEFAULT: break;
-  }
+  if (decoding.idct != BENCH_IDCT_DEFAULT)
+    return decoding.idct;
   /* I420: jpegdec's idct-method default; BGR: libjpeg's, which OpenCV keeps */
-  return decoding.pixels == BENCH_PIXELS_I420 ? JDCT_IFAST : JDCT_ISLOW;
+  return decoding.pixels == BENCH_PIXELS_I420 ? BENCH_IDCT_FAST : BENCH_IDCT_SLOW;
 }
 
 BenchFrame *
@@ -103,7 +100,7 @@ bench_frame_new (BenchDecoding decoding)
   Decoder *d = g_new0 (Decoder, 1);
 
   frame->pixels = d->format = decoding.pixels;
-  d->dct_method = dct_method_of (decoding);
+  d->dct_method = bench_decoding_idct (decoding) == BENCH_IDCT_FAST ? JDCT_IFAST : JDCT_ISLOW;
   d->cinfo.err = jpeg_std_error (&d->err.pub);
   d->err.pub.error_exit = on_error;
   d->err.pub.emit_message = on_message;

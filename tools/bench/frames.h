@@ -56,6 +56,10 @@ typedef struct {
   int strides[3];
 } BenchFrame;
 
+/* The inverse DCT @decoding runs: its own, or the decoding's default
+ * (BENCH_IDCT_SLOW or BENCH_IDCT_FAST, never BENCH_IDCT_DEFAULT). */
+BenchIdct bench_decoding_idct (BenchDecoding decoding);
+
 /* A frame with no pixels yet, to be filled by bench_frame_load() as
  * @decoding says. */
 BenchFrame *bench_frame_new (BenchDecoding decoding);

@@ -176,6 +176,16 @@ parse_choice (const char *option, const char *text, const Choice *choices, int *
   return false;
 }
 
+/* The name of @value among @choices. */
+static const char *
+choice_name (const Choice *choices, int value)
+{
+  for (const Choice *c = choices; c->name; c++)
+    if (c->value == value)
+      return c->name;
+  g_assert_not_reached ();
+}
+
 /* Returns -1 to go on, or the exit status. */
 static int
 parse_options (int argc, char **argv, Options *opt)
@@ -537,6 +547,8 @@ main (int argc, char **argv)
     goto out;
 
   BenchReportContext context = { argc, argv, opt.threads,
+      choice_name (PIXELS_CHOICES, opt.decoding.pixels),
+      choice_name (IDCT_CHOICES, bench_decoding_idct (opt.decoding)),
       opencv ? opencv->version : NULL, opencv_threads,
       peak_rss_mb (), (g_get_monotonic_time () - start) / 1e6, skipped };
   bench_report_print (stdout, results, &context);

@@ -6,6 +6,9 @@
  *   "tool": "mcvt-bench",
  *   "command": [argv...],
  *   "threads": N,              --threads
+ *   "pixels": "bgr" | "i420",  --pixels
+ *   "idct": "slow" | "fast",   the inverse DCT the frames were decoded with:
+ *                              --idct, or the decoding's default
  *   "opencv_threads": N,       cv::getNumThreads() after setting it; null when
  *                              mcvt-bench-opencv.so was not loaded (no OpenCV
  *                              tracker, no plots)
@@ -557,6 +560,10 @@ json_report (BenchJson *j, const BenchResults *results, const BenchReportContext
   bench_json_end_array (j);
   bench_json_key (j, "threads");
   bench_json_int (j, ctx->threads);
+  bench_json_key (j, "pixels");
+  bench_json_string (j, ctx->pixels);
+  bench_json_key (j, "idct");
+  bench_json_string (j, ctx->idct);
   bench_json_key (j, "opencv_threads");
   if (ctx->opencv_version)
     bench_json_int (j, ctx->opencv_threads);

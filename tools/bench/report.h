@@ -13,6 +13,9 @@ typedef struct {
   int argc;
   char **argv;           /* the command line, recorded in the JSON */
   int threads;           /* --threads */
+  const char *pixels;    /* the decoding: "bgr" or "i420" (--pixels) */
+  const char *idct;      /* and its inverse DCT, "slow" or "fast" (--idct, or
+                          * the decoding's default) */
   const char *opencv_version;  /* of mcvt-bench-opencv.so; NULL when the run
                                 * did not load it (no OpenCV tracker, no plots) */
   int opencv_threads;    /* what the module's OpenCV then reported; unused when

@@ -4,7 +4,8 @@
 scoring far apart on pixels a grey level apart.
 
 Each NAME=FILE is a JSON report of mcvt-bench over the same sequences, run
-with one decoding (--pixels, --idct). Prints a row per sequence with its AUC
+with one decoding (--pixels, --idct; the JSON names it, and two files of one
+decoding are refused). Prints a row per sequence with its AUC
 in each, its range, and a mark where the range is above --fork; with --svg,
 draws the same as a dot plot, a row per sequence, forks in red.
 
@@ -31,8 +32,10 @@ TEXT_DROP = 4           # a label's baseline below the centre of its marker
 
 
 def load(specs, tracker):
-    """[(name, {sequence: (auc, scored frames)})], the sequences in the first's order."""
-    runs = []
+    """[(name, {sequence: (auc, scored frames)})], the sequences in the first's order.
+    Two files of one decoding (the JSON's "pixels" and "idct") are refused:
+    their ranges would say nothing about the decoding."""
+    runs, seen = [], {}
     for spec in specs:
         name, sep, path = spec.partition("=")
         if not sep or not name or not path:
@@ -42,6 +45,12 @@ def load(specs, tracker):
         if tracker not in report["trackers"]:
             sys.exit(f"decodings.py: {path} has no tracker {tracker} "
                      f"(it has {', '.join(report['trackers'])})")
+        # reports of mcvt-bench before it wrote "pixels" and "idct" cannot be checked
+        decoding = (report.get("pixels"), report.get("idct"))
+        if "pixels" in report and decoding in seen:
+            sys.exit(f"decodings.py: {seen[decoding]} and {name} are both decoded as "
+                     f"--pixels {decoding[0]} --idct {decoding[1]}")
+        seen[decoding] = name
         cells = report["trackers"][tracker]["sequences"]
         runs.append((name, {s: (c["auc"], c["scored_frames"]) for s, c in cells.items()}))
     first = set(runs[0][1])
