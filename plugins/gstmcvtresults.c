@@ -198,6 +198,7 @@ static GstFlowReturn
 gst_mcvt_results_transform_ip (GstBaseTransform *trans, GstBuffer *buf)
 {
   GstMcvtResults *self = GST_MCVT_RESULTS (trans);
+  McvtResultsSource src;
   guint64 frame;
 
   if (!self->otb.file && !self->json.file) {
@@ -210,14 +211,20 @@ gst_mcvt_results_transform_ip (GstBaseTransform *trans, GstBuffer *buf)
         G_GUINT64_FORMAT ": written where it comes", frame, self->frame - 1);
   if (!write_missing (self, frame))
     return GST_FLOW_ERROR;
-  g_string_truncate (self->line, 0);
-  mcvt_results_append_otb (self->line, buf, self->track);
-  if (!write_line (self, &self->otb, self->line))
-    return GST_FLOW_ERROR;
-  g_string_truncate (self->line, 0);
-  mcvt_results_append_json (self->line, buf, frame, self->track);
-  if (!write_line (self, &self->json, self->line))
-    return GST_FLOW_ERROR;
+  /* the track's metas found once for both lines; a line only for its file */
+  src = mcvt_results_source (buf, self->track);
+  if (self->otb.file) {
+    g_string_truncate (self->line, 0);
+    mcvt_results_append_otb (self->line, &src);
+    if (!write_line (self, &self->otb, self->line))
+      return GST_FLOW_ERROR;
+  }
+  if (self->json.file) {
+    g_string_truncate (self->line, 0);
+    mcvt_results_append_json (self->line, buf, frame, &src);
+    if (!write_line (self, &self->json, self->line))
+      return GST_FLOW_ERROR;
+  }
   self->frame = MAX (self->frame, frame + 1);
   return GST_FLOW_OK;
 }

@@ -9,7 +9,7 @@
 static const gchar *cue_names[GST_MCVT_N_CUES] = { "hog", "gray", "cn" };
 
 /* @buffer's GstMcvtMeta of @track (MCVT_RESULTS_ANY_TRACK: the first). */
-static GstMcvtMeta *
+static const GstMcvtMeta *
 meta_of_track (GstBuffer *buffer, gint64 track)
 {
   gpointer state = NULL;
@@ -21,39 +21,28 @@ meta_of_track (GstBuffer *buffer, gint64 track)
   return NULL;
 }
 
-/* The region-of-interest meta whose box is written when there is no
- * GstMcvtMeta: only when any track will do. */
-static GstVideoRegionOfInterestMeta *
-roi_of_track (GstBuffer *buffer, gint64 track)
+McvtResultsSource
+mcvt_results_source (GstBuffer *buffer, gint64 track)
 {
-  return track == MCVT_RESULTS_ANY_TRACK
-      ? gst_buffer_get_video_region_of_interest_meta (buffer) : NULL;
-}
+  McvtResultsSource src = { meta_of_track (buffer, track), NULL };
 
-gboolean
-mcvt_results_box (GstBuffer *buffer, gint64 track, GstMcvtBox *box)
-{
-  GstMcvtMeta *meta = meta_of_track (buffer, track);
-  GstVideoRegionOfInterestMeta *roi;
-
-  if (meta) {
-    *box = meta->box;
-    return TRUE;
-  }
-  roi = roi_of_track (buffer, track);
-  if (roi) {
-    *box = (GstMcvtBox) { roi->x, roi->y, roi->w, roi->h };
-    return TRUE;
-  }
-  return FALSE;
+  /* a region of interest stands for the track only when any track will do */
+  if (!src.meta && track == MCVT_RESULTS_ANY_TRACK)
+    src.roi = gst_buffer_get_video_region_of_interest_meta (buffer);
+  return src;
 }
 
 void
-mcvt_results_append_otb (GString *s, GstBuffer *buffer, gint64 track)
+mcvt_results_append_otb (GString *s, const McvtResultsSource *src)
 {
+  const GstVideoRegionOfInterestMeta *roi = src->roi;
   GstMcvtBox box;
 
-  mcvt_box_append (s, mcvt_results_box (buffer, track, &box) ? &box : NULL);
+  if (src->meta)
+    box = src->meta->box;
+  else if (roi)
+    box = (GstMcvtBox) { roi->x, roi->y, roi->w, roi->h };
+  mcvt_box_append (s, src->meta || roi ? &box : NULL);
   g_string_append_c (s, '\n');
 }
 
@@ -140,10 +129,11 @@ json_track (GString *s, const GstMcvtMeta *m)
 }
 
 void
-mcvt_results_append_json (GString *s, GstBuffer *buffer, guint64 frame, gint64 track)
+mcvt_results_append_json (GString *s, GstBuffer *buffer, guint64 frame,
+    const McvtResultsSource *src)
 {
-  GstMcvtMeta *meta = meta_of_track (buffer, track);
-  GstVideoRegionOfInterestMeta *roi = roi_of_track (buffer, track);
+  const GstMcvtMeta *meta = src->meta;
+  const GstVideoRegionOfInterestMeta *roi = src->roi;
   guint64 capture_us;
 
   g_string_append_printf (s, "{\"frame\":%" G_GUINT64_FORMAT, frame);

@@ -11,22 +11,30 @@ G_BEGIN_DECLS
  * meta), or a track-id, the GstMcvtMeta of that track only. */
 #define MCVT_RESULTS_ANY_TRACK (-1)
 
-/* The box a results file gets for @buffer: the box of its GstMcvtMeta of
- * @track, with MCVT_RESULTS_ANY_TRACK its first GstMcvtMeta's, else its
- * first region-of-interest meta's; else none (FALSE). */
-gboolean mcvt_results_box (GstBuffer *buffer, gint64 track, GstMcvtBox *box);
+/* What a buffer's lines are written from: its GstMcvtMeta of the track,
+ * else (MCVT_RESULTS_ANY_TRACK only) its first region-of-interest meta;
+ * either or both NULL. Found once a buffer, for both lines. */
+typedef struct {
+  const GstMcvtMeta *meta;
+  const GstVideoRegionOfInterestMeta *roi;  /* NULL when meta is found */
+} McvtResultsSource;
 
-/* Appends the OTB line of @buffer for @track: "x,y,w,h\n" in mcvt-bench's
- * number format, NaN,NaN,NaN,NaN when it carries no box. */
-void mcvt_results_append_otb (GString *s, GstBuffer *buffer, gint64 track);
+/* @buffer's metas for @track: its GstMcvtMeta of @track (with
+ * MCVT_RESULTS_ANY_TRACK its first), else, with MCVT_RESULTS_ANY_TRACK,
+ * its first region-of-interest meta. */
+McvtResultsSource mcvt_results_source (GstBuffer *buffer, gint64 track);
+
+/* Appends the OTB line of @src: "x,y,w,h\n" in mcvt-bench's number format,
+ * NaN,NaN,NaN,NaN when it has no box. */
+void mcvt_results_append_otb (GString *s, const McvtResultsSource *src);
 
 /* Appends one JSON object and a newline describing @buffer, the @frame-th
  * buffer: its pts, its capture time (microseconds since 1970 UTC) when it
- * has a timestamp/x-unix reference meta, and the state of its GstMcvtMeta
- * of @track (as in mcvt_results_box()), else (MCVT_RESULTS_ANY_TRACK
- * only) the box of its first region-of-interest meta, else "state": null,
- * "box": null. Non-finite numbers are null. */
-void mcvt_results_append_json (GString *s, GstBuffer *buffer, guint64 frame, gint64 track);
+ * has a timestamp/x-unix reference meta, and the state of @src's
+ * GstMcvtMeta, else the box of its region-of-interest meta, else "state":
+ * null, "box": null. Non-finite numbers are null. */
+void mcvt_results_append_json (GString *s, GstBuffer *buffer, guint64 frame,
+    const McvtResultsSource *src);
 
 /* The lines of frame @frame, which never arrived (dropped upstream: its
  * PTS, @pts, was skipped): NaN,NaN,NaN,NaN, and {"frame": @frame, "pts":
