@@ -17,6 +17,8 @@ import json
 import sys
 from xml.sax.saxutils import escape
 
+from lodo import AUC, per_sequence, weighted
+
 # A marker's colour and shape per decoding, in the order they are given.
 STYLES = [("#1f77b4", "circle"), ("#ff7f0e", "square"), ("#2ca02c", "diamond"), ("#9467bd", "triangle")]
 FORK_COLOUR = "#c00"
@@ -32,7 +34,7 @@ TEXT_DROP = 4           # a label's baseline below the centre of its marker
 
 
 def load(specs, tracker):
-    """[(name, {sequence: (auc, scored frames)})], the sequences in the first's order.
+    """[(name, lodo.per_sequence's table)], the sequences in the first's order.
     Two files of one decoding (the JSON's "pixels" and "idct") are refused:
     their ranges would say nothing about the decoding."""
     runs, seen = [], {}
@@ -51,11 +53,10 @@ def load(specs, tracker):
             sys.exit(f"decodings.py: {seen[decoding]} and {name} are both decoded as "
                      f"--pixels {decoding[0]} --idct {decoding[1]}")
         seen[decoding] = name
-        cells = report["trackers"][tracker]["sequences"]
-        runs.append((name, {s: (c["auc"], c["scored_frames"]) for s, c in cells.items()}))
+        runs.append((name, per_sequence(report, tracker)))
     first = set(runs[0][1])
-    for name, cells in runs[1:]:
-        if set(cells) != first:
+    for name, table in runs[1:]:
+        if set(table) != first:
             sys.exit(f"decodings.py: {name} holds other sequences than {runs[0][0]}")
     return runs
 
@@ -102,7 +103,7 @@ def axis(bottom):
 def row(runs, seq, y, fork):
     """A sequence's name, a line over the range of its AUCs (red where it
     forks) and a marker per decoding."""
-    aucs = [cells[seq][0] for _, cells in runs]
+    aucs = [table[seq][AUC] for _, table in runs]
     forked = max(aucs) - min(aucs) > fork
     style = f' fill="{FORK_COLOUR}" font-weight="bold"' if forked else ""
     out = [f'<text x="{LEFT - 8}" y="{y + TEXT_DROP:.1f}" text-anchor="end"{style}>{escape(seq)}</text>',
@@ -144,15 +145,12 @@ def main():
     print(f"{'sequence':<16}" + "".join(f"{name:>16}" for name, _ in runs) + "     range")
     forks = 0
     for seq in sequences:
-        aucs = [cells[seq][0] for _, cells in runs]
+        aucs = [table[seq][AUC] for _, table in runs]
         spread = max(aucs) - min(aucs)
         forks += spread > args.fork
         print(f"{seq:<16}" + "".join(f"{a:16.3f}" for a in aucs)
               + f"{spread:10.3f}" + ("  fork" if spread > args.fork else ""))
-    totals = []
-    for _, cells in runs:
-        frames = sum(n for _, n in cells.values())
-        totals.append(sum(a * n for a, n in cells.values()) / frames)
+    totals = [weighted(table, sequences, AUC) for _, table in runs]
     print(f"{'all':<16}" + "".join(f"{t:16.3f}" for t in totals))
     print(f"{forks} of {len(sequences)} sequences range over more than {args.fork:g} AUC")
     if args.svg:

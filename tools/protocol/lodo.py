@@ -42,6 +42,10 @@ def run_bench(args, value, decoding, options):
         return json.load(f)
 
 
+# The fields of a per_sequence() row.
+DATASET, FRAMES, AUC, P20 = range(4)
+
+
 def per_sequence(report, tracker):
     """{sequence: (dataset, scored frames, auc, p20)}"""
     out = {}
@@ -53,8 +57,8 @@ def per_sequence(report, tracker):
 
 
 def weighted(table, names, field):
-    frames = sum(table[n][1] for n in names)
-    return sum(table[n][1] * table[n][field] for n in names) / frames if frames else float("nan")
+    frames = sum(table[n][FRAMES] for n in names)
+    return sum(table[n][FRAMES] * table[n][field] for n in names) / frames if frames else float("nan")
 
 
 def main():
@@ -79,17 +83,17 @@ def main():
     tables = {(v, d): per_sequence(run_bench(args, v, d, o), args.tracker)
               for v in values for d, o in decodings.items()}
     any_table = tables[(values[0], "bgr")]
-    datasets = sorted({row[0] for row in any_table.values()})
-    names_of = {D: [n for n, row in any_table.items() if row[0] == D] for D in datasets}
+    datasets = sorted({row[DATASET] for row in any_table.values()})
+    names_of = {D: [n for n, row in any_table.items() if row[DATASET] == D] for D in datasets}
     everything = list(any_table)
 
-    def score(v, names, field=2):
+    def score(v, names, field=AUC):
         return sum(weighted(tables[(v, d)], names, field) for d in decodings) / len(decodings)
 
     print(f"parameter {args.param}, candidates {','.join(values)}, default {args.default}")
     print(f"frame-weighted AUC, mean of {', '.join(decodings)}; per value over all datasets:")
     for v in values:
-        parts = "  ".join(f"{d} {weighted(tables[(v, d)], everything, 2):.3f}/{weighted(tables[(v, d)], everything, 3):.3f}"
+        parts = "  ".join(f"{d} {weighted(tables[(v, d)], everything, AUC):.3f}/{weighted(tables[(v, d)], everything, P20):.3f}"
                           for d in decodings)
         print(f"  {args.param}={v:<8} AUC {score(v, everything):.3f}   (AUC/P@20 {parts})")
 
@@ -110,8 +114,8 @@ def main():
                 held_default[d].append(tables[(args.default, d)][n])
 
     def pooled(rows):
-        frames = sum(r[1] for r in rows)
-        return sum(r[1] * r[2] for r in rows) / frames
+        frames = sum(r[FRAMES] for r in rows)
+        return sum(r[FRAMES] * r[AUC] for r in rows) / frames
 
     lodo = sum(pooled(held_chosen[d]) for d in decodings) / len(decodings)
     base = sum(pooled(held_default[d]) for d in decodings) / len(decodings)
