@@ -213,6 +213,23 @@ def load_truth(shared, names):
     return {n: read_boxes(os.path.join(shared, "data", SEQUENCES[n], "groundtruth_rect.txt")) for n in names}
 
 
+def check_cpu(cpu):
+    """The report's processor: what /proc/cpuinfo and OPENCV_CPU_DISABLE say."""
+    if not check(isinstance(cpu, dict), f"JSON has a cpu object: {cpu}"):
+        return
+    with open("/proc/cpuinfo") as f:
+        first = f.read().split("\n\n")[0]
+    fields = dict(line.split(":", 1) for line in first.splitlines() if ":" in line)
+    fields = {k.strip(): v.strip() for k, v in fields.items()}
+    avx512 = "avx512f" in fields.get("flags", "").split()
+    check(cpu.get("model") == fields.get("model name"), f"cpu.model is /proc/cpuinfo's model name: {cpu.get('model')}")
+    check(cpu.get("avx512") is avx512, f"cpu.avx512 is {avx512}, as /proc/cpuinfo's flags say")
+    disabled = os.environ.get("OPENCV_CPU_DISABLE")
+    check(cpu.get("opencv_cpu_disable") == disabled, f"cpu.opencv_cpu_disable is the environment's: {disabled}")
+    on = avx512 and "AVX512-SKX" not in (disabled or "")
+    check(cpu.get("opencv_avx512") is on, f"cpu.opencv_avx512 is {on}")
+
+
 def mode_run(bench, shared, tmp):
     paths = [os.path.join(shared, "data", SEQUENCES[n]) for n in SEQUENCES]
     out_json = os.path.join(tmp, "bench.json")
@@ -235,6 +252,7 @@ def mode_run(bench, shared, tmp):
     # kcf and --plots load mcvt-bench-opencv.so.
     check(isinstance(report.get("opencv_version"), str), "opencv_version is given when OpenCV is loaded")
     check(report.get("opencv_threads") == 1, "OpenCV runs on the 1 thread asked for")
+    check_cpu(report.get("cpu"))
     check(isinstance(report.get("peak_rss_mb"), (int, float)) and report["peak_rss_mb"] > 0, "peak_rss_mb is a number")
     check(report.get("command", [None])[1:3] == ["--trackers", ",".join(TRACKERS)], "command holds the command line")
     check(list(report.get("trackers", {})) == TRACKERS, f"trackers are keyed by name: {list(report.get('trackers', {}))}")

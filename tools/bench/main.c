@@ -8,6 +8,7 @@
  * every sequence, and hands the results to the report, the result files and
  * the plots. Everything else lives in the files named in the includes. */
 #include "boxfile.h"
+#include "cpu.h"
 #include "error.h"
 #include "opencv.h"
 #include "overrides.h"
@@ -512,6 +513,7 @@ main (int argc, char **argv)
   GPtrArray *sequences = g_ptr_array_new_with_free_func ((GDestroyNotify) bench_sequence_free);
   GPtrArray *skipped = g_ptr_array_new_with_free_func (g_free);
   BenchResults *results = NULL;
+  BenchCpu cpu = { 0 };
   int status = parse_options (argc, argv, &opt);
   gint64 start = g_get_monotonic_time ();
 
@@ -545,11 +547,12 @@ main (int argc, char **argv)
   results = bench_results_new (trackers, sequences);
   if (!run_all (&opt, results, &error))
     goto out;
+  bench_cpu_read (&cpu);
 
   BenchReportContext context = { argc, argv, opt.threads,
       choice_name (PIXELS_CHOICES, opt.decoding.pixels),
       choice_name (IDCT_CHOICES, bench_decoding_idct (opt.decoding)),
-      opencv ? opencv->version : NULL, opencv_threads,
+      opencv ? opencv->version : NULL, opencv_threads, &cpu,
       peak_rss_mb (), (g_get_monotonic_time () - start) / 1e6, skipped };
   bench_report_print (stdout, results, &context);
   if (opt.json && !bench_report_write_json (opt.json, results, &context, &error))
@@ -566,6 +569,7 @@ out:
     g_error_free (error);
   }
   bench_results_free (results);
+  bench_cpu_clear (&cpu);
   g_ptr_array_unref (sequences);
   g_ptr_array_unref (skipped);
   if (trackers)

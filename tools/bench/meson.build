@@ -4,6 +4,7 @@
 bench_sources = files(
   'boxfile.c',     # x,y,w,h box files: ground truth, stored and written results
   'confidence.c',  # how well a tracker's confidence predicts its failures
+  'cpu.c',         # the processor of the run: its model, AVX-512, OPENCV_CPU_DISABLE
   'error.c',       # the GError domain
   'frames.c',      # decoding JPEG frames with libjpeg into BGR
   'json.c',        # a small JSON writer

@@ -13,6 +13,12 @@
  *                              mcvt-bench-opencv.so was not loaded (no OpenCV
  *                              tracker, no plots)
  *   "opencv_version": "4.6.0", the module's OpenCV, or null when not loaded
+ *   "cpu": {"model": "..." or null,   /proc/cpuinfo's model name
+ *           "avx512": true | false,   the processor has AVX-512 (avx512f)
+ *           "opencv_cpu_disable": "..." or null,  $OPENCV_CPU_DISABLE
+ *           "opencv_avx512": true | false},  OpenCV's AVX-512 kernels ran:
+ *                              the network rounds differently with them, and
+ *                              a sequence that forks follows the rounding
  *   "peak_rss_mb": MB,         peak resident memory of the whole run, 2^20
  *                              bytes: VmHWM of /proc/self/status (getrusage
  *                              ru_maxrss without /proc); OpenCV included when
@@ -128,9 +134,10 @@ print_header (FILE *out, const BenchResults *results, const BenchReportContext *
           ctx->opencv_threads == 1 ? "" : "s")
       : g_strdup ("OpenCV module not loaded");
   fprintf (out, "mcvt-bench: %u sequence%s, %d frames (%d scored), %u tracker%s; "
-      "%s; peak memory %.1f MB; %.1f s\n\n",
+      "%s; %s, OpenCV's AVX-512 kernels %s; peak memory %.1f MB; %.1f s\n\n",
       n_seqs, n_seqs == 1 ? "" : "s", frames, scored, n_trackers, n_trackers == 1 ? "" : "s",
-      opencv, ctx->peak_rss_mb, ctx->wall_s);
+      opencv, ctx->cpu->model ? ctx->cpu->model : "processor unknown",
+      bench_cpu_opencv_avx512 (ctx->cpu) ? "on" : "off", ctx->peak_rss_mb, ctx->wall_s);
   g_free (opencv);
   if (ctx->skipped && ctx->skipped->len) {
     fprintf (out, "Skipped %u sequence folder%s that did not load:\n", ctx->skipped->len,
@@ -516,6 +523,22 @@ json_tracker (BenchJson *j, const BenchResults *results, int t)
 }
 
 static void
+json_cpu (BenchJson *j, const BenchCpu *cpu)
+{
+  bench_json_key (j, "cpu");
+  bench_json_begin_object (j);
+  bench_json_key (j, "model");
+  bench_json_string (j, cpu->model);
+  bench_json_key (j, "avx512");
+  bench_json_bool (j, cpu->avx512);
+  bench_json_key (j, "opencv_cpu_disable");
+  bench_json_string (j, cpu->opencv_cpu_disable);
+  bench_json_key (j, "opencv_avx512");
+  bench_json_bool (j, bench_cpu_opencv_avx512 (cpu));
+  bench_json_end_object (j);
+}
+
+static void
 json_sequences (BenchJson *j, const BenchResults *results)
 {
   bench_json_key (j, "sequences");
@@ -571,6 +594,7 @@ json_report (BenchJson *j, const BenchResults *results, const BenchReportContext
     bench_json_null (j);
   bench_json_key (j, "opencv_version");
   bench_json_string (j, ctx->opencv_version);
+  json_cpu (j, ctx->cpu);
   bench_json_key (j, "peak_rss_mb");
   bench_json_number (j, ctx->peak_rss_mb);
   bench_json_key (j, "wall_s");

@@ -2,6 +2,7 @@
 #ifndef BENCH_REPORT_H
 #define BENCH_REPORT_H
 
+#include "cpu.h"
 #include "results.h"
 
 #include <glib.h>
@@ -20,6 +21,7 @@ typedef struct {
                                 * did not load it (no OpenCV tracker, no plots) */
   int opencv_threads;    /* what the module's OpenCV then reported; unused when
                           * not loaded */
+  const BenchCpu *cpu;   /* the processor, and whether OpenCV's AVX-512 ran */
   double peak_rss_mb;    /* peak resident memory of the whole run, MB (VmHWM) */
   double wall_s;         /* wall-clock seconds of the whole run */
   const GPtrArray *skipped;  /* char *: why each skipped sequence folder did
