@@ -5,9 +5,12 @@ For every candidate value the benchmark is run once per decoding (bgr, i420;
 with --other-idct also each with the other inverse DCT, a grey level off)
 over all of ../shared/data. For each dataset D, the value is chosen on the
 other datasets (the best frame-weighted AUC, the decodings averaged) and
-scored on D alone, where it was not chosen. A sequence whose result turns on
-a decoder's rounding weighs in by its mean over the decodings, not by the
-one it happened to get. The held-out scores of all folds
+scored on D alone, where it was not chosen. With --cpu-paths every decoding
+also runs with OpenCV's AVX-512 kernels turned off (OPENCV_CPU_DISABLE), on
+a processor that has them: the network's float rounding then changes, as
+on another machine. A sequence whose result turns on a decoder's (or a
+processor's) rounding weighs in by its mean over the runs, not by the one
+it happened to get. The held-out scores of all folds
 together say what the choosing does on footage it did not see; a value is
 kept only when that beats the current default's score on the same frames.
 
@@ -26,9 +29,30 @@ import sys
 DECODINGS = {"bgr": ["--pixels", "bgr"], "i420": ["--pixels", "i420"]}
 OTHER_IDCT = {"bgr-fast-idct": ["--pixels", "bgr", "--idct", "fast"],
               "i420-slow-idct": ["--pixels", "i420", "--idct", "slow"]}
+# The second processor path of --cpu-paths: its suffix in the JSON files'
+# names, and the environment of its runs. OpenCV 4.6 dispatches its
+# convolutions and matrix products to AVX-512 where the processor has it,
+# and to AVX2 otherwise; each rounds differently (docs/protocol.md).
+NO_AVX512 = ("no-avx512", {"OPENCV_CPU_DISABLE": "AVX512-SKX"})
 
 
-def run_bench(args, value, decoding, options):
+def has_avx512():
+    try:
+        with open("/proc/cpuinfo") as f:
+            return any(line.startswith("flags") and " avx512f" in line for line in f)
+    except OSError:
+        return False
+
+
+def with_cpu_paths(decodings):
+    """{run name: (options, environment)} of each decoding on both paths."""
+    runs = {d: (o, {}) for d, o in decodings.items()}
+    suffix, env = NO_AVX512
+    runs.update({f"{d}-{suffix}": (o, env) for d, o in decodings.items()})
+    return runs
+
+
+def run_bench(args, value, decoding, options, env=None):
     path = os.path.join(args.out, f"{args.param}={value}-{decoding}.json")
     if not os.path.exists(path):
         cmd = [args.bench, "-t", args.tracker] + options + ["--json", path,
@@ -37,7 +61,8 @@ def run_bench(args, value, decoding, options):
             cmd += ["--param", extra]
         cmd.append(args.data)
         print("running:", " ".join(cmd), file=sys.stderr, flush=True)
-        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL,
+                       env=dict(os.environ, **(env or {})))
     with open(path) as f:
         return json.load(f)
 
@@ -72,29 +97,40 @@ def main():
     ap.add_argument("--fixed", action="append", default=[], help="NAME=VALUE set on every run")
     ap.add_argument("--other-idct", action="store_true",
                     help="also decode with the other inverse DCT (four decodings)")
+    ap.add_argument("--cpu-paths", action="store_true",
+                    help="also run every decoding with OpenCV's AVX-512 kernels off "
+                         "(a processor that has AVX-512 only)")
     ap.add_argument("--out", required=True)
     args = ap.parse_args()
+    if args.cpu_paths and not has_avx512():
+        ap.error("--cpu-paths: this processor has no AVX-512, so both paths would be AVX2's")
     decodings = dict(DECODINGS, **(OTHER_IDCT if args.other_idct else {}))
+    runs = with_cpu_paths(decodings) if args.cpu_paths else {d: (o, {}) for d, o in decodings.items()}
     os.makedirs(args.out, exist_ok=True)
 
     values = args.values.split(",")
     if args.default not in values:
         values.append(args.default)
-    tables = {(v, d): per_sequence(run_bench(args, v, d, o), args.tracker)
-              for v in values for d, o in decodings.items()}
+    tables = {(v, d): per_sequence(run_bench(args, v, d, o, env), args.tracker)
+              for v in values for d, (o, env) in runs.items()}
     any_table = tables[(values[0], "bgr")]
     datasets = sorted({row[DATASET] for row in any_table.values()})
     names_of = {D: [n for n, row in any_table.items() if row[DATASET] == D] for D in datasets}
     everything = list(any_table)
 
     def score(v, names, field=AUC):
-        return sum(weighted(tables[(v, d)], names, field) for d in decodings) / len(decodings)
+        return sum(weighted(tables[(v, d)], names, field) for d in runs) / len(runs)
+
+    def best(names):
+        # On a tie (a value that moves none of these sequences) the default
+        # stays, whatever the order of --values.
+        return max(values, key=lambda v: (score(v, names), v == args.default))
 
     print(f"parameter {args.param}, candidates {','.join(values)}, default {args.default}")
-    print(f"frame-weighted AUC, mean of {', '.join(decodings)}; per value over all datasets:")
+    print(f"frame-weighted AUC, mean of {', '.join(runs)}; per value over all datasets:")
     for v in values:
         parts = "  ".join(f"{d} {weighted(tables[(v, d)], everything, AUC):.3f}/{weighted(tables[(v, d)], everything, P20):.3f}"
-                          for d in decodings)
+                          for d in runs)
         print(f"  {args.param}={v:<8} AUC {score(v, everything):.3f}   (AUC/P@20 {parts})")
 
     print("\nper dataset (AUC, mean of the decodings):")
@@ -103,12 +139,12 @@ def main():
         print(f"  {D:<16}" + "".join(f"{score(v, names_of[D]):9.3f}" for v in values))
 
     print("\nfold (held out)   chosen on the rest   held-out AUC chosen / default")
-    held_chosen, held_default = {d: [] for d in decodings}, {d: [] for d in decodings}
+    held_chosen, held_default = {d: [] for d in runs}, {d: [] for d in runs}
     for D in datasets:
         rest = [n for n in everything if n not in names_of[D]]
-        chosen = max(values, key=lambda v: score(v, rest))
+        chosen = best(rest)
         print(f"  {D:<16} {args.param}={chosen:<12} {score(chosen, names_of[D]):.3f} / {score(args.default, names_of[D]):.3f}")
-        for d in decodings:
+        for d in runs:
             for n in names_of[D]:
                 held_chosen[d].append(tables[(chosen, d)][n])
                 held_default[d].append(tables[(args.default, d)][n])
@@ -117,11 +153,11 @@ def main():
         frames = sum(r[FRAMES] for r in rows)
         return sum(r[FRAMES] * r[AUC] for r in rows) / frames
 
-    lodo = sum(pooled(held_chosen[d]) for d in decodings) / len(decodings)
-    base = sum(pooled(held_default[d]) for d in decodings) / len(decodings)
-    final = max(values, key=lambda v: score(v, everything))
+    lodo = sum(pooled(held_chosen[d]) for d in runs) / len(runs)
+    base = sum(pooled(held_default[d]) for d in runs) / len(runs)
+    final = best(everything)
     print(f"\nheld-out AUC of the choosing: {lodo:.3f} "
-          f"({', '.join(f'{d} {pooled(held_chosen[d]):.3f}' for d in decodings)}); "
+          f"({', '.join(f'{d} {pooled(held_chosen[d]):.3f}' for d in runs)}); "
           f"default {args.default}: {base:.3f}")
     print(f"best on all 16: {args.param}={final}; "
           + ("keep the change" if lodo > base and final != args.default else "keep the default"))
