@@ -32,6 +32,10 @@ MODE is one of:
   decodings       tools/protocol/decodings.py on mcvt-cf's bgr and i420 runs of
                   wakeboard7 and Deer: the AUCs, ranges and forks of the
                   JSONs, an SVG with a row per sequence
+  lodo            tools/protocol/lodo.py with mcvt-cf on wakeboard7 and Deer
+                  (two datasets): its scores are the runs' JSON, each fold
+                  chooses on the other dataset, a tie keeps the default,
+                  --cpu-paths turns OpenCV's AVX-512 off (or is refused)
   pixels          --pixels bgr and i420 on wakeboard7: both run, the boxes
                   differ a little; i420 with csrt and an unknown value are
                   usage errors; --idct slow on i420 runs and differs a little,
@@ -533,6 +537,86 @@ def mode_pixels(bench, shared, tmp):
     check(proc.returncode == 2, f"a usage error (exit {proc.returncode})")
 
 
+def lodo_output(tool, bench, data, out, extra):
+    proc = subprocess.run([sys.executable, tool, "--bench", bench, "--data", data, "--tracker", "mcvt-cf",
+                           "--out", out] + extra, capture_output=True, text=True)
+    return proc
+
+
+def mode_lodo(bench, shared, tmp):
+    """tools/protocol/lodo.py on two sequences of two datasets (mcvt-cf): the
+    scores it prints are the means over the decodings of the runs' JSON, each
+    fold chooses on the other dataset, a tie goes to the default whatever
+    the order of --values, and --cpu-paths runs with OpenCV's AVX-512 off
+    (or is refused on a processor without it)."""
+    tool = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools", "protocol",
+                        "lodo.py")
+    data = os.path.join(tmp, "data")
+    for name, rel in SEQUENCES.items():
+        os.makedirs(os.path.join(data, os.path.dirname(rel)))
+        os.symlink(os.path.join(shared, "data", rel), os.path.join(data, rel))
+    out = os.path.join(tmp, "padding")
+    proc = lodo_output(tool, bench, data, out, ["--param", "padding", "--values", "1.5,2", "--default", "2"])
+    sys.stderr.write(proc.stderr)
+    if not check(proc.returncode == 0, f"lodo.py runs (exit {proc.returncode})"):
+        return
+    auc = {}
+    for value in ("1.5", "2"):
+        for decoding in ("bgr", "i420"):
+            path = os.path.join(out, f"padding={value}-{decoding}.json")
+            if not check(os.path.exists(path), f"the run's JSON {os.path.basename(path)}"):
+                return
+            with open(path) as f:
+                report = json.load(f)
+            cells = report["trackers"]["mcvt-cf"]["sequences"]
+            auc[(value, decoding)] = {n: (cells[n]["auc"], cells[n]["scored_frames"]) for n in cells}
+
+    def score(value, names):
+        return sum(sum(auc[(value, d)][n][0] * auc[(value, d)][n][1] for n in names)
+                   / sum(auc[(value, d)][n][1] for n in names) for d in ("bgr", "i420")) / 2
+
+    everything = list(SEQUENCES)
+    for value in ("1.5", "2"):
+        line = next((l for l in proc.stdout.splitlines() if l.strip().startswith(f"padding={value} ")), "")
+        match = re.search(r"AUC ([0-9.]+)", line)
+        check(match and near(float(match.group(1)), score(value, everything), 6e-4),
+              f"padding={value}: the mean of the decodings' frame-weighted AUC ({line.strip()})")
+    dataset_of = {n: os.path.dirname(SEQUENCES[n]) for n in SEQUENCES}
+    for name in SEQUENCES:
+        rest = [n for n in everything if n != name]
+        expected = max(("1.5", "2"), key=lambda v: (score(v, rest), v == "2"))
+        check(re.search(rf"^  {dataset_of[name]} +padding={expected} ", proc.stdout, re.M) is not None,
+              f"the {dataset_of[name]} fold chooses padding={expected}, the best on the other dataset")
+    moved = [n for n in everything if abs(auc[("2", "bgr")][n][0] - auc[("2", "i420")][n][0]) > 0.10]
+    check(re.search(rf"padding=2 +{len(moved)} .*bgr/i420 {len(moved)}", proc.stdout) is not None,
+          f"padding=2: {len(moved)} sequences fork")
+
+    # mcvt-cf has no network, so every interval gives the same boxes: a tie
+    proc = lodo_output(tool, bench, data, os.path.join(tmp, "tie"),
+                       ["--param", "network_interval", "--values", "3,2", "--default", "2"])
+    check(proc.returncode == 0, f"lodo.py runs on a tie (exit {proc.returncode})")
+    folds = re.findall(r"^  \S+ +network_interval=(\d+) ", proc.stdout, re.M)
+    check(folds == ["2", "2"], f"on a tie both folds keep the default, listed last: {folds}")
+    check("keep the default" in proc.stdout, "a tie keeps the default")
+
+    with open("/proc/cpuinfo") as f:
+        avx512 = "avx512f" in f.read().split()
+    proc = lodo_output(tool, bench, data, os.path.join(tmp, "paths"),
+                       ["--param", "padding", "--values", "2", "--default", "2", "--cpu-paths"])
+    if not avx512:
+        check(proc.returncode == 2 and "--cpu-paths" in proc.stderr,
+              f"--cpu-paths is refused without AVX-512 (exit {proc.returncode})")
+        return
+    check(proc.returncode == 0, f"lodo.py --cpu-paths runs (exit {proc.returncode})")
+    for decoding in ("bgr", "i420"):
+        path = os.path.join(tmp, "paths", f"padding=2-{decoding}-no-avx512.json")
+        if check(os.path.exists(path), f"--cpu-paths runs {os.path.basename(path)}"):
+            with open(path) as f:
+                cpu = json.load(f).get("cpu", {})
+            check(cpu.get("opencv_cpu_disable") == "AVX512-SKX" and cpu.get("opencv_avx512") is False,
+                  f"its run had OpenCV's AVX-512 off: {cpu}")
+
+
 def mode_decodings(bench, shared, tmp):
     """tools/protocol/decodings.py on two real runs (wakeboard7 and Deer,
     mcvt-cf, bgr and i420): a row per sequence whose AUCs and range are the
@@ -650,6 +734,7 @@ MODES = {
     "no-module": mode_no_module,
     "pixels": mode_pixels,
     "decodings": mode_decodings,
+    "lodo": mode_lodo,
 }
 
 

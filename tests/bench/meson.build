@@ -6,7 +6,8 @@
 # published numbers, report the peak memory of MCVT alone (which must load
 # no OpenCV), check the error when mcvt-bench-opencv.so is missing, and feed
 # it broken sequences, expecting a clean error naming the path, and check
-# tools/protocol/decodings.py's table and plot of two runs. None of them
+# tools/protocol/decodings.py's table and plot of two runs, and lodo.py's
+# choice on two sequences of two datasets. None of them
 # asserts anything about speed or memory.
 test_bench_score = executable('test-bench-score',
   bench_score_sources + ['test-score.c', '../test-common.c'],
@@ -33,7 +34,7 @@ test('bench-frames', test_bench_frames, suite : 'unit', env : test_env, timeout 
 python3 = find_program('python3')
 check_bench = files('check-bench.py')
 foreach mode : ['run', 'peers', 'reference', 'reference-all', 'memory', 'no-module', 'not-a-sequence',
-                'short-gt', 'bad-line', 'bad-frame', 'bad-tree', 'pixels', 'decodings']
+                'short-gt', 'bad-line', 'bad-frame', 'bad-tree', 'pixels', 'decodings', 'lodo']
   test('bench-' + mode, python3,
     args : [check_bench, mode, mcvt_bench, shared_dir],
     depends : mcvt_bench_opencv,

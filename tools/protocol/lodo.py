@@ -81,6 +81,18 @@ def per_sequence(report, tracker):
     return out
 
 
+# A sequence whose AUC ranges over more than this across the runs of one
+# value forks: its result turns on rounding (issue 11's bar counts the
+# sequences that move by more than this between bgr and i420).
+FORK = 0.10
+
+
+def forked(tables, value, runs, names):
+    """The sequences of names whose AUC ranges over more than FORK across runs."""
+    return [n for n in names
+            if max(tables[(value, d)][n][AUC] for d in runs) - min(tables[(value, d)][n][AUC] for d in runs) > FORK]
+
+
 def weighted(table, names, field):
     frames = sum(table[n][FRAMES] for n in names)
     return sum(table[n][FRAMES] * table[n][field] for n in names) / frames if frames else float("nan")
@@ -132,6 +144,17 @@ def main():
         parts = "  ".join(f"{d} {weighted(tables[(v, d)], everything, AUC):.3f}/{weighted(tables[(v, d)], everything, P20):.3f}"
                           for d in runs)
         print(f"  {args.param}={v:<8} AUC {score(v, everything):.3f}   (AUC/P@20 {parts})")
+
+    print(f"\nforks per value (sequences whose AUC ranges over more than {FORK} across the runs;"
+          " the bar's count: more than that apart between bgr and i420):")
+    for v in values:
+        forks = forked(tables, v, runs, everything)
+        splits = []
+        for suffix in [""] + ([f"-{NO_AVX512[0]}"] if args.cpu_paths else []):
+            bgr, i420 = f"bgr{suffix}", f"i420{suffix}"
+            moved = [n for n in everything if abs(tables[(v, bgr)][n][AUC] - tables[(v, i420)][n][AUC]) > FORK]
+            splits.append(f"{bgr}/{i420} {len(moved)}")
+        print(f"  {args.param}={v:<8} {len(forks)} ({', '.join(forks) or '-'}); {'; '.join(splits)}")
 
     print("\nper dataset (AUC, mean of the decodings):")
     print("  " + " " * 16 + "".join(f"{v:>9}" for v in values))
