@@ -533,7 +533,7 @@ def mode_pixels(bench, shared, tmp):
     check(len(slow) == 67 and slow != out["i420"], "the other IDCT gives other boxes")
     close = sum(1 for a, b in zip(out["i420"], slow) if centre_error(a, b) <= 20)
     check(close >= 0.8 * len(slow), f"{close} of 67 boxes within 20 px of the fast IDCT's")
-    proc = expect_error(bench, ["--idct", "float", seq], "float", "--idct float")
+    proc = expect_error(bench, ["--idct", "medium", seq], "medium", "--idct medium")
     check(proc.returncode == 2, f"a usage error (exit {proc.returncode})")
 
 

@@ -9,9 +9,9 @@
 //    non-JPEG, PNG, truncated or corrupt file; the decoder works after it;
 //  - a harmless warning (bytes between markers) decodes, noted;
 //  - --idct: each decoding's default is its decoder's (slow for BGR, fast
-//    for I420); the other method gives pixels about a grey level off; the
-//    I420 planes with either equal GStreamer jpegdec's with that
-//    idct-method, byte for byte.
+//    for I420); the other integer method and the float one give pixels
+//    at most a few grey levels off; the I420 planes with any of the three
+//    equal GStreamer jpegdec's with that idct-method, byte for byte.
 #include "frames.h"
 
 extern "C" {
@@ -297,13 +297,16 @@ test_idct (const std::string &good)
     BenchIdct other = pixels == BENCH_PIXELS_I420 ? BENCH_IDCT_SLOW : BENCH_IDCT_FAST;
     std::vector<uint8_t> by_default = decode ({ pixels, BENCH_IDCT_DEFAULT }, good);
     CHECK (by_default == decode ({ pixels, own }, good));
-    int max_diff;
-    double mean;
-    compare (by_default, decode ({ pixels, other }, good), &max_diff, &mean);
-    printf ("%s, the other IDCT: bytes differ by up to %d, %.3f on average\n",
-        pixels == BENCH_PIXELS_I420 ? "I420" : "BGR", max_diff, mean);
-    CHECK (max_diff > 0);           /* another decoding */
-    CHECK (mean > 0.01 && mean < 2.0);  /* of the same picture */
+    for (BenchIdct idct : { other, BENCH_IDCT_FLOAT }) {
+      int max_diff;
+      double mean;
+      compare (by_default, decode ({ pixels, idct }, good), &max_diff, &mean);
+      printf ("%s, the %s IDCT: bytes differ by up to %d, %.3f on average\n",
+          pixels == BENCH_PIXELS_I420 ? "I420" : "BGR",
+          idct == BENCH_IDCT_FLOAT ? "float" : "other integer", max_diff, mean);
+      CHECK (max_diff > 0);           /* another decoding */
+      CHECK (mean > 0.01 && mean < 2.0);  /* of the same picture */
+    }
   }
 }
 
@@ -333,6 +336,7 @@ test_idct_as_jpegdec ()
     std::string path = test_shared_path (f);
     CHECK (decode ({ BENCH_PIXELS_I420, BENCH_IDCT_SLOW }, path) == jpegdec_planes (path, "islow"));
     CHECK (decode ({ BENCH_PIXELS_I420, BENCH_IDCT_FAST }, path) == jpegdec_planes (path, "ifast"));
+    CHECK (decode ({ BENCH_PIXELS_I420, BENCH_IDCT_FLOAT }, path) == jpegdec_planes (path, "float"));
   }
 }
 

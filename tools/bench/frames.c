@@ -93,6 +93,16 @@ bench_decoding_idct (BenchDecoding decoding)
   return decoding.pixels == BENCH_PIXELS_I420 ? BENCH_IDCT_FAST : BENCH_IDCT_SLOW;
 }
 
+static J_DCT_METHOD
+dct_method (BenchIdct idct)
+{
+  switch (idct) {
+    case BENCH_IDCT_FAST: return JDCT_IFAST;
+    case BENCH_IDCT_FLOAT: return JDCT_FLOAT;
+    default: return JDCT_ISLOW;
+  }
+}
+
 BenchFrame *
 bench_frame_new (BenchDecoding decoding)
 {
@@ -100,7 +110,7 @@ bench_frame_new (BenchDecoding decoding)
   Decoder *d = g_new0 (Decoder, 1);
 
   frame->pixels = d->format = decoding.pixels;
-  d->dct_method = bench_decoding_idct (decoding) == BENCH_IDCT_FAST ? JDCT_IFAST : JDCT_ISLOW;
+  d->dct_method = dct_method (bench_decoding_idct (decoding));
   d->cinfo.err = jpeg_std_error (&d->err.pub);
   d->err.pub.error_exit = on_error;
   d->err.pub.emit_message = on_message;

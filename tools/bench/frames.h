@@ -24,14 +24,15 @@ typedef enum {
   BENCH_PIXELS_I420,
 } BenchPixels;
 
-/* Which inverse DCT libjpeg runs. The two differ by about one grey level
- * per pixel: decoding a sequence with both tells a result that turns on a
+/* Which inverse DCT libjpeg runs. They differ by about one grey level per
+ * pixel: decoding a sequence with each tells a result that turns on a
  * decoder's rounding from one that does not (docs/protocol.md). */
 typedef enum {
   BENCH_IDCT_DEFAULT,  /* each decoding's own: cv::imread's slow one for BGR,
                         * jpegdec's fast one for I420 */
   BENCH_IDCT_SLOW,     /* JDCT_ISLOW (jpegdec idct-method=islow) */
   BENCH_IDCT_FAST,     /* JDCT_IFAST (jpegdec's default) */
+  BENCH_IDCT_FLOAT,    /* JDCT_FLOAT (jpegdec idct-method=float) */
 } BenchIdct;
 
 /* How a run decodes its frames. */

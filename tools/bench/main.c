@@ -77,11 +77,11 @@ print_help (FILE *out)
       "                       GStreamer's jpegdec gives (4:2:0 JPEGs, its default\n"
       "                       fast IDCT), so that MCVT's trackers see the pixels of a\n"
       "                       `multifilesrc ! jpegdec` pipeline; MCVT trackers only\n"
-      "      --idct METHOD    slow or fast: the inverse DCT libjpeg runs, instead of\n"
-      "                       the decoding's own (slow for bgr, as cv::imread; fast\n"
-      "                       for i420, as jpegdec; jpegdec idct-method=islow gives\n"
-      "                       i420 with slow): a result that changes with it turns on\n"
-      "                       the decoder's rounding\n"
+      "      --idct METHOD    slow, fast or float: the inverse DCT libjpeg runs, instead\n"
+      "                       of the decoding's own (slow for bgr, as cv::imread; fast\n"
+      "                       for i420, as jpegdec; jpegdec idct-method=islow|float\n"
+      "                       gives i420 with slow|float): a result that changes with\n"
+      "                       it turns on the decoder's rounding\n"
       "      --threads N      threads OpenCV may use when it is loaded (default 1: each\n"
       "                       tracker runs on one thread, as on the target board)\n"
       "      --param N=V      set the McvtParams field N to V on every MCVT tracker\n"
@@ -157,7 +157,8 @@ static const Choice PIXELS_CHOICES[] = {
   { "bgr", BENCH_PIXELS_BGR }, { "i420", BENCH_PIXELS_I420 }, { NULL, 0 },
 };
 static const Choice IDCT_CHOICES[] = {
-  { "slow", BENCH_IDCT_SLOW }, { "fast", BENCH_IDCT_FAST }, { NULL, 0 },
+  { "slow", BENCH_IDCT_SLOW }, { "fast", BENCH_IDCT_FAST }, { "float", BENCH_IDCT_FLOAT },
+  { NULL, 0 },
 };
 
 /* The value of the one of --@option's @choices (ended by a NULL name) named

@@ -7,7 +7,7 @@
  *   "command": [argv...],
  *   "threads": N,              --threads
  *   "pixels": "bgr" | "i420",  --pixels
- *   "idct": "slow" | "fast",   the inverse DCT the frames were decoded with:
+ *   "idct": "slow" | "fast" | "float",  the inverse DCT the frames were decoded with:
  *                              --idct, or the decoding's default
  *   "opencv_threads": N,       cv::getNumThreads() after setting it; null when
  *                              mcvt-bench-opencv.so was not loaded (no OpenCV
