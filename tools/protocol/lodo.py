@@ -15,7 +15,7 @@ together say what the choosing does on footage it did not see; a value is
 kept only when that beats the current default's score on the same frames.
 
   tools/protocol/lodo.py --bench build/tools/mcvt-bench --data ../shared/data \\
-      --param network_interval --values 1,2,3,4 --default 3 --out out/lodo
+      --param network_interval --values 1,2,3 --default 2 --other-idct --cpu-paths --out out/lodo
 
 Runs that already have their JSON in --out are read, not run again.
 """
@@ -93,6 +93,19 @@ def forked(tables, value, runs, names):
             if max(tables[(value, d)][n][AUC] for d in runs) - min(tables[(value, d)][n][AUC] for d in runs) > FORK]
 
 
+def print_forks(args, tables, values, runs, names):
+    print(f"\nforks per value (sequences whose AUC ranges over more than {FORK} across the runs;"
+          " the bar's count: more than that apart between bgr and i420):")
+    for v in values:
+        forks = forked(tables, v, runs, names)
+        splits = []
+        for suffix in [""] + ([f"-{NO_AVX512[0]}"] if args.cpu_paths else []):
+            bgr, i420 = f"bgr{suffix}", f"i420{suffix}"
+            moved = [n for n in names if abs(tables[(v, bgr)][n][AUC] - tables[(v, i420)][n][AUC]) > FORK]
+            splits.append(f"{bgr}/{i420} {len(moved)}")
+        print(f"  {args.param}={v:<8} {len(forks)} ({', '.join(forks) or '-'}); {'; '.join(splits)}")
+
+
 def weighted(table, names, field):
     frames = sum(table[n][FRAMES] for n in names)
     return sum(table[n][FRAMES] * table[n][field] for n in names) / frames if frames else float("nan")
@@ -145,16 +158,7 @@ def main():
                           for d in runs)
         print(f"  {args.param}={v:<8} AUC {score(v, everything):.3f}   (AUC/P@20 {parts})")
 
-    print(f"\nforks per value (sequences whose AUC ranges over more than {FORK} across the runs;"
-          " the bar's count: more than that apart between bgr and i420):")
-    for v in values:
-        forks = forked(tables, v, runs, everything)
-        splits = []
-        for suffix in [""] + ([f"-{NO_AVX512[0]}"] if args.cpu_paths else []):
-            bgr, i420 = f"bgr{suffix}", f"i420{suffix}"
-            moved = [n for n in everything if abs(tables[(v, bgr)][n][AUC] - tables[(v, i420)][n][AUC]) > FORK]
-            splits.append(f"{bgr}/{i420} {len(moved)}")
-        print(f"  {args.param}={v:<8} {len(forks)} ({', '.join(forks) or '-'}); {'; '.join(splits)}")
+    print_forks(args, tables, values, runs, everything)
 
     print("\nper dataset (AUC, mean of the decodings):")
     print("  " + " " * 16 + "".join(f"{v:>9}" for v in values))
