@@ -685,6 +685,33 @@ def mode_decodings(bench, shared, tmp):
                            "again=" + os.path.join(tmp, "bgr.json")], capture_output=True, text=True)
     check(proc.returncode != 0 and "both decoded as --pixels bgr --idct slow" in proc.stderr,
           f"one decoding given twice is an error ({proc.stderr.strip()})")
+    check_processor_paths(bench, tool, seqs, tmp)
+
+
+def check_processor_paths(bench, tool, seqs, tmp):
+    """The same decoding on the other processor path (OpenCV's AVX-512 off)
+    is another run, drawn hollow, where the processor has AVX-512; where it
+    has not, both runs are the AVX2 path's, refused as one decoding twice."""
+    path = os.path.join(tmp, "bgr-no-avx512.json")
+    proc = subprocess.run([bench, "--trackers", "mcvt-cf", "--json", path] + seqs, capture_output=True,
+                          text=True, env=dict(os.environ, OPENCV_CPU_DISABLE="AVX512-SKX"))
+    check(proc.returncode == 0, f"mcvt-bench runs with OPENCV_CPU_DISABLE (exit {proc.returncode})")
+    svg_path = os.path.join(tmp, "paths.svg")
+    proc = subprocess.run([sys.executable, tool, "--tracker", "mcvt-cf", "--svg", svg_path,
+                           "bgr=" + os.path.join(tmp, "bgr.json"), "bgr-no-avx512=" + path],
+                          capture_output=True, text=True)
+    with open("/proc/cpuinfo") as f:
+        avx512 = "avx512f" in f.read().split()
+    if not avx512:
+        check(proc.returncode != 0 and "AVX-512 off" in proc.stderr,
+              f"without AVX-512 both runs are one path's, refused ({proc.stderr.strip()})")
+        return
+    check(proc.returncode == 0, f"one decoding on two processor paths is accepted ({proc.stderr.strip()})")
+    root = ET.parse(svg_path).getroot()
+    circles = list(root.iter("{http://www.w3.org/2000/svg}circle"))
+    hollow = [c for c in circles if c.get("fill") == "white" and c.get("stroke")]
+    check(len(circles) == 6 and len(hollow) == 3,
+          f"the second path's markers are hollow circles, in the legend and both rows ({len(hollow)} of {len(circles)})")
 
 
 def mode_peers(bench, shared, tmp):
