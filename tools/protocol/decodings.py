@@ -150,7 +150,7 @@ def svg(runs, looks, sequences, fork, tracker):
            f'font-family="sans-serif" font-size="12">',
            f'<rect width="{width}" height="{height}" fill="white"/>',
            f'<text x="{LEFT}" y="{TITLE_Y}" font-size="14">{escape(tracker)}: success AUC per sequence, '
-           f'one marker per decoding</text>']
+           f'one marker per run</text>']
     out += legend(runs, looks) + axis(top, bottom)
     for i, seq in enumerate(sequences):
         out += row(runs, looks, seq, top + ROW * i + ROW / 2 - TEXT_DROP, fork)
@@ -169,16 +169,17 @@ def main():
     if None in looks:
         sys.exit(f"decodings.py: at most {len(SHAPES)} decodings on each processor path")
     sequences = list(runs[0][1])
-    print(f"{'sequence':<16}" + "".join(f"{name:>16}" for name, _ in runs) + "     range")
+    width = max([16] + [len(name) + 2 for name, _ in runs])
+    print(f"{'sequence':<16}" + "".join(f"{name:>{width}}" for name, _ in runs) + "     range")
     forks = 0
     for seq in sequences:
         aucs = [table[seq][AUC] for _, table in runs]
         spread = max(aucs) - min(aucs)
         forks += spread > args.fork
-        print(f"{seq:<16}" + "".join(f"{a:16.3f}" for a in aucs)
+        print(f"{seq:<16}" + "".join(f"{a:{width}.3f}" for a in aucs)
               + f"{spread:10.3f}" + ("  fork" if spread > args.fork else ""))
     totals = [weighted(table, sequences, AUC) for _, table in runs]
-    print(f"{'all':<16}" + "".join(f"{t:16.3f}" for t in totals))
+    print(f"{'all':<16}" + "".join(f"{t:{width}.3f}" for t in totals))
     print(f"{forks} of {len(sequences)} sequences range over more than {args.fork:g} AUC")
     if args.svg:
         with open(args.svg, "w") as f:
