@@ -32,10 +32,15 @@ MODE is one of:
   decodings       tools/protocol/decodings.py on mcvt-cf's bgr and i420 runs of
                   wakeboard7 and Deer: the AUCs, ranges and forks of the
                   JSONs, an SVG with a row per sequence
+  start           --start 0.5 on wakeboard7 and Deer: each runs and is scored
+                  from the first frame at its half with a true box; bad
+                  fractions, stored results and a segment without a box to
+                  start from are refused
   lodo            tools/protocol/lodo.py with mcvt-cf on wakeboard7 and Deer
                   (two datasets): its scores are the runs' JSON, each fold
                   chooses on the other dataset, a tie keeps the default,
-                  --cpu-paths turns OpenCV's AVX-512 off (or is refused)
+                  --starts adds runs from the half, --cpu-paths turns
+                  OpenCV's AVX-512 off (or is refused)
   pixels          --pixels bgr and i420 on wakeboard7: both run, the boxes
                   differ a little; i420 with csrt and an unknown value are
                   usage errors; --idct slow on i420 runs and differs a little,
@@ -543,6 +548,82 @@ def lodo_output(tool, bench, data, out, extra):
     return proc
 
 
+def mode_start(bench, shared, tmp):
+    """--start 0.5 on wakeboard7 and Deer: each runs from the first frame at
+    or after its half whose truth is a box, its result file starts there on
+    that box, the JSON says where, and its scores are those of the result
+    file against the truth from there; bad fractions, stored results and a
+    segment with no box to start from are refused."""
+    paths = [os.path.join(shared, "data", SEQUENCES[n]) for n in SEQUENCES]
+    out_json, results = os.path.join(tmp, "start.json"), os.path.join(tmp, "results")
+    proc = run(bench, ["--trackers", "mcvt-cf", "--start", "0.5", "--json", out_json,
+                       "--results", results] + paths)
+    if not check(proc.returncode == 0, f"--start 0.5 runs (exit {proc.returncode})"):
+        return
+    check("each from 0.5 of its frames (TRE)" in proc.stdout, "the table's first line says where the runs start")
+    report = json.load(open(out_json))
+    check(report.get("start") == 0.5, f"the JSON's start is 0.5: {report.get('start')}")
+    truth = load_truth(shared, SEQUENCES)
+    for name in SEQUENCES:
+        gt = truth[name]
+        first = len(gt) // 2
+        while not scored(gt[first]):
+            first += 1
+        entry = report["sequences"][name]
+        check(entry.get("first_frame") == first + 1 and entry.get("frames") == len(gt) - first,
+              f"{name}: starts on frame {first + 1} of {len(gt)} ({entry.get('first_frame')}, {entry.get('frames')} frames)")
+        boxes = read_boxes(os.path.join(results, "mcvt-cf", name + ".txt"))
+        check(len(boxes) == len(gt) - first, f"{name}: a box per frame from there ({len(boxes)})")
+        if not boxes:
+            continue
+        check(all(near(a, b, 1e-3) for a, b in zip(boxes[0], gt[first])), f"{name}: the first box is the truth there")
+        n, hits20, succ = counts(boxes, gt[first:])
+        cell = report["trackers"]["mcvt-cf"]["sequences"][name]
+        check(cell["scored_frames"] == n and near(cell["p20"], hits20 / n, 1e-6)
+              and near(cell["auc"], succ / (21 * n), 1e-6),
+              f"{name}: P@20 and AUC are the result file's from there ({cell['p20']:.3f}, {cell['auc']:.3f})")
+    for bad in ("1", "-0.1", "half", "nan"):
+        proc = run(bench, ["--trackers", "mcvt-cf", "--start", bad, paths[0]])
+        check(proc.returncode == 2 and "--start" in proc.stderr, f"--start {bad} is a usage error (exit {proc.returncode})")
+    stored = os.path.join(tmp, "stored")
+    os.makedirs(stored)
+    proc = run(bench, ["--trackers", "reference=" + stored, "--start", "0.5", paths[0]])
+    check(proc.returncode == 2 and "stored results" in proc.stderr,
+          f"--start with stored results is a usage error (exit {proc.returncode})")
+    seq = make_sequence(shared, tmp, "nan-tail", 6, 6)
+    gt_path = os.path.join(seq, "groundtruth_rect.txt")
+    lines = open(gt_path).read().splitlines()
+    open(gt_path, "w").write("\n".join(lines[:3] + ["NaN,NaN,NaN,NaN"] * 3) + "\n")
+    expect_error(bench, ["--start", "0.5", seq], seq, "no box to start from after the half", trackers="mcvt-cf")
+
+
+def check_lodo_starts(tool, bench, data, tmp):
+    """--starts 0,0.5: every decoding also from the half (mcvt-bench --start),
+    the value scored on the mean of the four runs; without 0 it is refused."""
+    out = os.path.join(tmp, "starts")
+    proc = lodo_output(tool, bench, data, out, ["--param", "padding", "--values", "2", "--default", "2",
+                                                "--starts", "0,0.5"])
+    if not check(proc.returncode == 0, f"lodo.py --starts 0,0.5 runs (exit {proc.returncode})"):
+        return
+    means = []
+    for run_name in ("bgr", "i420", "bgr-start0.5", "i420-start0.5"):
+        path = os.path.join(out, f"padding=2-{run_name}.json")
+        if not check(os.path.exists(path), f"--starts runs {os.path.basename(path)}"):
+            return
+        with open(path) as f:
+            report = json.load(f)
+        check(report.get("start") == (0.5 if "start" in run_name else 0), f"{run_name}: its start {report.get('start')}")
+        cells = report["trackers"]["mcvt-cf"]["sequences"]
+        means.append(sum(c["auc"] * c["scored_frames"] for c in cells.values())
+                     / sum(c["scored_frames"] for c in cells.values()))
+    match = re.search(r"padding=2 +AUC ([0-9.]+)", proc.stdout)
+    check(match and near(float(match.group(1)), sum(means) / 4, 6e-4),
+          f"the value's score is the mean of its four runs ({match and match.group(1)}, {sum(means) / 4:.4f})")
+    proc = lodo_output(tool, bench, data, out, ["--param", "padding", "--values", "2", "--default", "2",
+                                                "--starts", "0.5"])
+    check(proc.returncode == 2 and "--starts" in proc.stderr, f"--starts without 0 is refused (exit {proc.returncode})")
+
+
 def mode_lodo(bench, shared, tmp):
     """tools/protocol/lodo.py on two sequences of two datasets (mcvt-cf): the
     scores it prints are the means over the decodings of the runs' JSON, each
@@ -598,6 +679,8 @@ def mode_lodo(bench, shared, tmp):
     folds = re.findall(r"^  \S+ +network_interval=(\d+) ", proc.stdout, re.M)
     check(folds == ["2", "2"], f"on a tie both folds keep the default, listed last: {folds}")
     check("keep the default" in proc.stdout, "a tie keeps the default")
+
+    check_lodo_starts(tool, bench, data, tmp)
 
     with open("/proc/cpuinfo") as f:
         avx512 = "avx512f" in f.read().split()
@@ -762,6 +845,7 @@ MODES = {
     "pixels": mode_pixels,
     "decodings": mode_decodings,
     "lodo": mode_lodo,
+    "start": mode_start,
 }
 
 

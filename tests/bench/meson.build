@@ -34,7 +34,7 @@ test('bench-frames', test_bench_frames, suite : 'unit', env : test_env, timeout 
 python3 = find_program('python3')
 check_bench = files('check-bench.py')
 foreach mode : ['run', 'peers', 'reference', 'reference-all', 'memory', 'no-module', 'not-a-sequence',
-                'short-gt', 'bad-line', 'bad-frame', 'bad-tree', 'pixels', 'decodings', 'lodo']
+                'short-gt', 'bad-line', 'bad-frame', 'bad-tree', 'pixels', 'decodings', 'lodo', 'start']
   test('bench-' + mode, python3,
     args : [check_bench, mode, mcvt_bench, shared_dir],
     depends : mcvt_bench_opencv,

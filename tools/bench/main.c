@@ -39,6 +39,7 @@ typedef struct {
   const char *plots_dir;
   BenchDecoding decoding;  /* --pixels, --idct */
   int threads;
+  double start;  /* --start: the fraction of each sequence cut before its run */
   BenchOverrides *overrides;  /* --param */
   char **paths;
   int n_paths;
@@ -70,7 +71,7 @@ print_help (FILE *out)
       "                       OpenCV's strongest and its classic correlation filter)\n"
       "  -j, --json FILE      write the whole report to FILE as JSON\n"
       "  -r, --results DIR    write DIR/<tracker>/<sequence>.txt: an x,y,w,h line per\n"
-      "                       frame, frame 1 being the start box (\"reference=DIR\"\n"
+      "                       frame, the first being the start box (\"reference=DIR\"\n"
       "                       is written as reference/)\n"
       "  -p, --plots DIR      write DIR/precision.png and DIR/success.png\n"
       "      --pixels FORMAT  bgr (default) or i420: decode the frames into the planes\n"
@@ -82,6 +83,11 @@ print_help (FILE *out)
       "                       for i420, as jpegdec; jpegdec idct-method=islow|float\n"
       "                       gives i420 with slow|float): a result that changes with\n"
       "                       it turns on the decoder's rounding\n"
+      "      --start F        start each sequence at the fraction F (0 <= F < 1) of its\n"
+      "                       frames, on the first frame from there whose ground truth\n"
+      "                       is a box, and score it from there: a later segment of\n"
+      "                       OTB's temporal robustness evaluation (TRE); default 0,\n"
+      "                       the first frame; not for stored results\n"
       "      --threads N      threads OpenCV may use when it is loaded (default 1: each\n"
       "                       tracker runs on one thread, as on the target board)\n"
       "      --param N=V      set the McvtParams field N to V on every MCVT tracker\n"
@@ -147,6 +153,18 @@ parse_int (const char *text, int *value)
   return true;
 }
 
+/* A number in [0, 1), all of @text. */
+static bool
+parse_fraction (const char *text, double *value)
+{
+  char *end;
+  double v = g_ascii_strtod (text, &end);
+  if (end == text || *end || !(v >= 0 && v < 1))
+    return false;
+  *value = v;
+  return true;
+}
+
 /* An option's value by its name. */
 typedef struct {
   const char *name;
@@ -192,7 +210,7 @@ choice_name (const Choice *choices, int value)
 static int
 parse_options (int argc, char **argv, Options *opt)
 {
-  enum { OPT_THREADS = 1000, OPT_PIXELS, OPT_IDCT, OPT_PARAM };
+  enum { OPT_THREADS = 1000, OPT_PIXELS, OPT_IDCT, OPT_PARAM, OPT_START };
   static const struct option longopts[] = {
     { "trackers", required_argument, NULL, 't' },
     { "json", required_argument, NULL, 'j' },
@@ -201,6 +219,7 @@ parse_options (int argc, char **argv, Options *opt)
     { "threads", required_argument, NULL, OPT_THREADS },
     { "pixels", required_argument, NULL, OPT_PIXELS },
     { "idct", required_argument, NULL, OPT_IDCT },
+    { "start", required_argument, NULL, OPT_START },
     { "param", required_argument, NULL, OPT_PARAM },
     { "help", no_argument, NULL, 'h' },
     { NULL, 0, NULL, 0 },
@@ -234,6 +253,12 @@ parse_options (int argc, char **argv, Options *opt)
         }
         break;
       }
+      case OPT_START:
+        if (!parse_fraction (optarg, &opt->start)) {
+          fprintf (stderr, "mcvt-bench: --start wants a fraction from 0 to below 1, not \"%s\"\n", optarg);
+          return EXIT_USAGE;
+        }
+        break;
       case OPT_THREADS:
         if (!parse_int (optarg, &opt->threads)) {
           fprintf (stderr, "mcvt-bench: --threads wants a whole number from 1, not \"%s\"\n", optarg);
@@ -422,6 +447,22 @@ check_pixels (const Options *opt, GPtrArray *trackers, GError **error)
   return true;
 }
 
+/* Stored results hold a box for every frame from the first: they cannot
+ * start later. */
+static bool
+check_start (const Options *opt, GPtrArray *trackers, GError **error)
+{
+  for (guint t = 0; opt->start > 0 && t < trackers->len; t++) {
+    const BenchTrackerSpec *spec = trackers->pdata[t];
+    if (spec->info->kind == BENCH_KIND_STORED) {
+      g_set_error (error, BENCH_ERROR, BENCH_ERROR_USAGE,
+          "%s: stored results start at frame 1; --start is for trackers that run", spec->label);
+      return false;
+    }
+  }
+  return true;
+}
+
 /* Whether the run needs mcvt-bench-opencv.so: an OpenCV tracker, or plots. */
 static bool
 needs_opencv (const Options *opt, GPtrArray *trackers)
@@ -456,6 +497,16 @@ find_sequences (const Options *opt, GPtrArray *trackers, GPtrArray *sequences,
   for (guint i = 0; i < skipped->len; i++)
     fprintf (stderr, "mcvt-bench: skipped: %s\n", (const char *) skipped->pdata[i]);
   bench_sequences_name (sequences);
+  return true;
+}
+
+/* --start: every sequence cut to its later segment. */
+static bool
+start_sequences (const Options *opt, GPtrArray *sequences, GError **error)
+{
+  for (guint s = 0; opt->start > 0 && s < sequences->len; s++)
+    if (!bench_sequence_start_at (sequences->pdata[s], opt->start, error))
+      return false;
   return true;
 }
 
@@ -528,7 +579,7 @@ main (int argc, char **argv)
   }
   for (guint t = 0; t < trackers->len; t++)
     ((BenchTrackerSpec *) trackers->pdata[t])->overrides = opt.overrides;
-  if (!check_pixels (&opt, trackers, &error)) {
+  if (!check_pixels (&opt, trackers, &error) || !check_start (&opt, trackers, &error)) {
     status = EXIT_USAGE;
     goto out;
   }
@@ -542,7 +593,8 @@ main (int argc, char **argv)
       goto out;
     opencv_threads = opencv->set_threads (opt.threads);
   }
-  if (!find_sequences (&opt, trackers, sequences, skipped, &error))
+  if (!find_sequences (&opt, trackers, sequences, skipped, &error)
+      || !start_sequences (&opt, sequences, &error))
     goto out;
 
   results = bench_results_new (trackers, sequences);
@@ -552,7 +604,7 @@ main (int argc, char **argv)
 
   BenchReportContext context = { argc, argv, opt.threads,
       choice_name (PIXELS_CHOICES, opt.decoding.pixels),
-      choice_name (IDCT_CHOICES, bench_decoding_idct (opt.decoding)),
+      choice_name (IDCT_CHOICES, bench_decoding_idct (opt.decoding)), opt.start,
       opencv ? opencv->version : NULL, opencv_threads, &cpu,
       peak_rss_mb (), (g_get_monotonic_time () - start) / 1e6, skipped };
   bench_report_print (stdout, results, &context);

@@ -9,6 +9,8 @@
  *   "pixels": "bgr" | "i420",  --pixels
  *   "idct": "slow" | "fast" | "float",  the inverse DCT the frames were decoded with:
  *                              --idct, or the decoding's default
+ *   "start": F,                --start: each sequence run and scored from its
+ *                              first_frame (0: from frame 1)
  *   "opencv_threads": N,       cv::getNumThreads() after setting it; null when
  *                              mcvt-bench-opencv.so was not loaded (no OpenCV
  *                              tracker, no plots)
@@ -26,7 +28,10 @@
  *   "wall_s": S,
  *   "skipped_sequences": [MESSAGE...],  folders below a PATH that did not
  *                              load, each with its reason (sequence.h)
- *   "sequences": {SEQ: {"path", "frames", "scored_frames", "attributes": [...] or null}},
+ *   "sequences": {SEQ: {"path", "first_frame", "frames", "scored_frames",
+ *                       "attributes": [...] or null}},  first_frame: the
+ *                              folder's frame the run started on, 1-based;
+ *                              frames and scored_frames count from there
  *   "trackers": {
  *     NAME: {                  NAME exactly as given in --trackers
  *       "label", "kind" ("mcvt", "opencv", "stored"), "dir" (stored) or null,
@@ -133,11 +138,14 @@ print_header (FILE *out, const BenchResults *results, const BenchReportContext *
       ? g_strdup_printf ("OpenCV %s on %d thread%s", ctx->opencv_version, ctx->opencv_threads,
           ctx->opencv_threads == 1 ? "" : "s")
       : g_strdup ("OpenCV module not loaded");
-  fprintf (out, "mcvt-bench: %u sequence%s, %d frames (%d scored), %u tracker%s; "
+  char *start = ctx->start > 0 ? g_strdup_printf (", each from %g of its frames (TRE)", ctx->start)
+      : g_strdup ("");
+  fprintf (out, "mcvt-bench: %u sequence%s%s, %d frames (%d scored), %u tracker%s; "
       "%s; %s, OpenCV's AVX-512 kernels %s; peak memory %.1f MB; %.1f s\n\n",
-      n_seqs, n_seqs == 1 ? "" : "s", frames, scored, n_trackers, n_trackers == 1 ? "" : "s",
+      n_seqs, n_seqs == 1 ? "" : "s", start, frames, scored, n_trackers, n_trackers == 1 ? "" : "s",
       opencv, ctx->cpu->model ? ctx->cpu->model : "processor unknown",
       bench_cpu_opencv_avx512 (ctx->cpu) ? "on" : "off", ctx->peak_rss_mb, ctx->wall_s);
+  g_free (start);
   g_free (opencv);
   if (ctx->skipped && ctx->skipped->len) {
     fprintf (out, "Skipped %u sequence folder%s that did not load:\n", ctx->skipped->len,
@@ -552,6 +560,8 @@ json_sequences (BenchJson *j, const BenchResults *results)
     bench_json_begin_object (j);
     bench_json_key (j, "path");
     bench_json_string (j, seq->path);
+    bench_json_key (j, "first_frame");
+    bench_json_int (j, seq->first_frame);
     bench_json_key (j, "frames");
     bench_json_int (j, seq->frames->len);
     bench_json_key (j, "scored_frames");
@@ -587,6 +597,8 @@ json_report (BenchJson *j, const BenchResults *results, const BenchReportContext
   bench_json_string (j, ctx->pixels);
   bench_json_key (j, "idct");
   bench_json_string (j, ctx->idct);
+  bench_json_key (j, "start");
+  bench_json_number (j, ctx->start);
   bench_json_key (j, "opencv_threads");
   if (ctx->opencv_version)
     bench_json_int (j, ctx->opencv_threads);

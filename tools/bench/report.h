@@ -17,6 +17,7 @@ typedef struct {
   const char *pixels;    /* the decoding: "bgr" or "i420" (--pixels) */
   const char *idct;      /* and its inverse DCT, "slow" or "fast" (--idct, or
                           * the decoding's default) */
+  double start;          /* --start: the fraction of each sequence cut before its run */
   const char *opencv_version;  /* of mcvt-bench-opencv.so; NULL when the run
                                 * did not load it (no OpenCV tracker, no plots) */
   int opencv_threads;    /* what the module's OpenCV then reported; unused when

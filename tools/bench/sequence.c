@@ -7,6 +7,7 @@
 #include "score.h"
 
 #include <ctype.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -298,6 +299,26 @@ has_img_dir (const char *path)
   return found;
 }
 
+bool
+bench_sequence_start_at (BenchSequence *seq, double fraction, GError **error)
+{
+  guint first = (guint) floor (fraction * seq->frames->len);
+
+  while (first < seq->truth->len
+      && !bench_box_is_scored (&g_array_index (seq->truth, BenchBox, first)))
+    first++;
+  if (first >= seq->truth->len) {
+    g_set_error (error, BENCH_ERROR, BENCH_ERROR_BAD_FILE,
+        "%s: no frame from %u on has a ground-truth box to start from",
+        seq->path, (guint) floor (fraction * seq->frames->len) + 1);
+    return false;
+  }
+  g_ptr_array_remove_range (seq->frames, 0, first);
+  g_array_remove_range (seq->truth, 0, first);
+  seq->first_frame += first;
+  return true;
+}
+
 void
 bench_sequence_free (BenchSequence *sequence)
 {
@@ -334,6 +355,7 @@ bench_sequence_load (const char *path, bool decoded, GError **error)
   seq->base = g_path_get_basename (seq->canonical_path);
   seq->name = g_strdup (seq->base);
   seq->attributes = g_ptr_array_new_with_free_func (g_free);
+  seq->first_frame = 1;
 
   if (!g_file_test (img, G_FILE_TEST_IS_DIR)) {
     g_set_error (error, BENCH_ERROR, BENCH_ERROR_NOT_A_SEQUENCE,

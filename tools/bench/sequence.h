@@ -23,6 +23,8 @@ typedef struct {
   GPtrArray *frames;     /* char *: the frame files, in order */
   GArray *truth;         /* BenchBox: one per frame, no more, no less */
   GPtrArray *attributes; /* char *: names of the attributes flagged 1 */
+  int first_frame;       /* 1-based number in the folder of frames[0]: 1 unless
+                          * bench_sequence_start_at() cut the frames before */
   bool has_attributes;   /* attributes.txt was there */
 } BenchSequence;
 
@@ -37,6 +39,14 @@ typedef struct {
  * box, or attributes.txt is malformed. Extra ground-truth lines are dropped
  * with a note on stderr. */
 BenchSequence *bench_sequence_load (const char *path, bool decoded, GError **error);
+
+/* Drops the frames before @fraction (0 <= @fraction < 1) of the sequence's
+ * length, and then those up to the first whose ground truth is a box a
+ * tracker can start from, so that the run starts there as OTB's temporal
+ * robustness evaluation (TRE) starts its later segments; first_frame says
+ * where. Fails, naming the sequence, when no frame from there on has such a
+ * box. */
+bool bench_sequence_start_at (BenchSequence *sequence, double fraction, GError **error);
 
 /* Frees @sequence and all it holds; NULL is allowed. */
 void bench_sequence_free (BenchSequence *sequence);

@@ -44,6 +44,15 @@ def has_avx512():
         return False
 
 
+def with_starts(runs, starts):
+    """Each run also from every later start of --starts (mcvt-bench --start)."""
+    out = dict(runs)
+    for start in starts:
+        if start != "0":
+            out.update({f"{d}-start{start}": (o + ["--start", start], env) for d, (o, env) in runs.items()})
+    return out
+
+
 def with_cpu_paths(decodings):
     """{run name: (options, environment)} of each decoding on both paths."""
     runs = {d: (o, {}) for d, o in decodings.items()}
@@ -97,7 +106,8 @@ def print_forks(args, tables, values, runs, names):
     print(f"\nforks per value (sequences whose AUC ranges over more than {FORK} across the runs;"
           " the bar's count: more than that apart between bgr and i420):")
     for v in values:
-        forks = forked(tables, v, runs, names)
+        # a later start scores other frames: forks are counted on the runs from frame 1
+        forks = forked(tables, v, [d for d in runs if "-start" not in d], names)
         splits = []
         for suffix in [""] + ([f"-{NO_AVX512[0]}"] if args.cpu_paths else []):
             bgr, i420 = f"bgr{suffix}", f"i420{suffix}"
@@ -125,12 +135,19 @@ def main():
     ap.add_argument("--cpu-paths", action="store_true",
                     help="also run every decoding with OpenCV's AVX-512 kernels off "
                          "(a processor that has AVX-512 only)")
+    ap.add_argument("--starts", default="0",
+                    help="comma-separated fractions each run also starts at (mcvt-bench --start; "
+                         "OTB's TRE segments), 0 being the first frame; e.g. 0,0.5")
     ap.add_argument("--out", required=True)
     args = ap.parse_args()
     if args.cpu_paths and not has_avx512():
         ap.error("--cpu-paths: this processor has no AVX-512, so both paths would be AVX2's")
     decodings = dict(DECODINGS, **(OTHER_IDCT if args.other_idct else {}))
     runs = with_cpu_paths(decodings) if args.cpu_paths else {d: (o, {}) for d, o in decodings.items()}
+    starts = args.starts.split(",")
+    if "0" not in starts:
+        ap.error("--starts must hold 0, the runs from the first frame (the benchmark's own)")
+    runs = with_starts(runs, starts)
     os.makedirs(args.out, exist_ok=True)
 
     values = args.values.split(",")
