@@ -10,7 +10,8 @@ also runs with OpenCV's AVX-512 kernels turned off (OPENCV_CPU_DISABLE), on
 a processor that has them: the network's float rounding then changes, as
 on another machine. A sequence whose result turns on a decoder's (or a
 processor's) rounding weighs in by its mean over the runs, not by the one
-it happened to get. The held-out scores of all folds
+it happened to get. --starts 0,0.5 adds every run from the middle of each
+sequence (OTB's TRE), where a fork of the first half does not weigh. The held-out scores of all folds
 together say what the choosing does on footage it did not see; a value is
 kept only when that beats the current default's score on the same frames.
 
