@@ -41,6 +41,14 @@ mcvt_colornames_load (const char *path, McvtError *error)
     mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT, "no Colour-Names table path given");
     return NULL;
   }
+  /* An empty path is a setting left blank (colornames-location=""), not a
+   * file: say so rather than fail to open "". */
+  if (!*path) {
+    mcvt_set_error (error, MCVT_ERROR_INVALID_ARGUMENT,
+        "the Colour-Names table path is empty: give the w2crs.f32 file, or leave it unset "
+        "for the default");
+    return NULL;
+  }
   f = fopen (path, "rb");
   if (!f) {
     mcvt_set_error (error, MCVT_ERROR_IO, "cannot open Colour-Names table %s: %s",

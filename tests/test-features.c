@@ -85,6 +85,11 @@ test_colornames_errors (void)
   CHECK (error.code == MCVT_ERROR_IO);
   CHECK (strstr (error.message, missing) != NULL);
 
+  /* An empty path (a property set to ""): said to be empty. */
+  CHECK (mcvt_colornames_load ("", &error) == NULL);
+  CHECK (error.code == MCVT_ERROR_INVALID_ARGUMENT);
+  CHECK (strstr (error.message, "path is empty") != NULL);
+
   fd = mkstemp (truncated);
   CHECK (fd >= 0);
   CHECK (write (fd, "0123456789", 10) == 10);
