@@ -4,35 +4,9 @@
 #include <math.h>
 #include <string.h>
 
-gboolean
-mcvt_box_parse (const gchar *text, GstMcvtBox *box)
-{
-  gdouble v[4];
-  const gchar *p = text;
-
-  if (!text)
-    return FALSE;
-  for (int i = 0; i < 4; i++) {
-    gchar *end;
-    p += strspn (p, " \t");
-    if (i > 0) {
-      if (*p++ != ',')
-        return FALSE;
-      p += strspn (p, " \t");
-    }
-    v[i] = g_ascii_strtod (p, &end);
-    if (end == p || !isfinite (v[i]))
-      return FALSE;
-    p = end;
-  }
-  p += strspn (p, " \t");
-  if (*p != '\0' || v[2] <= 0 || v[3] <= 0)
-    return FALSE;
-  *box = (GstMcvtBox) { v[0], v[1], v[2], v[3] };
-  return TRUE;
-}
-
-/* One finite number at *p, then spaces; p moves past them. */
+/* One finite number at *p, written in decimal ("12", "-3.5", "1e2"; not
+ * the hex, "inf" or "nan" strtod also reads), then spaces; p moves past
+ * them. */
 static gboolean
 parse_number (const gchar **p, gdouble *value)
 {
@@ -41,11 +15,28 @@ parse_number (const gchar **p, gdouble *value)
   while (g_ascii_isspace (**p))
     (*p)++;
   *value = g_ascii_strtod (*p, &end);
-  if (end == *p || !isfinite (*value))
+  if (end == *p || !isfinite (*value) || strspn (*p, "0123456789+-.eE") < (gsize) (end - *p))
     return FALSE;
   *p = end;
   while (g_ascii_isspace (**p))
     (*p)++;
+  return TRUE;
+}
+
+gboolean
+mcvt_box_parse (const gchar *text, GstMcvtBox *box)
+{
+  gdouble v[4];
+  const gchar *p = text;
+
+  if (!text)
+    return FALSE;
+  for (int i = 0; i < 4; i++)
+    if ((i > 0 && *p++ != ',') || !parse_number (&p, &v[i]))
+      return FALSE;
+  if (*p != '\0' || v[2] <= 0 || v[3] <= 0)
+    return FALSE;
+  *box = (GstMcvtBox) { v[0], v[1], v[2], v[3] };
   return TRUE;
 }
 

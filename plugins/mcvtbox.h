@@ -9,7 +9,7 @@ G_BEGIN_DECLS
 
 /* Parses "x,y,w,h" (blanks allowed around the commas, '.' as the decimal
  * point whatever the locale) into @box. FALSE unless there are exactly four
- * finite numbers and the width and height are positive. */
+ * finite decimal numbers (no hex) and the width and height are positive. */
 gboolean mcvt_box_parse (const gchar *text, GstMcvtBox *box);
 
 /* Parses "a,b" (two finite numbers, the C locale's, spaces allowed around

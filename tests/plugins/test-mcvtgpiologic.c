@@ -237,8 +237,8 @@ GST_START_TEST (test_pairs_and_box)
   fail_unless (a == 320 && b == 240);
   fail_unless (mcvt_box_parse_pair (" 12.5 , -3 ", &a, &b));
   fail_unless (a == 12.5 && b == -3);
-  for (guint i = 0; i < 6; i++) {
-    static const gchar *const bad[] = {"", "1", "1,", "1,2,3", "a,b", "nan,1"};
+  for (guint i = 0; i < 7; i++) {
+    static const gchar *const bad[] = {"", "1", "1,", "1,2,3", "a,b", "nan,1", "0x10,2"};
     fail_if (mcvt_box_parse_pair (bad[i], &a, &b), "\"%s\" parsed", bad[i]);
     fail_unless (a == 12.5 && b == -3, "\"%s\" changed the values", bad[i]);
   }
@@ -249,6 +249,15 @@ GST_START_TEST (test_pairs_and_box)
   fail_if (mcvt_box_parse_size ("12.5,-3", &a, &b));
   fail_if (mcvt_box_parse_size ("0,4", &a, &b));
   fail_unless (a == 64 && b == 48);
+
+  /* a box: four decimal numbers, blanks around the commas, a positive size */
+  fail_unless (mcvt_box_parse (" 10 , 20.5,3e1 ,40 ", &box));
+  fail_unless (box.x == 10 && box.y == 20.5 && box.width == 30 && box.height == 40);
+  for (guint i = 0; i < 6; i++) {
+    static const gchar *const bad[] = {"10,20,30", "10,20,30,40,", "0x10,20,30,40",
+      "10,20,0,40", "10,20,30,inf", "10;20;30;40"};
+    fail_if (mcvt_box_parse (bad[i], &box), "\"%s\" parsed as a box", bad[i]);
+  }
 
   box = mcvt_box_centred_at (160, 120, 64, 48);
   fail_unless (box.x == 128 && box.y == 96 && box.width == 64 && box.height == 48);
