@@ -222,15 +222,24 @@ def load_truth(shared, names):
     return {n: read_boxes(os.path.join(shared, "data", SEQUENCES[n], "groundtruth_rect.txt")) for n in names}
 
 
+def first_cpu():
+    """/proc/cpuinfo's first processor: {field: value}."""
+    with open("/proc/cpuinfo") as f:
+        first = f.read().split("\n\n")[0]
+    fields = dict(line.split(":", 1) for line in first.splitlines() if ":" in line)
+    return {k.strip(): v.strip() for k, v in fields.items()}
+
+
+def cpu_has_avx512():
+    return "avx512f" in first_cpu().get("flags", "").split()
+
+
 def check_cpu(cpu):
     """The report's processor: what /proc/cpuinfo and OPENCV_CPU_DISABLE say."""
     if not check(isinstance(cpu, dict), f"JSON has a cpu object: {cpu}"):
         return
-    with open("/proc/cpuinfo") as f:
-        first = f.read().split("\n\n")[0]
-    fields = dict(line.split(":", 1) for line in first.splitlines() if ":" in line)
-    fields = {k.strip(): v.strip() for k, v in fields.items()}
-    avx512 = "avx512f" in fields.get("flags", "").split()
+    fields = first_cpu()
+    avx512 = cpu_has_avx512()
     check(cpu.get("model") == fields.get("model name"), f"cpu.model is /proc/cpuinfo's model name: {cpu.get('model')}")
     check(cpu.get("avx512") is avx512, f"cpu.avx512 is {avx512}, as /proc/cpuinfo's flags say")
     disabled = os.environ.get("OPENCV_CPU_DISABLE")
@@ -682,8 +691,7 @@ def mode_lodo(bench, shared, tmp):
 
     check_lodo_starts(tool, bench, data, tmp)
 
-    with open("/proc/cpuinfo") as f:
-        avx512 = "avx512f" in f.read().split()
+    avx512 = cpu_has_avx512()
     proc = lodo_output(tool, bench, data, os.path.join(tmp, "paths"),
                        ["--param", "padding", "--values", "2", "--default", "2", "--cpu-paths"])
     if not avx512:
@@ -783,8 +791,7 @@ def check_processor_paths(bench, tool, seqs, tmp):
     proc = subprocess.run([sys.executable, tool, "--tracker", "mcvt-cf", "--svg", svg_path,
                            "bgr=" + os.path.join(tmp, "bgr.json"), "bgr-no-avx512=" + path],
                           capture_output=True, text=True)
-    with open("/proc/cpuinfo") as f:
-        avx512 = "avx512f" in f.read().split()
+    avx512 = cpu_has_avx512()
     if not avx512:
         check(proc.returncode != 0 and "AVX-512 off" in proc.stderr,
               f"without AVX-512 both runs are one path's, refused ({proc.stderr.strip()})")

@@ -432,17 +432,26 @@ peak_rss_mb (void)
 
 /* --------------------------------------------------------------- the run */
 
+/* The first of @trackers of @kind, or NULL. */
+static const BenchTrackerSpec *
+first_of_kind (GPtrArray *trackers, BenchKind kind)
+{
+  for (guint t = 0; t < trackers->len; t++)
+    if (((const BenchTrackerSpec *) trackers->pdata[t])->info->kind == kind)
+      return trackers->pdata[t];
+  return NULL;
+}
+
 /* OpenCV's trackers take BGR only: --pixels i420 is for MCVT's. */
 static bool
 check_pixels (const Options *opt, GPtrArray *trackers, GError **error)
 {
-  for (guint t = 0; opt->decoding.pixels == BENCH_PIXELS_I420 && t < trackers->len; t++) {
-    const BenchTrackerSpec *spec = trackers->pdata[t];
-    if (spec->info->kind == BENCH_KIND_OPENCV) {
-      g_set_error (error, BENCH_ERROR, BENCH_ERROR_USAGE,
-          "%s takes BGR frames only; --pixels i420 is for MCVT's trackers", spec->label);
-      return false;
-    }
+  const BenchTrackerSpec *opencv = first_of_kind (trackers, BENCH_KIND_OPENCV);
+
+  if (opt->decoding.pixels == BENCH_PIXELS_I420 && opencv) {
+    g_set_error (error, BENCH_ERROR, BENCH_ERROR_USAGE,
+        "%s takes BGR frames only; --pixels i420 is for MCVT's trackers", opencv->label);
+    return false;
   }
   return true;
 }
@@ -452,13 +461,12 @@ check_pixels (const Options *opt, GPtrArray *trackers, GError **error)
 static bool
 check_start (const Options *opt, GPtrArray *trackers, GError **error)
 {
-  for (guint t = 0; opt->start > 0 && t < trackers->len; t++) {
-    const BenchTrackerSpec *spec = trackers->pdata[t];
-    if (spec->info->kind == BENCH_KIND_STORED) {
-      g_set_error (error, BENCH_ERROR, BENCH_ERROR_USAGE,
-          "%s: stored results start at frame 1; --start is for trackers that run", spec->label);
-      return false;
-    }
+  const BenchTrackerSpec *stored = first_of_kind (trackers, BENCH_KIND_STORED);
+
+  if (opt->start > 0 && stored) {
+    g_set_error (error, BENCH_ERROR, BENCH_ERROR_USAGE,
+        "%s: stored results start at frame 1; --start is for trackers that run", stored->label);
+    return false;
   }
   return true;
 }
@@ -467,12 +475,7 @@ check_start (const Options *opt, GPtrArray *trackers, GError **error)
 static bool
 needs_opencv (const Options *opt, GPtrArray *trackers)
 {
-  if (opt->plots_dir)
-    return true;
-  for (guint t = 0; t < trackers->len; t++)
-    if (((BenchTrackerSpec *) trackers->pdata[t])->info->kind == BENCH_KIND_OPENCV)
-      return true;
-  return false;
+  return opt->plots_dir || first_of_kind (trackers, BENCH_KIND_OPENCV);
 }
 
 /* Whether a tracker of the run decodes the frames (stored results do not). */

@@ -302,15 +302,14 @@ has_img_dir (const char *path)
 bool
 bench_sequence_start_at (BenchSequence *seq, double fraction, GError **error)
 {
-  guint first = (guint) floor (fraction * seq->frames->len);
+  guint from = (guint) floor (fraction * seq->frames->len), first = from;
 
   while (first < seq->truth->len
       && !bench_box_is_scored (&g_array_index (seq->truth, BenchBox, first)))
     first++;
   if (first >= seq->truth->len) {
     g_set_error (error, BENCH_ERROR, BENCH_ERROR_BAD_FILE,
-        "%s: no frame from %u on has a ground-truth box to start from",
-        seq->path, (guint) floor (fraction * seq->frames->len) + 1);
+        "%s: no frame from %u on has a ground-truth box to start from", seq->path, from + 1);
     return false;
   }
   g_ptr_array_remove_range (seq->frames, 0, first);

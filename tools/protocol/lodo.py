@@ -40,7 +40,7 @@ NO_AVX512 = ("no-avx512", {"OPENCV_CPU_DISABLE": "AVX512-SKX"})
 def has_avx512():
     try:
         with open("/proc/cpuinfo") as f:
-            return any(line.startswith("flags") and " avx512f" in line for line in f)
+            return any(line.startswith("flags") and "avx512f" in line.split() for line in f)
     except OSError:
         return False
 
@@ -54,12 +54,10 @@ def with_starts(runs, starts):
     return out
 
 
-def with_cpu_paths(decodings):
-    """{run name: (options, environment)} of each decoding on both paths."""
-    runs = {d: (o, {}) for d, o in decodings.items()}
+def with_cpu_paths(runs):
+    """Each run also on the second processor path (NO_AVX512)."""
     suffix, env = NO_AVX512
-    runs.update({f"{d}-{suffix}": (o, env) for d, o in decodings.items()})
-    return runs
+    return dict(runs, **{f"{d}-{suffix}": (o, dict(e, **env)) for d, (o, e) in runs.items()})
 
 
 def run_bench(args, value, decoding, options, env=None):
@@ -144,7 +142,10 @@ def main():
     if args.cpu_paths and not has_avx512():
         ap.error("--cpu-paths: this processor has no AVX-512, so both paths would be AVX2's")
     decodings = dict(DECODINGS, **(OTHER_IDCT if args.other_idct else {}))
-    runs = with_cpu_paths(decodings) if args.cpu_paths else {d: (o, {}) for d, o in decodings.items()}
+    # {run name: (mcvt-bench options, environment)}
+    runs = {d: (o, {}) for d, o in decodings.items()}
+    if args.cpu_paths:
+        runs = with_cpu_paths(runs)
     starts = args.starts.split(",")
     if "0" not in starts:
         ap.error("--starts must hold 0, the runs from the first frame (the benchmark's own)")
