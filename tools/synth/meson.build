@@ -11,3 +11,16 @@ test('tools-synth-annotate', find_program('test-tools.sh'),
   args : [mcvt_synth_sequence, mcvt_annotate, meson.current_build_dir() / 'test-tools-out'],
   suite : 'unit',
   timeout : 120)
+
+# mcvt-occlude-sequence: a real sequence copied with its target fully hidden
+# for a stretch of frames (docs/protocol.md, "Occluded copies").
+mcvt_occlude_sequence = executable('mcvt-occlude-sequence', 'mcvt-occlude-sequence.cpp',
+  dependencies : [opencv['core'], opencv['imgcodecs']],
+  install : true)
+
+test('tools-occlude', find_program('test-occlude.sh'),
+  args : [mcvt_synth_sequence, mcvt_occlude_sequence, mcvt_bench, shared_dir,
+          meson.current_build_dir() / 'test-occlude-out'],
+  env : {'MCVT_ASSETS_DIR' : assets_dir},
+  suite : 'unit',
+  timeout : 120)
