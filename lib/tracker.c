@@ -18,6 +18,7 @@
 #include "response.h"
 #include "scale-filter.h"
 #include "translation-filter.h"
+#include "update-rate.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -39,6 +40,7 @@ struct _McvtTracker {
   int doubtful;                    /* the gate failed and no verification has passed since */
   int lost;                        /* a verdict found the target hidden and none has found it since */
   int lost_frames;                 /* frames since the loss began (the checks' rhythm) */
+  int unlearnt_frames;             /* frames since the filters last learnt (the update's rate) */
   int unchecked_frames;            /* frames since the network last gave a verdict */
   int interval;                    /* the network's interval now: 1 after a disagreement, doubling up to network_interval */
   double confidence;               /* the probability of the network's last logit (1 at init) */
@@ -624,6 +626,7 @@ mcvt_tracker_init (McvtTracker *t, const McvtImage *im, const McvtBox *box,
   t->lost = 0;
   t->n_peaks = 0;
   t->unchecked_frames = 0;
+  t->unlearnt_frames = 0;
   t->interval = 1;
   t->confidence = 1.0;
   return MCVT_OK;
@@ -745,8 +748,9 @@ take_network_box (McvtTracker *t, const McvtImage *im, const McvtBox *b)
  * between, which only they saw: ECO's sparse updates, which learn less
  * often and so fit less of a drift. Held out it scores as learning on every
  * frame, within noise, and saves the model update on about 45 % of the
- * frames (docs/protocol.md). Without the schedule the filters learn on
- * every frame, as the spec has it. */
+ * frames (docs/protocol.md). Each update takes the frames since the last at
+ * the spec's rate per frame (update-rate.h). Without the schedule the
+ * filters learn on every frame, as the spec has it. */
 static int
 learns_frame (const McvtTracker *t, const McvtResult *result)
 {
@@ -825,8 +829,11 @@ mcvt_tracker_finish (McvtTracker *t, const McvtImage *im, const McvtVerdict *ver
             t->cx, t->cy, t->base_width * t->scale, t->base_height * t->scale),
         t->min_scale, t->max_scale);
   }
-  if (learns_frame (t, result))
-    train (t, im, p->learning_rate);
+  t->unlearnt_frames++;
+  if (learns_frame (t, result)) {
+    train (t, im, mcvt_update_rate (p->learning_rate, t->unlearnt_frames));
+    t->unlearnt_frames = 0;
+  }
   fill_box (t, result);
   return MCVT_OK;
 }

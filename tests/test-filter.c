@@ -1,11 +1,13 @@
 /* The Fourier-domain machinery against direct computation on small cases:
  * the translation filter's response equals a direct circular correlation,
  * Fourier interpolation reproduces a band-limited map, the FFT round-trips,
- * and the two factorisations are what they claim. */
+ * the two factorisations are what they claim, and an update after k frames
+ * weighs its sample as k updates would. */
 #include "fft.h"
 #include "linalg.h"
 #include "response.h"
 #include "translation-filter.h"
+#include "update-rate.h"
 #include "test-common.h"
 
 #include <complex.h>
@@ -194,6 +196,27 @@ test_linalg (void)
   CHECK_NEAR (n2, 0, 1e-6);
 }
 
+/* An update after k frames weighs the new sample as k updates at the
+ * per-frame rate would: blending a model towards one sample k times at
+ * the rate, or once at mcvt_update_rate (rate, k), leaves the same model. */
+static void
+test_update_rate (void)
+{
+  const double rate = 0.025;
+
+  CHECK (mcvt_update_rate (rate, 1) == rate);
+  CHECK (mcvt_update_rate (rate, 0) == rate);
+  for (int k = 2; k <= 8; k++) {
+    double stepped = 1.0, sample = 3.0;
+    for (int i = 0; i < k; i++)
+      stepped = (1 - rate) * stepped + rate * sample;
+    double once = (1 - mcvt_update_rate (rate, k)) * 1.0 + mcvt_update_rate (rate, k) * sample;
+    CHECK_NEAR (once, stepped, 1e-12);
+    CHECK (mcvt_update_rate (rate, k) > mcvt_update_rate (rate, k - 1));
+  }
+  CHECK (mcvt_update_rate (1.0, 5) == 1.0);
+}
+
 int
 main (void)
 {
@@ -202,5 +225,6 @@ main (void)
   test_filter_finds_shift ();
   test_spectrum_resize ();
   test_linalg ();
+  test_update_rate ();
   return test_finish ();
 }
