@@ -163,7 +163,7 @@ typedef struct {
   double padding;              /* search patch = (1 + padding) x target; 2.0 */
   double output_sigma_factor;  /* Gaussian label sigma / sqrt(target area); 1/16 */
   double lambda;               /* regularisation; 1e-2 */
-  double learning_rate;        /* eta; 0.025 */
+  double learning_rate;        /* eta per frame; 0.025 (an update after k frames without one takes 1-(1-eta)^k) */
   int cell_size;               /* pixels per feature cell; 4 */
   int hog_compressed_dims;     /* PCA dims of fHOG (31 -> 18) */
   int cn_compressed_dims;      /* PCA dims of Color Names (10 -> 2) */
