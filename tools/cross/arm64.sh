@@ -20,11 +20,11 @@
 #                and gst-inspect-1.0 are the sysroot's, through qemu too
 #                (tools/cross/bin/, put first in PATH by the setup).
 #
-# Left out, with why: tools-synth-annotate, tools-occlude and the suites
+# Left out, with why: tools-synth-annotate, tools-copies and the suites
 # 'pipelines' and 'bench' (their scripts start the built tools,
-# mcvt-synth-sequence, mcvt-occlude-sequence, mcvt-annotate, mcvt-bench,
-# themselves, and the kernel runs an arm64 program only with qemu
-# registered in binfmt_misc, a change to the whole
+# mcvt-synth-sequence, mcvt-occlude-sequence, mcvt-scale-sequence,
+# mcvt-annotate, mcvt-bench, themselves, and the kernel runs an arm64
+# program only with qemu registered in binfmt_misc, a change to the whole
 # machine that this script does not make; 'pipelines' is also the whole of
 # ../shared/data at qemu's speed); read-meta-python and sync-seek (the
 # build machine's python3 and PyGObject load its own, x86-64 GStreamer,
@@ -124,7 +124,7 @@ run_tests() {
   local tests=("$@")
   if [ ${#tests[@]} -eq 0 ]; then
     mapfile -t tests < <(meson test -C "$dir" --list --suite unit --suite plugins 2>/dev/null \
-      | sed -n 's/^mcvt:[a-z]* \/ //p' | grep -vx -e tools-synth-annotate -e tools-occlude -e read-meta-python -e sync-seek)
+      | sed -n 's/^mcvt:[a-z]* \/ //p' | grep -vx -e tools-synth-annotate -e tools-copies -e read-meta-python -e sync-seek)
   fi
   say "under qemu-aarch64: ${tests[*]}"
   # Some tests write fixed names into the temporary folder: a folder of this

@@ -19,7 +19,8 @@
 //
 // SRC is one sequence folder (it has img/) or a folder of them, one or two
 // levels down (../shared/data); OUT mirrors it.
-#include <opencv2/core.hpp>
+#include "otb-sequence.hpp"
+
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
@@ -33,6 +34,8 @@
 #include <vector>
 
 namespace fs = std::filesystem;
+using otb::Box;
+using otb::error;
 
 namespace {
 
@@ -41,54 +44,9 @@ constexpr double kLengthFraction = 0.15;
 constexpr int kMinLength = 8, kMaxLength = 30;
 constexpr double kGrowth = 0.25;
 
-struct Box {
-  double x, y, w, h;
-  std::string line;  // as read, written back unchanged
-  bool absent () const { return !(std::isfinite (x) && std::isfinite (y) && w > 0 && h > 0); }
-};
-
 struct Stretch {
   int first, length;
 };
-
-std::runtime_error error (const fs::path &path, const std::string &what)
-{
-  return std::runtime_error (path.string () + ": " + what);
-}
-
-// One x,y,w,h box per line, comma or white-space separated; NaN where the
-// target is absent.
-std::vector<Box> read_truth (const fs::path &path)
-{
-  std::ifstream in (path);
-  if (!in)
-    throw error (path, "cannot be read");
-  std::vector<Box> boxes;
-  std::string line;
-  while (std::getline (in, line)) {
-    std::string spaced = line;
-    std::replace (spaced.begin (), spaced.end (), ',', ' ');
-    std::istringstream fields (spaced);
-    std::string f[4];
-    if (!(fields >> f[0] >> f[1] >> f[2] >> f[3]))
-      throw error (path, "line " + std::to_string (boxes.size () + 1) + " is not x,y,w,h");
-    double v[4];
-    for (int i = 0; i < 4; i++) {
-      std::size_t used = 0;
-      try {
-        v[i] = std::stod (f[i], &used);
-      } catch (const std::exception &) {
-        used = 0;
-      }
-      if (used != f[i].size ())
-        throw error (path, "line " + std::to_string (boxes.size () + 1) + ": '" + f[i] + "' is not a number");
-    }
-    boxes.push_back ({ v[0], v[1], v[2], v[3], line });
-  }
-  if (boxes.empty ())
-    throw error (path, "no boxes");
-  return boxes;
-}
 
 void write_truth (const fs::path &path, const std::vector<Box> &boxes, const Stretch &hidden)
 {
@@ -101,31 +59,6 @@ void write_truth (const fs::path &path, const std::vector<Box> &boxes, const Str
   }
   if (!out)
     throw error (path, "cannot be written");
-}
-
-// The frames of img/ in the order the benchmark reads them: by number, then
-// by name.
-std::vector<fs::path> list_frames (const fs::path &img)
-{
-  std::vector<fs::path> frames;
-  for (const auto &entry : fs::directory_iterator (img)) {
-    std::string ext = entry.path ().extension ().string ();
-    std::transform (ext.begin (), ext.end (), ext.begin (), ::tolower);
-    if (entry.is_regular_file () && (ext == ".jpg" || ext == ".jpeg"))
-      frames.push_back (entry.path ());
-  }
-  auto number = [] (const fs::path &p) {
-    std::string digits;
-    for (char c : p.stem ().string ())
-      if (c >= '0' && c <= '9')
-        digits += c;
-    return digits.empty () ? -1L : std::stol (digits);
-  };
-  std::sort (frames.begin (), frames.end (), [&] (const fs::path &a, const fs::path &b) {
-    long na = number (a), nb = number (b);
-    return na != nb ? na < nb : a.filename () < b.filename ();
-  });
-  return frames;
 }
 
 Stretch hidden_stretch (int n)
@@ -174,25 +107,17 @@ bool texture_source (const cv::Rect &r, cv::Size frame, cv::Rect *source)
   return false;
 }
 
-cv::Mat read_frame (const fs::path &path)
-{
-  cv::Mat im = cv::imread (path.string (), cv::IMREAD_COLOR);
-  if (im.empty ())
-    throw error (path, "cannot be decoded");
-  return im;
-}
-
 // Writes the occluded copy of one sequence; false (and why, on stderr) when
 // it has no occluder that fits.
 bool occlude_sequence (const fs::path &src, const fs::path &out)
 {
-  std::vector<Box> truth = read_truth (src / "groundtruth_rect.txt");
-  std::vector<fs::path> frames = list_frames (src / "img");
+  std::vector<Box> truth = otb::read_truth (src / "groundtruth_rect.txt");
+  std::vector<fs::path> frames = otb::list_frames (src / "img");
   if (frames.size () < truth.size ())
     throw error (src / "img", std::to_string (frames.size ()) + " frames for "
         + std::to_string (truth.size ()) + " ground-truth lines");
   Stretch hidden = hidden_stretch ((int) truth.size ());
-  cv::Mat first = read_frame (frames[hidden.first]);
+  cv::Mat first = otb::read_frame (frames[hidden.first]);
   cv::Rect r = occluder (truth, hidden, first.size ()), source;
   if (r.empty () || !texture_source (r, first.size (), &source)) {
     std::fprintf (stderr, "mcvt-occlude-sequence: %s left out: no occluder fits beside the target\n",
@@ -202,7 +127,7 @@ bool occlude_sequence (const fs::path &src, const fs::path &out)
   cv::Mat texture = first (source).clone ();
 
   fs::create_directories (out / "img");
-  for (const fs::path &stale : list_frames (out / "img"))
+  for (const fs::path &stale : otb::list_frames (out / "img"))
     fs::remove (stale);
   for (std::size_t i = 0; i < frames.size (); i++) {
     fs::path to = out / "img" / frames[i].filename ();
@@ -210,7 +135,7 @@ bool occlude_sequence (const fs::path &src, const fs::path &out)
       fs::copy_file (frames[i], to);
       continue;
     }
-    cv::Mat im = read_frame (frames[i]);
+    cv::Mat im = otb::read_frame (frames[i]);
     texture.copyTo (im (r));
     if (!cv::imwrite (to.string (), im, { cv::IMWRITE_JPEG_QUALITY, 95 }))
       throw error (to, "cannot be written");
@@ -221,34 +146,6 @@ bool occlude_sequence (const fs::path &src, const fs::path &out)
   std::printf ("%s: frames %d-%d hidden under %dx%d+%d+%d\n", out.c_str (), hidden.first + 1,
       hidden.first + hidden.length, r.width, r.height, r.x, r.y);
   return true;
-}
-
-bool is_sequence (const fs::path &p)
-{
-  return fs::is_directory (p / "img");
-}
-
-// Every sequence folder at SRC, one or two levels down, sorted.
-std::vector<fs::path> find_sequences (const fs::path &src)
-{
-  if (is_sequence (src))
-    return { "" };
-  std::vector<fs::path> found;
-  for (const auto &a : fs::directory_iterator (src)) {
-    if (!a.is_directory ())
-      continue;
-    if (is_sequence (a.path ())) {
-      found.push_back (a.path ().filename ());
-      continue;
-    }
-    for (const auto &b : fs::directory_iterator (a.path ()))
-      if (b.is_directory () && is_sequence (b.path ()))
-        found.push_back (a.path ().filename () / b.path ().filename ());
-  }
-  std::sort (found.begin (), found.end ());
-  if (found.empty ())
-    throw error (src, "no sequence folder (one with img/) here or one or two levels down");
-  return found;
 }
 
 int usage (FILE *to)
@@ -269,20 +166,5 @@ int main (int argc, char **argv)
     return usage (stdout);
   if (argc != 3)
     return usage (stderr);
-  fs::path src = argv[1], out = argv[2];
-  try {
-    if (!fs::is_directory (src))
-      throw error (src, "not a folder");
-    if (fs::weakly_canonical (out) == fs::weakly_canonical (src))
-      throw error (out, "is SRC itself");
-    int written = 0, left_out = 0;
-    for (const fs::path &seq : find_sequences (src))
-      (occlude_sequence (seq.empty () ? src : src / seq, seq.empty () ? out : out / seq)
-          ? written : left_out)++;
-    std::printf ("%d sequences written, %d left out\n", written, left_out);
-    return written ? 0 : 1;
-  } catch (const std::exception &e) {
-    std::fprintf (stderr, "mcvt-occlude-sequence: %s\n", e.what ());
-    return 1;
-  }
+  return otb::copy_sequences ("mcvt-occlude-sequence", argv[1], argv[2], occlude_sequence);
 }

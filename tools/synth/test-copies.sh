@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# mcvt-occlude-sequence end to end: on a synthetic sequence (which frames and
-# truth lines change, and that nothing else does), on a real one of
-# ../shared/data read by mcvt-bench (the occluded frames not scored), and its
+# mcvt-occlude-sequence and mcvt-scale-sequence end to end: on a synthetic
+# sequence (which frames and truth lines change, and that nothing else
+# does), on a real one of ../shared/data read by mcvt-bench, and their
 # errors.
-# usage: test-occlude.sh SYNTH OCCLUDE BENCH SHARED_DIR WORK_DIR
+# usage: test-copies.sh SYNTH OCCLUDE SCALE BENCH SHARED_DIR WORK_DIR
 set -euo pipefail
-synth=$1 occlude=$2 bench=$3 shared=$4 work=$5
+synth=$1 occlude=$2 scale=$3 bench=$4 shared=$5 work=$6
 passed=0 failed=0
 
 check() {  # check DESCRIPTION COMMAND...: one pass or fail line per check
@@ -115,6 +115,41 @@ cp "$work/src/seq/img/000001.jpg" "$work/few/img/"
 cp "$work/src/seq/groundtruth_rect.txt" "$work/few/"
 check "fewer frames than truth lines is an error naming img/" \
   fails_naming "$work/few/img" "$occlude" "$work/few" "$work/x"
+
+# mcvt-scale-sequence: every frame at 0.4 of its size, every box at 0.4.
+"$scale" "$work/src/seq" "$work/small" > "$work/small-log"
+size_of() {  # size_of JPEG: WIDTHxHEIGHT from its start-of-frame marker
+  python3 - "$1" <<'PY'
+import struct, sys
+d = open(sys.argv[1], 'rb').read()
+i = 2
+while d[i + 1] not in (0xC0, 0xC1, 0xC2):
+    i += 2 + struct.unpack('>H', d[i + 2:i + 4])[0]
+h, w = struct.unpack('>HH', d[i + 5:i + 9])
+print(f'{w}x{h}')
+PY
+}
+check "the small copy has every frame" test "$(ls "$work/small/img" | wc -l)" -eq 40
+check "its frames are 0.4 of 320x180" test "$(size_of "$work/small/img/000040.jpg")" = "128x72"
+check "its boxes are 0.4 of the truth" python3 - "$work/src/seq/groundtruth_rect.txt" \
+  "$work/small/groundtruth_rect.txt" <<'PY'
+import sys
+a = [list(map(float, l.split(','))) for l in open(sys.argv[1])]
+b = [list(map(float, l.split(','))) for l in open(sys.argv[2])]
+sys.exit(not (len(a) == len(b) == 40
+              and all(abs(p * 0.4 - q) < 1e-3 for r, s in zip(a, b) for p, q in zip(r, s))))
+PY
+"$scale" --factor 0.5 "$work/out" "$work/half" > /dev/null
+check "NaN lines stay NaN" test "$(grep -c '^NaN,NaN,NaN,NaN$' "$work/half/groundtruth_rect.txt")" -eq 8
+check "--factor 0.5 halves the frames" test "$(size_of "$work/half/img/000001.jpg")" = "160x90"
+"$scale" "$real" "$work/S0601-small" > /dev/null
+"$bench" -t mcvt-cf --json "$work/S0601-small.json" "$work/S0601-small" > /dev/null 2>&1
+check "mcvt-bench scores the small S0601's 82 frames" \
+  grep -q '"scored_frames": 82' "$work/S0601-small.json"
+check "S0601's car is 8 x 9 px there" test "$(head -n 1 "$work/S0601-small/groundtruth_rect.txt")" = "224.800,50.400,8.000,9.200"
+check "a factor of 1 or more is refused" fails_naming "'1.5'" "$scale" --factor 1.5 "$work/src/seq" "$work/x"
+check "a frame smaller than 16 px is refused, naming it" \
+  fails_naming "$work/src/seq/img/000001.jpg" "$scale" --factor 0.05 "$work/src/seq" "$work/x"
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
