@@ -506,7 +506,8 @@ gst_mcvt_features_class_init (GstMcvtFeaturesClass *klass)
           "and the filters' disagreed by more than a quarter of the target, half as "
           "often after each one where they agreed, and at least every this-many-th "
           "frame; its box replaces the filters' unless its logit is below hidden-score "
-          "(the target hidden), and the filters learn only on the frames sent to it. "
+          "(the target hidden), and the filters learn only on the frames sent to it, "
+          "each update taking in the frames since the last at the per-frame rate. "
           "0: it verifies the frames the gate doubts and, while the target is lost, those "
           "lost-check-interval picks, with tau1, tau2 and hidden-score deciding, and the "
           "filters learn on every frame (read when the element starts)",
