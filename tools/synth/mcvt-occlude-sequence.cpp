@@ -28,7 +28,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -126,9 +125,7 @@ bool occlude_sequence (const fs::path &src, const fs::path &out)
   }
   cv::Mat texture = first (source).clone ();
 
-  fs::create_directories (out / "img");
-  for (const fs::path &stale : otb::list_frames (out / "img"))
-    fs::remove (stale);
+  otb::make_frame_folder (out);
   for (std::size_t i = 0; i < frames.size (); i++) {
     fs::path to = out / "img" / frames[i].filename ();
     if ((int) i < hidden.first || (int) i >= hidden.first + hidden.length) {
@@ -141,8 +138,7 @@ bool occlude_sequence (const fs::path &src, const fs::path &out)
       throw error (to, "cannot be written");
   }
   write_truth (out / "groundtruth_rect.txt", truth, hidden);
-  if (fs::exists (src / "attributes.txt"))
-    fs::copy_file (src / "attributes.txt", out / "attributes.txt");
+  otb::copy_attributes (src, out);
   std::printf ("%s: frames %d-%d hidden under %dx%d+%d+%d\n", out.c_str (), hidden.first + 1,
       hidden.first + hidden.length, r.width, r.height, r.x, r.y);
   return true;

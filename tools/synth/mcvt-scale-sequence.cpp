@@ -27,9 +27,7 @@ namespace {
 constexpr double kDefaultFactor = 0.4;  // docs/protocol.md's small copies
 constexpr int kMinSide = 16;            // a smaller frame is refused
 
-double factor = kDefaultFactor;
-
-void write_truth (const fs::path &path, const std::vector<otb::Box> &boxes)
+void write_truth (const fs::path &path, const std::vector<otb::Box> &boxes, double factor)
 {
   std::ofstream out (path);
   char line[128];
@@ -45,16 +43,14 @@ void write_truth (const fs::path &path, const std::vector<otb::Box> &boxes)
     throw otb::error (path, "cannot be written");
 }
 
-bool scale_sequence (const fs::path &src, const fs::path &out)
+bool scale_sequence (const fs::path &src, const fs::path &out, double factor)
 {
   std::vector<otb::Box> truth = otb::read_truth (src / "groundtruth_rect.txt");
   std::vector<fs::path> frames = otb::list_frames (src / "img");
   if (frames.empty ())
     throw otb::error (src / "img", "no frames (.jpg, .jpeg)");
 
-  fs::create_directories (out / "img");
-  for (const fs::path &stale : otb::list_frames (out / "img"))
-    fs::remove (stale);
+  otb::make_frame_folder (out);
   cv::Size size;
   for (const fs::path &frame : frames) {
     cv::Mat im = otb::read_frame (frame), small;
@@ -67,10 +63,8 @@ bool scale_sequence (const fs::path &src, const fs::path &out)
     if (!cv::imwrite (to.string (), small, { cv::IMWRITE_JPEG_QUALITY, 95 }))
       throw otb::error (to, "cannot be written");
   }
-  write_truth (out / "groundtruth_rect.txt", truth);
-  if (fs::exists (src / "attributes.txt"))
-    fs::copy_file (src / "attributes.txt", out / "attributes.txt",
-        fs::copy_options::overwrite_existing);
+  write_truth (out / "groundtruth_rect.txt", truth, factor);
+  otb::copy_attributes (src, out);
   std::printf ("%s: %zu frames at %dx%d\n", out.c_str (), frames.size (), size.width, size.height);
   return true;
 }
@@ -90,6 +84,7 @@ int usage (FILE *to)
 int main (int argc, char **argv)
 {
   std::vector<std::string> paths;
+  double factor = kDefaultFactor;
   for (int i = 1; i < argc; i++) {
     std::string a = argv[i];
     if (a == "-h" || a == "--help")
@@ -110,5 +105,8 @@ int main (int argc, char **argv)
   }
   if (paths.size () != 2)
     return usage (stderr);
-  return otb::copy_sequences ("mcvt-scale-sequence", paths[0], paths[1], scale_sequence);
+  return otb::copy_sequences ("mcvt-scale-sequence", paths[0], paths[1],
+      [factor] (const fs::path &src, const fs::path &out) {
+        return scale_sequence (src, out, factor);
+      });
 }

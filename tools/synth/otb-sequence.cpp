@@ -105,8 +105,22 @@ std::vector<fs::path> find_sequences (const fs::path &src)
   return found;
 }
 
+void make_frame_folder (const fs::path &out)
+{
+  fs::create_directories (out / "img");
+  for (const fs::path &stale : list_frames (out / "img"))
+    fs::remove (stale);
+}
+
+void copy_attributes (const fs::path &src, const fs::path &out)
+{
+  if (fs::exists (src / "attributes.txt"))
+    fs::copy_file (src / "attributes.txt", out / "attributes.txt",
+        fs::copy_options::overwrite_existing);
+}
+
 int copy_sequences (const char *tool, const fs::path &src, const fs::path &out,
-    bool (*copy) (const fs::path &, const fs::path &))
+    const CopyFn &copy)
 {
   try {
     if (!fs::is_directory (src))

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -39,10 +40,20 @@ cv::Mat read_frame (const fs::path &path);
 // sorted, relative to SRC ("" when SRC is one).
 std::vector<fs::path> find_sequences (const fs::path &src);
 
-// Runs @copy (SRC sequence, OUT sequence) on every sequence at SRC, into the
-// same place under OUT; prints the count and returns main()'s exit status.
+// OUT/img/ made, and emptied of the frames an earlier copy left there.
+void make_frame_folder (const fs::path &out);
+
+// SRC's attributes.txt, if it has one, copied over OUT's.
+void copy_attributes (const fs::path &src, const fs::path &out);
+
+// Writes the copy of one sequence (SRC sequence, OUT sequence); false when
+// it leaves the sequence out (and said why).
+using CopyFn = std::function<bool (const fs::path &, const fs::path &)>;
+
+// Runs @copy on every sequence at SRC, into the same place under OUT;
+// prints the count and returns main()'s exit status.
 int copy_sequences (const char *tool, const fs::path &src, const fs::path &out,
-    bool (*copy) (const fs::path &, const fs::path &));
+    const CopyFn &copy);
 
 }  // namespace otb
 

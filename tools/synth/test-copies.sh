@@ -100,6 +100,9 @@ check "mcvt-bench scores the 70 frames outside the stretch" \
   grep -q '"scored_frames": 70' "$work/S0601.json"
 check "the real frames outside the stretch are the originals" \
   cmp -s "$real/img/img000032.jpg" "$work/S0601/img/img000032.jpg"
+cp -r "$work/S0601" "$work/S0601-first"
+check "a copy made again over itself (attributes.txt there) gives the same files" \
+  sh -c '"$1" "$2" "$3" > /dev/null && diff -r "$3" "$4"' _ "$occlude" "$real" "$work/S0601" "$work/S0601-first"
 
 check "a missing folder is an error naming it" \
   fails_naming "$work/nowhere" "$occlude" "$work/nowhere" "$work/x"
@@ -146,6 +149,8 @@ check "--factor 0.5 halves the frames" test "$(size_of "$work/half/img/000001.jp
 "$bench" -t mcvt-cf --json "$work/S0601-small.json" "$work/S0601-small" > /dev/null 2>&1
 check "mcvt-bench scores the small S0601's 82 frames" \
   grep -q '"scored_frames": 82' "$work/S0601-small.json"
+check "a small copy made again over itself succeeds" \
+  sh -c '"$1" "$2" "$3" > /dev/null' _ "$scale" "$real" "$work/S0601-small"
 check "S0601's car is 8 x 9 px there" test "$(head -n 1 "$work/S0601-small/groundtruth_rect.txt")" = "224.800,50.400,8.000,9.200"
 check "a factor of 1 or more is refused" fails_naming "'1.5'" "$scale" --factor 1.5 "$work/src/seq" "$work/x"
 check "a frame smaller than 16 px is refused, naming it" \
