@@ -19,6 +19,7 @@
 static inline double
 mcvt_update_rate (double rate, int frames)
 {
+  /* one frame: @rate itself, which 1 - (1 - rate) would round away from */
   return frames <= 1 ? rate : 1 - pow (1 - rate, frames);
 }
 
